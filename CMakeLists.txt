@@ -63,6 +63,12 @@ endif()
 
 enable_testing()
 
+if(TMRRT_FUZZ)
+  # Coverage instrumentation for every library the fuzz targets reach.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # --- components, in dependency order (lowest first) ------------------------------------------------
 foreach(component map2d ompl_frontier octomap_merge assigner sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
@@ -72,6 +78,8 @@ endforeach()
 if(TMRRT_ROS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/CMakeLists.txt)
   add_subdirectory(plugins)
 endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)
+if(TMRRT_FUZZ)
+  add_subdirectory(test/fuzz)
+elseif(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)
   add_subdirectory(test)
 endif()
