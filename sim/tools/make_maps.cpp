@@ -1,0 +1,181 @@
+// make_maps: draws the bundled simulation maps map_a, map_b, map_c (0.05 m) deterministically and
+// writes <out>/<name>.pgm/.yaml (map_server trinary) plus <name>.starts.yaml ("close", "far").
+//
+// A map is a list of free rectangles (rooms, corridors, doors) and occupied rectangles (furniture)
+// in metres; cells within `wall` of free space become walls, everything else stays unknown.
+// Usage: make_maps [out_dir]   (default: <source>/maps)
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "tmrrt/map2d/map2d.h"
+#include "tmrrt/map2d/map_io.h"
+
+namespace {
+
+using tmrrt::map2d::Cell;
+using tmrrt::map2d::GridInfo;
+using tmrrt::map2d::Map2D;
+
+struct Rect {
+  double x0, y0, x1, y1;  // [m]
+};
+struct Start {
+  double x, y, yaw;  // [m], [m], [rad]
+};
+struct MapSpec {
+  std::string name;
+  double width, height;  // [m]
+  std::vector<Rect> free;
+  std::vector<Rect> furniture;
+  std::vector<Start> close, far;
+};
+
+constexpr double kRes = 0.05;   // [m/cell]
+constexpr double kWall = 0.10;  // wall thickness [m]
+constexpr double kPi = 3.14159265358979323846;
+
+Map2D draw(const MapSpec& s) {
+  GridInfo info;
+  info.width = static_cast<int>(std::lround(s.width / kRes));
+  info.height = static_cast<int>(std::lround(s.height / kRes));
+  info.resolution = kRes;
+  Map2D m(info, Cell::Unknown);
+  std::vector<std::int8_t> g(static_cast<std::size_t>(info.width) * info.height, -1);
+  auto paint = [&](const Rect& r, std::int8_t v) {
+    const int x0 = static_cast<int>(std::lround(r.x0 / kRes)), x1 = static_cast<int>(std::lround(r.x1 / kRes));
+    const int y0 = static_cast<int>(std::lround(r.y0 / kRes)), y1 = static_cast<int>(std::lround(r.y1 / kRes));
+    for (int y = std::max(0, y0); y < std::min(info.height, y1); ++y)
+      for (int x = std::max(0, x0); x < std::min(info.width, x1); ++x) g[static_cast<std::size_t>(y) * info.width + x] = v;
+  };
+  for (const auto& r : s.free) paint(r, 0);
+  for (const auto& r : s.furniture) paint(r, 100);
+  const int k = static_cast<int>(std::lround(kWall / kRes));
+  std::vector<std::int8_t> out = g;
+  for (int y = 0; y < info.height; ++y)
+    for (int x = 0; x < info.width; ++x) {
+      if (g[static_cast<std::size_t>(y) * info.width + x] != -1) continue;
+      bool near_free = false;
+      for (int dy = -k; dy <= k && !near_free; ++dy)
+        for (int dx = -k; dx <= k && !near_free; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          near_free = nx >= 0 && ny >= 0 && nx < info.width && ny < info.height &&
+                      g[static_cast<std::size_t>(ny) * info.width + nx] == 0;
+        }
+      if (near_free) out[static_cast<std::size_t>(y) * info.width + x] = 100;
+    }
+  // The outermost ring is always wall or unknown, never free.
+  for (int x = 0; x < info.width; ++x)
+    for (int y : {0, info.height - 1})
+      if (out[static_cast<std::size_t>(y) * info.width + x] == 0) out[static_cast<std::size_t>(y) * info.width + x] = 100;
+  for (int y = 0; y < info.height; ++y)
+    for (int x : {0, info.width - 1})
+      if (out[static_cast<std::size_t>(y) * info.width + x] == 0) out[static_cast<std::size_t>(y) * info.width + x] = 100;
+  m.assign(out);
+  return m;
+}
+
+/// map_a: 10 x 12 m, three corridors (west, east, north) meeting at a junction, rooms at the ends.
+MapSpec mapA() {
+  MapSpec s{"map_a", 10., 12., {}, {}, {}, {}};
+  s.free = {
+      {0.5, 4.0, 9.5, 5.6},    // west-east corridor through the junction
+      {4.2, 5.6, 5.8, 11.5},   // north corridor
+      {0.5, 8.0, 3.5, 11.5},   // north-west room
+      {3.5, 9.5, 4.2, 10.4},   //   its door
+      {6.5, 7.0, 9.5, 11.5},   // north-east room
+      {5.8, 8.0, 6.5, 8.9},    //   its door
+      {0.5, 0.5, 4.5, 3.4},    // south-west room
+      {2.0, 3.4, 2.9, 4.0},    //   its door
+      {6.0, 0.5, 9.5, 3.4},    // south-east room
+      {7.5, 3.4, 8.4, 4.0},    //   its door
+  };
+  s.furniture = {{1.5, 1.4, 2.5, 2.2}, {7.6, 9.0, 8.4, 9.8}};
+  s.close = {{5.0, 4.8, kPi / 2}, {2.95, 4.8, kPi}, {7.05, 4.8, 0.}};
+  s.far = {{1.2, 4.8, 0.}, {8.8, 4.8, kPi}, {5.0, 10.8, -kPi / 2}};
+  return s;
+}
+
+/// map_b: 17.5 x 21.5 m, a long north-south corridor with rooms on both sides and a long dead end.
+MapSpec mapB() {
+  MapSpec s{"map_b", 17.5, 21.5, {}, {}, {}, {}};
+  s.free = {
+      {8.0, 1.0, 9.6, 20.5},    // long corridor
+      {9.6, 17.0, 16.8, 18.2},  // long dead end to the east
+      {0.7, 1.0, 7.3, 5.5},   {7.3, 3.0, 8.0, 3.9},    // west rooms and doors
+      {0.7, 6.2, 7.3, 10.5},  {7.3, 8.0, 8.0, 8.9},
+      {0.7, 11.2, 7.3, 15.5}, {7.3, 13.0, 8.0, 13.9},
+      {0.7, 16.2, 5.0, 20.5}, {5.0, 18.0, 8.0, 18.9},  // north-west room and its passage
+      {10.3, 1.0, 16.8, 6.5}, {9.6, 3.0, 10.3, 3.9},   // east rooms and doors
+      {10.3, 7.2, 16.8, 12.0}, {9.6, 9.0, 10.3, 9.9},
+      {10.3, 12.7, 16.8, 16.3}, {9.6, 14.0, 10.3, 14.9},
+      {3.5, 5.5, 4.4, 6.2},   // a door between the first two west rooms
+  };
+  s.furniture = {{3.0, 2.5, 4.2, 3.5}, {12.5, 9.0, 14.0, 10.0}, {2.0, 12.5, 3.0, 14.0},
+                 {14.5, 2.0, 15.5, 3.0}, {12.0, 14.0, 13.0, 15.0}};
+  s.close = {{8.8, 1.8, kPi / 2}, {8.8, 3.85, kPi / 2}, {8.8, 5.9, kPi / 2}};
+  s.far = {{3.5, 4.5, 0.}, {13.5, 4.0, kPi}, {8.8, 19.5, -kPi / 2}};
+  return s;
+}
+
+/// map_c: 25 x 54 m (1350 m^2), a central spine corridor, two cross corridors and rows of rooms.
+MapSpec mapC() {
+  MapSpec s{"map_c", 25., 54., {}, {}, {}, {}};
+  s.free = {{11.0, 1.0, 13.0, 53.0}, {1.0, 13.5, 24.0, 15.5}, {1.0, 40.0, 24.0, 42.0}};
+  unsigned lcg = 12345u;  // deterministic furniture placement
+  auto rnd = [&lcg]() {
+    lcg = lcg * 1103515245u + 12345u;
+    return static_cast<double>((lcg >> 8) & 0xffff) / 65536.;
+  };
+  for (double y = 1.0; y + 5.0 <= 53.0; y += 5.6) {
+    if ((y < 15.5 && y + 5.0 > 13.5) || (y < 42.0 && y + 5.0 > 40.0)) continue;
+    s.free.push_back({1.0, y, 10.3, y + 5.0});    // west room
+    s.free.push_back({10.3, y + 2.0, 11.0, y + 2.9});
+    s.free.push_back({13.7, y, 24.0, y + 5.0});   // east room
+    s.free.push_back({13.0, y + 2.6, 13.7, y + 3.5});
+    for (double x0 : {1.0, 13.7}) {
+      const double fx = x0 + 1.5 + rnd() * 6.0, fy = y + 1.2 + rnd() * 2.2;
+      s.furniture.push_back({fx, fy, fx + 1.0 + rnd() * 0.8, fy + 0.6 + rnd() * 0.6});
+    }
+  }
+  s.close = {{12.0, 14.5, 0.}, {9.95, 14.5, kPi}, {14.05, 14.5, 0.}};
+  s.far = {{12.0, 2.0, kPi / 2}, {12.0, 52.0, -kPi / 2}, {2.0, 41.0, 0.}};
+  return s;
+}
+
+void writeStarts(const MapSpec& s, const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  f << "# Default start poses [x, y, yaw] in the world frame of " << s.name << " (written by make_maps).\n";
+  f << "# close: at the junction, 2.05 m apart as in the paper; far: spread over the map.\n";
+  for (const auto* set : {&s.close, &s.far}) {
+    f << (set == &s.close ? "close:" : "far:") << "\n";
+    for (const auto& p : *set) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "  - [%.3f, %.3f, %.4f]\n", p.x, p.y, p.yaw);
+      f << buf;
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string out = argc > 1 ? argv[1] : std::string(TMRRT_SOURCE_DIR) + "/maps";
+  try {
+    for (const auto& spec : {mapA(), mapB(), mapC()}) {
+      const Map2D m = draw(spec);
+      tmrrt::map2d::saveMap(m, out + "/" + spec.name);
+      writeStarts(spec, out + "/" + spec.name + ".starts.yaml");
+      std::cout << spec.name << ": " << m.width() << " x " << m.height() << " cells, free "
+                << m.count(Cell::Free) * kRes * kRes << " m^2\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "make_maps: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
