@@ -3,3 +3,26 @@ tmrrt_add_library(tmrrt_robot_interface
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include
   SOURCES src/robot_interface.cpp
   PUBLIC_DEPS tmrrt_map2d)
+
+# tmrrt_assigner: the ROS-free decision logic - parameters, frontier filter, assignment strategies
+# (tmrrt, rrt, greedy, utility) and termination.
+tmrrt_add_library(tmrrt_assigner
+  INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include
+  SOURCES
+    src/params.cpp
+    src/map_queries.cpp
+    src/mean_shift.cpp
+    src/frontier_filter.cpp
+    src/path_cost.cpp
+    src/frontier_search.cpp
+    src/strategy.cpp
+    src/tmrrt_equations.cpp
+    src/tmrrt_strategy.cpp
+    src/rrt_strategy.cpp
+    src/greedy_strategy.cpp
+    src/utility_strategy.cpp
+    src/strategy_registry.cpp
+    src/termination.cpp
+  PUBLIC_DEPS tmrrt_robot_interface tmrrt_map2d Eigen3::Eigen
+  PRIVATE_DEPS yaml-cpp ${OMPL_LIBRARIES})
+target_include_directories(tmrrt_assigner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -1,0 +1,133 @@
+// Every parameter of the exploration decision logic (frontier filter, assignment strategies,
+// termination), with the names and defaults of the TM-RRT paper (Lau et al., RA-L 2022) where it
+// names them, and of the public reference code otherwise (see doc/assigner.md for the sources).
+// Loaded from YAML (yaml-cpp); unknown keys, wrong types and out-of-range values are refused with
+// a ParamError naming the key ("tmrrt.rp_dist").
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace tmrrt::assigner {
+
+/// \brief A refused parameter: names the offending key (dotted path) and, when loaded from a file,
+/// the file.
+class ParamError : public std::invalid_argument {
+ public:
+  ParamError(const std::string& key, const std::string& message, const std::string& file = "");
+  const std::string& key() const { return key_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string key_;
+  std::string file_;
+};
+
+/// Navigation cost C of a frontier: straight line (the paper's heuristic) or the shortest path
+/// through free cells of the cleaned merged map (8-connected grid Dijkstra).
+enum class CostMode { Euclidean, Path };
+/// Kernel of the mean-shift clustering of detected points.
+enum class MeanShiftKernel { Flat, Gaussian };
+/// How Burgard et al.'s utility of targets near an assigned target is reduced.
+enum class UtilityDiscount { Subtract, Multiply };
+/// Initial utility of a target in Burgard et al.'s assignment.
+enum class UtilityInit { One, InfoGain };
+
+/// \brief TM-RRT assigner (Eqs. 1-4, Algorithms 1-2 of the paper).
+struct TmrrtParams {
+  double lambda{3.0};     ///< λ, weight of I·f (public code: info_multiplier) [1/m]
+  double rp_dist{18.0};   ///< relative-position distance of f (paper, simulation) [m]
+  double h_rad{3.0};      ///< hysteresis radius (public code: hysteresis_radius) [m]
+  double h_gain{3.0};     ///< hysteresis gain, > 1 (paper, simulation: h = 3)
+  double t_pm{8.0};       ///< adaptive duration, time per metre (paper's "k = 8") [s/m]
+  double z{10.0};         ///< distance above which the duration stops growing [m]
+  /// Distance below which the duration is t_pm alone [m]; unset = h_rad as printed in Eq. 4
+  /// (the public code hard-codes 1 m).
+  std::optional<double> duration_min_distance;
+  double own_history_radius{0.1};    ///< refuse a goal this close to the robot's own history [m]
+  double other_history_radius{0.3};  ///< ... to any goal of another robot's history [m]
+  double interrupt_near_factor{1.5};  ///< busy robot interruptible when d < factor * h_rad
+  double interrupt_far_factor{1.5};   ///< ... or when d > factor * rp_dist
+  /// A busy robot is not interruptible for this long after its goal was sent [s] (public code;
+  /// not in the paper; 0 disables).
+  double non_interrupt_time{1.2};
+
+  /// The lower bound of Eq. 4's middle branch [m].
+  double durationMinDistance() const { return duration_min_distance.value_or(h_rad); }
+};
+
+/// \brief rrt_exploration's assigner (Umari & Mukhopadhyay 2017), defaults of its code.
+struct RrtParams {
+  double info_multiplier{3.0};         ///< [1/m]
+  double hysteresis_radius{3.0};       ///< [m]
+  double hysteresis_gain{2.0};         ///< [-]
+  double delay_after_assignment{0.5};  ///< wait after each assignment [s]
+};
+
+/// \brief explore_lite (Hörner) run independently on every robot; defaults of explore_lite.
+struct GreedyParams {
+  double potential_scale{3.0};    ///< weight of the distance to the frontier [1/m]
+  double gain_scale{1.0};         ///< weight of the frontier size [1/m]
+  double min_frontier_size{0.75};  ///< smallest frontier kept [m]
+  double progress_timeout{30.0};   ///< blacklist the goal after this long without progress [s]
+  double planner_frequency{1.0};   ///< replanning rate per robot [Hz]
+};
+
+/// \brief Burgard et al. 2005, "Coordinated multi-robot exploration" (IEEE T-RO 21(3)).
+struct UtilityParams {
+  double beta{0.1};       ///< trade-off of cost against utility [1/m]
+  double max_range{3.5};  ///< sensor (visibility) range of P(d) = 1 - d / max_range [m]
+  UtilityInit initial_utility{UtilityInit::One};
+  UtilityDiscount discount{UtilityDiscount::Subtract};
+};
+
+/// \brief Frontier filter: mean-shift clustering and the drop rules.
+struct FilterParams {
+  double bandwidth{0.3};  ///< mean-shift bandwidth [m]
+  MeanShiftKernel kernel{MeanShiftKernel::Flat};
+  double gain_radius{0.5};       ///< radius of the filter's info-gain test [m] (ref: 0.5 * 1.0)
+  double min_info_gain{0.2};     ///< drop a centre whose unknown area within gain_radius is below [m^2]
+  double inflation_radius{0.25};  ///< drop a centre within this distance of an occupied cell [m]
+  double window_radius{0.3};     ///< explored = no unknown cell within; isolated = no free cell [m]
+};
+
+/// \brief The RRT frontier detectors (steering step, OMPL's "range").
+struct DetectorParams {
+  double global_eta{1.2};  ///< [m] (TM-RRT 3-robot launch)
+  double local_eta{1.2};   ///< [m]
+};
+
+/// \brief Everything the exploration decision logic reads.
+struct ExplorationParams {
+  std::string strategy{"tmrrt"};  ///< tmrrt | rrt | greedy | utility
+  double cycle_rate{20.0};        ///< decision cycles per second [Hz] (TM-RRT 3-robot launch)
+  double info_radius{1.0};        ///< radius of the information gain I [m]
+  CostMode cost_mode{CostMode::Euclidean};
+  double invalid_distance{0.5};   ///< a point this close to an invalid point is invalid [m]
+  double settle_time{10.0};       ///< done after this long without a valid frontier [s]
+  TmrrtParams tmrrt;
+  RrtParams rrt;
+  GreedyParams greedy;
+  UtilityParams utility;
+  FilterParams filter;
+  DetectorParams detector;
+
+  /// Throws ParamError naming the first out-of-range key.
+  void validate() const;
+};
+
+/// Parse YAML text (all keys optional; missing ones keep their defaults). Throws ParamError naming
+/// the key on an unknown key, a wrong type or an out-of-range value; `file` goes into the error.
+ExplorationParams paramsFromYamlString(const std::string& yaml, const std::string& file = "");
+/// Load a YAML file. Throws ParamError (with key "" when the file cannot be read or parsed).
+ExplorationParams loadParams(const std::string& path);
+/// Every parameter as YAML text (loads back to the same values).
+std::string toYamlString(const ExplorationParams& params);
+
+const char* toString(CostMode m);
+const char* toString(MeanShiftKernel k);
+const char* toString(UtilityDiscount d);
+const char* toString(UtilityInit u);
+
+}  // namespace tmrrt::assigner
