@@ -1,0 +1,61 @@
+// The navigator's inflated costmap on the robot's own map, kept up to date incrementally, and the
+// coarser grid the planner searches.
+#pragma once
+
+#include <vector>
+
+#include "tmrrt/sim/config.h"
+#include "tmrrt/sim/occupancy_mapper.h"
+
+namespace tmrrt::sim {
+
+/// \brief Inflation by counting: every occupied cell adds 1 to the lethal counter of the cells within
+/// the lethal radius (robot radius + margin) and to the caution counter within the caution radius,
+/// so a map change costs a disc stamp instead of a full distance transform. The planning grid
+/// (cells of `plan_downsample` x `plan_downsample` map cells) takes the cheapest of its map cells;
+/// it is lethal only when all of them are, which the margin check of SimConfig makes safe.
+class Costmap {
+ public:
+  static constexpr float kLethal = 1e30f;
+
+  Costmap(const map2d::GridInfo& info, const NavigatorParams& nav, double robot_radius);
+
+  /// Apply map state changes (from OccupancyMapper::integrate).
+  void apply(const std::vector<CellChange>& changes);
+  /// Recompute the planning cells touched since the last refresh.
+  void refresh();
+
+  const map2d::GridInfo& info() const { return info_; }
+  bool lethal(int map_index) const { return lethal_[static_cast<std::size_t>(map_index)] > 0; }
+
+  // --- planning grid ---------------------------------------------------------------------------
+  int planWidth() const { return pw_; }
+  int planHeight() const { return ph_; }
+  double planResolution() const { return info_.resolution * k_; }
+  /// Cost of entering a planning cell (>= 1, kLethal if not traversable). Call refresh() first.
+  float planCost(int pindex) const { return pcost_[static_cast<std::size_t>(pindex)]; }
+  /// Planning cell of a map-frame point; -1 outside.
+  int planCellOf(double x, double y) const;
+  /// Map-frame centre of a planning cell [m].
+  void planCellCentre(int pindex, double& x, double& y) const;
+  /// Is any map cell within `radius` [m] of (x, y) occupied? (goal-in-obstacle test)
+  bool occupiedNear(double x, double y, double radius) const;
+
+ private:
+  void stamp(int index, const std::vector<int>& offsets_x, const std::vector<int>& offsets_y,
+             std::vector<std::uint16_t>& counts, int delta);
+  void markPlanDirty(int x, int y);
+
+  map2d::GridInfo info_;
+  NavigatorParams nav_;
+  int k_{1};
+  std::vector<std::int8_t> state_;
+  std::vector<std::uint16_t> lethal_, caution_;
+  std::vector<int> lethal_dx_, lethal_dy_, caution_dx_, caution_dy_;
+  int pw_{0}, ph_{0};
+  std::vector<float> pcost_;
+  std::vector<std::uint8_t> pdirty_;
+  std::vector<int> pdirty_list_;
+};
+
+}  // namespace tmrrt::sim

@@ -1,0 +1,38 @@
+// A 2D LiDAR: exact ray casting on the ground-truth grid, optionally seeing other robots' discs.
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "tmrrt/sim/config.h"
+#include "tmrrt/sim/world.h"
+
+namespace tmrrt::sim {
+
+/// \brief One scan: beam i points at `yaw + i * angle_increment` (robot-relative angles).
+struct Scan {
+  double angle_increment{0.};   ///< [rad]
+  double range_max{0.};         ///< [m]
+  std::vector<float> ranges;    ///< [m]; range_max where nothing was hit
+  std::vector<std::uint8_t> hit;  ///< 1 where the beam ended on an obstacle
+};
+
+/// \brief Another robot as the LiDAR sees it: a disc.
+struct Disc {
+  double x{0.}, y{0.}, radius{0.};  ///< [m] world frame
+};
+
+/// \brief Casts `beams` rays over 360 deg up to range_max on the world's blocked cells.
+class Lidar {
+ public:
+  explicit Lidar(const LidarParams& params) : params_(params) {}
+  /// Scan from a world pose. `others` are discs the beams also stop at; `rng` (may be null) draws
+  /// the Gaussian range noise of hits. Hits closer than range_min are reported as no return.
+  void scan(const World& world, const Pose2D& pose, const std::vector<Disc>& others, std::mt19937_64* rng,
+            Scan& out) const;
+
+ private:
+  LidarParams params_;
+};
+
+}  // namespace tmrrt::sim

@@ -1,0 +1,31 @@
+// Per-episode figures of a simulation.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace tmrrt::sim {
+
+/// \brief Episode metrics. Times are simulated seconds; -1 when the event did not happen.
+struct EpisodeMetrics {
+  double time{0.};            ///< simulated time so far [s]
+  double coverage{0.};        ///< union coverage of the observable area [0, 1]
+  double t90{-1.}, t99{-1.};  ///< first time coverage reached 90 % / 99 % [s]
+  double done_time{-1.};      ///< when the exploration system declared itself done [s]
+  std::vector<double> robot_coverage;  ///< each robot's own coverage
+  std::vector<double> distance;        ///< per robot [m]
+  double total_distance{0.};           ///< [m]
+  double overlap{0.};                  ///< sum of robot coverages - 1 (Explore-Bench)
+  std::size_t goals_sent{0}, goals_succeeded{0}, goals_aborted{0}, goals_rejected{0}, goals_preempted{0};
+  std::size_t goals_timed_out{0};      ///< reported by the exploration system
+  bool stuck{false};                   ///< time cap reached without 99 %
+  std::size_t observable_cells{0};
+  double lower_bound{0.};              ///< [s] earliest time every observable cell could be seen
+  double t99_over_bound{-1.};          ///< T_99 / lower_bound, -1 without T_99
+  std::vector<std::pair<double, double>> coverage_curve;  ///< (time [s], coverage) samples
+
+  /// One JSON object (no curve unless `with_curve`).
+  std::string toJson(bool with_curve = false) const;
+};
+
+}  // namespace tmrrt::sim

@@ -1,0 +1,66 @@
+// What move_base does for one robot: goal state machine (actionlib statuses), global planning on
+// the robot's own costmap, path following within the velocity limits, and the abort rules.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tmrrt/sim/config.h"
+#include "tmrrt/sim/costmap.h"
+#include "tmrrt/sim/grid_planner.h"
+#include "tmrrt/sim/kinematics.h"
+
+namespace tmrrt::sim {
+
+using assigner::GoalStatus;
+
+/// \brief move_base-like navigator. A new goal is PENDING until the next update(), then ACTIVE; it
+/// ends SUCCEEDED within goal_tolerance (xy only), ABORTED when no plan was found for
+/// planner_patience or the robot did not move progress_distance within progress_timeout,
+/// PREEMPTED on cancel(), REJECTED when the goal is not finite or lies outside the map. Replans at
+/// planner_frequency and whenever the current path crosses a lethal cell.
+class Navigator {
+ public:
+  Navigator(const NavigatorParams& nav, const RobotParams& robot, Costmap& costmap);
+
+  void setGoal(const Pose2D& goal, double now);
+  void cancel(double now);
+  /// One control step at the robot's believed pose (map frame); returns the velocity command.
+  Twist update(const Pose2D& pose, double now);
+  /// The costmap changed: check the path ahead for lethal cells (replan at the next update).
+  void checkPathBlocked();
+
+  GoalStatus status() const { return status_; }
+  double statusStamp() const { return status_stamp_; }
+  const Pose2D& goal() const { return goal_; }
+  /// Current path, map frame [m].
+  const std::vector<Eigen::Vector2d>& path() const { return path_; }
+  std::size_t plans() const { return plans_; }
+  std::size_t expanded() const { return expanded_; }
+
+ private:
+  void finish(GoalStatus s, double now);
+  bool replan(const Pose2D& pose);
+  Twist follow(const Pose2D& pose);
+
+  NavigatorParams nav_;
+  RobotParams robot_;
+  Costmap& costmap_;
+  GridPlanner planner_;
+  GoalStatus status_{GoalStatus::NoGoal};
+  double status_stamp_{-1.};
+  Pose2D goal_;
+  std::vector<int> cells_;
+  std::vector<Eigen::Vector2d> path_;
+  std::size_t path_index_{0};
+  bool have_path_{false};
+  bool replan_now_{false};
+  double next_plan_{0.};
+  double fail_since_{-1.};
+  Eigen::Vector2d progress_pos_{0., 0.};
+  double progress_time_{0.};
+  std::size_t plans_{0}, expanded_{0};
+};
+
+}  // namespace tmrrt::sim

@@ -1,0 +1,118 @@
+// A deterministic multi-robot simulation: fixed step, simulated clock, robots with LiDAR, their
+// own maps and move_base-like navigators, driven through tmrrt::assigner::RobotInterface.
+//
+//   auto world = tmrrt::sim::loadWorld("maps/map_b.yaml");
+//   tmrrt::sim::Simulation sim(world, config);          // config.starts, config.seed
+//   auto& robots = sim.interface();                     // what an exploration system drives
+//   while (!sim.capReached() && sim.metrics().t99 < 0) { explorer.update(); sim.step(); }
+//   sim.render("episode.png");
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tmrrt/assigner/robot_interface.h"
+#include "tmrrt/sim/config.h"
+#include "tmrrt/sim/coverage.h"
+#include "tmrrt/sim/lidar.h"
+#include "tmrrt/sim/metrics.h"
+#include "tmrrt/sim/observability.h"
+#include "tmrrt/sim/robot.h"
+#include "tmrrt/sim/world.h"
+
+namespace tmrrt::sim {
+
+class SimRobotInterface;
+class VideoRecorder;
+
+/// \brief Rendering options of an episode picture.
+struct RenderOptions {
+  int min_size{800};  ///< the longer image side is at least this many pixels
+  bool draw_goals{true};
+  bool draw_paths{true};
+};
+
+/// \brief The simulation. Same world, config and seed give the same episode bit for bit.
+class Simulation {
+ public:
+  /// Throws std::invalid_argument naming the parameter on a bad config or a start pose in
+  /// collision ("starts[i]").
+  Simulation(std::shared_ptr<const World> world, SimConfig config);
+  Simulation(std::shared_ptr<const World> world, SimConfig config, std::uint64_t seed);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Advance one fixed step (config().step seconds).
+  void step();
+  /// Step until `seconds` more simulated time has passed.
+  void runFor(double seconds);
+  double time() const { return static_cast<double>(steps_) * config_.step; }
+  std::uint64_t steps() const { return steps_; }
+  bool capReached() const { return time() >= config_.time_cap - 1e-9; }
+  /// Time coverage first reached 90 % / 99 % [s]; -1 before.
+  double t90() const { return t90_; }
+  double t99() const { return t99_; }
+
+  /// The robot interface an exploration system drives (valid as long as the simulation).
+  assigner::RobotInterface& interface();
+  EpisodeMetrics metrics() const;
+  /// PNG of the current state: ground truth light grey, merged explored map, paths, goals.
+  void render(const std::string& png_path, const RenderOptions& options = {}) const;
+  /// Record a video frame every `period` [s] of simulated time (OpenCV VideoWriter; .avi = MJPG).
+  void recordVideo(const std::string& path, double period = 1., double fps = 10.);
+
+  // --- reports from the exploration system ---------------------------------------------------
+  /// The exploration system declares itself done (first call counts).
+  void markDone();
+  bool done() const { return done_time_ >= 0.; }
+  /// The exploration system gave up on robot i's goal after its own timeout.
+  void countGoalTimeout(std::size_t robot);
+
+  // --- fault injection -------------------------------------------------------------------------
+  RobotFaults& faults(std::size_t robot) { return robots_.at(robot)->faults; }
+  /// Move robot i to a world pose (its navigator keeps its goal). False, and no move, on collision.
+  bool teleport(std::size_t robot, const Pose2D& world_pose);
+  /// Called at the start of every step (scripts that change faults over time).
+  void addStepHook(std::function<void(Simulation&)> hook) { hooks_.push_back(std::move(hook)); }
+
+  // --- inspection --------------------------------------------------------------------------------
+  const World& world() const { return *world_; }
+  const SimConfig& config() const { return config_; }
+  std::size_t robotCount() const { return robots_.size(); }
+  const SimRobot& robot(std::size_t i) const { return *robots_.at(i); }
+  const Observability& observability() const { return obs_; }
+  const CoverageTracker& coverage() const { return *coverage_; }
+  /// Is world cell (x, y) in collision with robot i's disc at world (px, py), or with another robot?
+  bool poseCollides(std::size_t robot, double px, double py) const;
+
+ private:
+  friend class SimRobotInterface;
+  void sense(SimRobot& r);
+  void updateCoverageEvents();
+  void sendGoal(std::size_t i, const Pose2D& goal);
+  void cancelGoal(std::size_t i);
+  void noteStatus(SimRobot& r, GoalStatus before);
+
+  std::shared_ptr<const World> world_;
+  SimConfig config_;
+  Lidar lidar_;
+  std::vector<std::unique_ptr<SimRobot>> robots_;
+  Observability obs_;
+  std::unique_ptr<CoverageTracker> coverage_;
+  std::unique_ptr<SimRobotInterface> interface_;
+  std::unique_ptr<VideoRecorder> video_;
+  double video_period_{1.}, next_frame_{0.};
+  std::vector<std::function<void(Simulation&)>> hooks_;
+  std::vector<Disc> discs_;  ///< scratch
+  std::uint64_t steps_{0};
+  int lidar_period_{4}, publish_period_{20}, metrics_period_{20};
+  double t90_{-1.}, t99_{-1.}, done_time_{-1.};
+  std::size_t goals_sent_{0}, goals_succeeded_{0}, goals_aborted_{0}, goals_rejected_{0}, goals_preempted_{0},
+      goals_timed_out_{0};
+  std::vector<std::pair<double, double>> curve_;
+};
+
+}  // namespace tmrrt::sim

@@ -1,0 +1,125 @@
+#include "tmrrt/sim/costmap.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tmrrt::sim {
+
+using map2d::Cell;
+
+namespace {
+void discOffsets(double radius_cells, std::vector<int>& dx, std::vector<int>& dy) {
+  const int r = static_cast<int>(std::floor(radius_cells));
+  for (int y = -r; y <= r; ++y)
+    for (int x = -r; x <= r; ++x)
+      if (x * x + y * y <= radius_cells * radius_cells) {
+        dx.push_back(x);
+        dy.push_back(y);
+      }
+}
+}  // namespace
+
+Costmap::Costmap(const map2d::GridInfo& info, const NavigatorParams& nav, double robot_radius)
+    : info_(info), nav_(nav), k_(nav.plan_downsample) {
+  const auto n = static_cast<std::size_t>(info_.width) * info_.height;
+  state_.assign(n, static_cast<std::int8_t>(Cell::Unknown));
+  lethal_.assign(n, 0);
+  caution_.assign(n, 0);
+  discOffsets((robot_radius + nav.inflation_margin) / info_.resolution, lethal_dx_, lethal_dy_);
+  discOffsets(std::max(nav.caution_radius, robot_radius + nav.inflation_margin) / info_.resolution, caution_dx_,
+              caution_dy_);
+  pw_ = (info_.width + k_ - 1) / k_;
+  ph_ = (info_.height + k_ - 1) / k_;
+  const float unknown_cost = 1.f + static_cast<float>(nav.unknown_cost);
+  pcost_.assign(static_cast<std::size_t>(pw_) * ph_, unknown_cost);
+  pdirty_.assign(pcost_.size(), 0);
+}
+
+void Costmap::markPlanDirty(int x, int y) {
+  const int p = (y / k_) * pw_ + x / k_;
+  if (!pdirty_[static_cast<std::size_t>(p)]) {
+    pdirty_[static_cast<std::size_t>(p)] = 1;
+    pdirty_list_.push_back(p);
+  }
+}
+
+void Costmap::stamp(int index, const std::vector<int>& ox, const std::vector<int>& oy,
+                    std::vector<std::uint16_t>& counts, int delta) {
+  const int w = info_.width, h = info_.height;
+  const int cx = index % w, cy = index / w;
+  for (std::size_t k = 0; k < ox.size(); ++k) {
+    const int x = cx + ox[k], y = cy + oy[k];
+    if (x < 0 || y < 0 || x >= w || y >= h) continue;
+    auto& c = counts[static_cast<std::size_t>(y) * w + x];
+    const bool before = c > 0;
+    c = static_cast<std::uint16_t>(c + delta);
+    if (before != (c > 0)) markPlanDirty(x, y);
+  }
+}
+
+void Costmap::apply(const std::vector<CellChange>& changes) {
+  const int w = info_.width;
+  for (const auto& ch : changes) {
+    state_[static_cast<std::size_t>(ch.index)] = static_cast<std::int8_t>(ch.after);
+    const bool was = ch.before == Cell::Occupied, is = ch.after == Cell::Occupied;
+    if (was != is) {
+      const int d = is ? 1 : -1;
+      stamp(ch.index, lethal_dx_, lethal_dy_, lethal_, d);
+      stamp(ch.index, caution_dx_, caution_dy_, caution_, d);
+    }
+    if ((ch.before == Cell::Unknown) != (ch.after == Cell::Unknown)) markPlanDirty(ch.index % w, ch.index / w);
+  }
+}
+
+void Costmap::refresh() {
+  const int w = info_.width, h = info_.height;
+  const float unknown_extra = static_cast<float>(nav_.unknown_cost);
+  const float caution_extra = static_cast<float>(nav_.caution_cost);
+  for (int p : pdirty_list_) {
+    const int px = p % pw_, py = p / pw_;
+    float best = kLethal;
+    for (int y = py * k_; y < std::min(h, (py + 1) * k_); ++y)
+      for (int x = px * k_; x < std::min(w, (px + 1) * k_); ++x) {
+        const auto i = static_cast<std::size_t>(y) * w + x;
+        if (lethal_[i]) continue;
+        float c = 1.f;
+        if (caution_[i]) c += caution_extra;
+        if (state_[i] == static_cast<std::int8_t>(Cell::Unknown)) c += unknown_extra;
+        best = std::min(best, c);
+      }
+    pcost_[static_cast<std::size_t>(p)] = best;
+    pdirty_[static_cast<std::size_t>(p)] = 0;
+  }
+  pdirty_list_.clear();
+}
+
+int Costmap::planCellOf(double x, double y) const {
+  const double fx = std::floor((x - info_.origin_x) / (info_.resolution * k_));
+  const double fy = std::floor((y - info_.origin_y) / (info_.resolution * k_));
+  if (!(fx >= 0 && fy >= 0 && fx < pw_ && fy < ph_)) return -1;
+  return static_cast<int>(fy) * pw_ + static_cast<int>(fx);
+}
+
+void Costmap::planCellCentre(int p, double& x, double& y) const {
+  // Centre of the planning cell, clipped to the map for partial border cells.
+  const double r = info_.resolution * k_;
+  x = info_.origin_x + ((p % pw_) + 0.5) * r;
+  y = info_.origin_y + ((p / pw_) + 0.5) * r;
+}
+
+bool Costmap::occupiedNear(double x, double y, double radius) const {
+  const double res = info_.resolution;
+  const int cx = static_cast<int>(std::floor((x - info_.origin_x) / res));
+  const int cy = static_cast<int>(std::floor((y - info_.origin_y) / res));
+  const int r = static_cast<int>(std::ceil(radius / res));
+  for (int yy = cy - r; yy <= cy + r; ++yy)
+    for (int xx = cx - r; xx <= cx + r; ++xx) {
+      if (xx < 0 || yy < 0 || xx >= info_.width || yy >= info_.height) continue;
+      if ((xx - cx) * (xx - cx) + (yy - cy) * (yy - cy) > r * r) continue;
+      if (state_[static_cast<std::size_t>(yy) * info_.width + xx] == static_cast<std::int8_t>(Cell::Occupied))
+        return true;
+    }
+  return false;
+}
+
+}  // namespace tmrrt::sim

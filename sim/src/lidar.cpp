@@ -1,0 +1,64 @@
+#include "tmrrt/sim/lidar.h"
+
+#include <cmath>
+
+#include "tmrrt/sim/grid_ray.h"
+
+namespace tmrrt::sim {
+
+void Lidar::scan(const World& world, const Pose2D& pose, const std::vector<Disc>& others, std::mt19937_64* rng,
+                 Scan& out) const {
+  const int n = params_.beams;
+  out.angle_increment = 2. * M_PI / n;
+  out.range_max = params_.range_max;
+  out.ranges.assign(static_cast<std::size_t>(n), static_cast<float>(params_.range_max));
+  out.hit.assign(static_cast<std::size_t>(n), 0);
+  const double res = world.resolution();
+  const double ox = (pose.x - world.info().origin_x) / res;
+  const double oy = (pose.y - world.info().origin_y) / res;
+  const double max_t = params_.range_max / res;
+  // Discs that can intersect a beam within range.
+  std::vector<Disc> near;
+  for (const auto& d : others) {
+    const double dx = d.x - pose.x, dy = d.y - pose.y;
+    if (std::hypot(dx, dy) < params_.range_max + d.radius) near.push_back(d);
+  }
+  std::normal_distribution<double> noise(0., params_.range_noise_std);
+  for (int i = 0; i < n; ++i) {
+    const double a = pose.yaw + i * out.angle_increment;
+    const double dx = std::cos(a), dy = std::sin(a);
+    double range = params_.range_max;
+    bool hit = false;
+    traverseGrid(ox, oy, dx, dy, max_t, [&](int ix, int iy, double t) {
+      if (!world.blocked(ix, iy)) return true;
+      if (t * res <= params_.range_max) {
+        range = t * res;
+        hit = true;
+      }
+      return false;
+    });
+    for (const auto& d : near) {
+      // |p + t u - c|^2 = r^2, smallest t > 0.
+      const double px = pose.x - d.x, py = pose.y - d.y;
+      const double b = px * dx + py * dy;
+      const double c = px * px + py * py - d.radius * d.radius;
+      const double disc = b * b - c;
+      if (disc < 0.) continue;
+      const double t = -b - std::sqrt(disc);
+      if (t > 0. && t < range) {
+        range = t;
+        hit = true;
+      }
+    }
+    if (hit && params_.range_noise_std > 0. && rng != nullptr) range += noise(*rng);
+    if (hit && range < params_.range_min) continue;  // too close: no return
+    if (range > params_.range_max) {
+      range = params_.range_max;
+      hit = false;
+    }
+    out.ranges[static_cast<std::size_t>(i)] = static_cast<float>(range);
+    out.hit[static_cast<std::size_t>(i)] = hit;
+  }
+}
+
+}  // namespace tmrrt::sim

@@ -1,0 +1,133 @@
+#include "tmrrt/sim/navigator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tmrrt::sim {
+
+Navigator::Navigator(const NavigatorParams& nav, const RobotParams& robot, Costmap& costmap)
+    : nav_(nav), robot_(robot), costmap_(costmap) {}
+
+void Navigator::finish(GoalStatus s, double now) {
+  status_ = s;
+  status_stamp_ = now;
+  have_path_ = false;
+  path_.clear();
+}
+
+void Navigator::setGoal(const Pose2D& goal, double now) {
+  goal_ = goal;
+  path_.clear();
+  have_path_ = false;
+  const bool finite = std::isfinite(goal.x) && std::isfinite(goal.y) && std::isfinite(goal.yaw);
+  if (!finite || costmap_.planCellOf(goal.x, goal.y) < 0) {
+    finish(GoalStatus::Rejected, now);
+    return;
+  }
+  status_ = GoalStatus::Pending;
+  status_stamp_ = now;
+}
+
+void Navigator::cancel(double now) {
+  if (isBusy(status_)) finish(GoalStatus::Preempted, now);
+}
+
+bool Navigator::replan(const Pose2D& pose) {
+  costmap_.refresh();
+  ++plans_;
+  const int s = costmap_.planCellOf(pose.x, pose.y);
+  const int g = costmap_.planCellOf(goal_.x, goal_.y);
+  const bool ok = planner_.plan(costmap_, s, g, cells_);
+  expanded_ += planner_.expanded();
+  path_.clear();
+  path_index_ = 0;
+  have_path_ = ok;
+  if (!ok) return false;
+  for (std::size_t i = 1; i + 1 < cells_.size(); ++i) {
+    double x, y;
+    costmap_.planCellCentre(cells_[i], x, y);
+    path_.emplace_back(x, y);
+  }
+  path_.emplace_back(goal_.x, goal_.y);
+  return true;
+}
+
+void Navigator::checkPathBlocked() {
+  if (status_ != GoalStatus::Active || !have_path_) return;
+  costmap_.refresh();
+  for (std::size_t i = path_index_; i < path_.size(); ++i) {
+    const int p = costmap_.planCellOf(path_[i].x(), path_[i].y());
+    if (p >= 0 && costmap_.planCost(p) >= Costmap::kLethal) {
+      replan_now_ = true;
+      return;
+    }
+  }
+}
+
+Twist Navigator::update(const Pose2D& pose, double now) {
+  if (status_ == GoalStatus::Pending) {
+    status_ = GoalStatus::Active;
+    status_stamp_ = now;
+    replan_now_ = true;
+    fail_since_ = -1.;
+    progress_pos_ = {pose.x, pose.y};
+    progress_time_ = now;
+  }
+  if (status_ != GoalStatus::Active) return {};
+  const Eigen::Vector2d p(pose.x, pose.y);
+  if ((p - Eigen::Vector2d(goal_.x, goal_.y)).norm() <= nav_.goal_tolerance) {
+    finish(GoalStatus::Succeeded, now);
+    return {};
+  }
+  if ((p - progress_pos_).norm() >= nav_.progress_distance) {
+    progress_pos_ = p;
+    progress_time_ = now;
+  } else if (now - progress_time_ >= nav_.progress_timeout) {
+    finish(GoalStatus::Aborted, now);
+    return {};
+  }
+  if (replan_now_ || now >= next_plan_) {
+    replan_now_ = false;
+    next_plan_ = now + 1. / nav_.planner_frequency;
+    if (replan(pose)) {
+      fail_since_ = -1.;
+    } else {
+      if (fail_since_ < 0.) fail_since_ = now;
+      if (now - fail_since_ >= nav_.planner_patience) {
+        finish(GoalStatus::Aborted, now);
+        return {};
+      }
+    }
+  }
+  if (!have_path_) return {};
+  return follow(pose);
+}
+
+Twist Navigator::follow(const Pose2D& pose) {
+  const Eigen::Vector2d p(pose.x, pose.y);
+  // Advance along the path to the point closest to the robot (search a short window ahead).
+  std::size_t best = path_index_;
+  double best_d = (path_[best] - p).squaredNorm();
+  for (std::size_t i = path_index_ + 1; i < std::min(path_.size(), path_index_ + 20); ++i) {
+    const double d = (path_[i] - p).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best = i;
+    }
+  }
+  path_index_ = best;
+  std::size_t carrot = best;
+  while (carrot + 1 < path_.size() && (path_[carrot] - p).norm() < nav_.lookahead) ++carrot;
+  const Eigen::Vector2d d = path_[carrot] - p;
+  const double err = wrapAngle(std::atan2(d.y(), d.x()) - pose.yaw);
+  Twist cmd;
+  cmd.w = std::clamp(nav_.heading_gain * err, -robot_.max_angular, robot_.max_angular);
+  if (std::abs(err) < nav_.rotate_in_place) {
+    const double to_goal = (Eigen::Vector2d(goal_.x, goal_.y) - p).norm();
+    const double v_stop = std::sqrt(2. * robot_.accel_linear * std::max(0., to_goal - 0.5 * nav_.goal_tolerance));
+    cmd.v = std::min({robot_.max_linear * (1. - std::abs(err) / nav_.rotate_in_place) + 0.05, robot_.max_linear, v_stop});
+  }
+  return cmd;
+}
+
+}  // namespace tmrrt::sim

@@ -1,0 +1,175 @@
+#include "tmrrt/sim/observability.h"
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <stdexcept>
+
+#include "tmrrt/sim/grid_ray.h"
+
+namespace tmrrt::sim {
+namespace {
+
+constexpr std::uint32_t kCacheVersion = 1;
+
+std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+std::uint64_t cacheKey(const World& world, const std::vector<Pose2D>& starts, double radius, double range,
+                       double stride) {
+  std::uint64_t h = 1469598103934665603ull;
+  h = fnv(h, &kCacheVersion, sizeof kCacheVersion);
+  const auto& r = world.truth().raster();
+  h = fnv(h, r.data(), r.size());
+  const auto& i = world.info();
+  for (double v : {i.resolution, i.origin_x, i.origin_y, radius, range, stride}) h = fnv(h, &v, sizeof v);
+  const int wh[2] = {i.width, i.height};
+  h = fnv(h, wh, sizeof wh);
+  for (const auto& s : starts)
+    for (double v : {s.x, s.y}) h = fnv(h, &v, sizeof v);
+  return h;
+}
+
+bool readCache(const std::string& file, std::size_t n, Observability& o) {
+  std::ifstream f(file, std::ios::binary);
+  if (!f) return false;
+  std::uint64_t cells = 0;
+  f.read(reinterpret_cast<char*>(&cells), sizeof cells);
+  if (!f || cells != n) return false;
+  o.observable.resize(n);
+  o.reach_distance.resize(n);
+  f.read(reinterpret_cast<char*>(o.observable.data()), static_cast<std::streamsize>(n));
+  f.read(reinterpret_cast<char*>(o.reach_distance.data()), static_cast<std::streamsize>(n * sizeof(float)));
+  return static_cast<bool>(f);
+}
+
+void writeCache(const std::string& file, const Observability& o) {
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(file).parent_path(), ec);
+  const std::string tmp = file + ".tmp";
+  std::ofstream f(tmp, std::ios::binary);
+  if (!f) return;  // the cache is an optimisation: no cache, no error
+  const std::uint64_t cells = o.observable.size();
+  f.write(reinterpret_cast<const char*>(&cells), sizeof cells);
+  f.write(reinterpret_cast<const char*>(o.observable.data()), static_cast<std::streamsize>(cells));
+  f.write(reinterpret_cast<const char*>(o.reach_distance.data()), static_cast<std::streamsize>(cells * sizeof(float)));
+  f.close();
+  std::filesystem::rename(tmp, file, ec);
+}
+
+void finalise(Observability& o) {
+  o.count = 0;
+  o.max_reach_distance = 0.;
+  for (std::size_t i = 0; i < o.observable.size(); ++i)
+    if (o.observable[i]) {
+      ++o.count;
+      o.max_reach_distance = std::max(o.max_reach_distance, static_cast<double>(o.reach_distance[i]));
+    }
+}
+
+}  // namespace
+
+Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, double radius,
+                                   double range, double stride, const std::string& cache_dir) {
+  const int w = world.width(), h = world.height();
+  const auto n = static_cast<std::size_t>(w) * h;
+  const double res = world.resolution();
+  std::vector<int> start_cells;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const auto c = world.truth().worldToCell(starts[i].x, starts[i].y);
+    if (!c || world.discCollides(starts[i].x, starts[i].y, radius))
+      throw std::invalid_argument("starts[" + std::to_string(i) + "] is outside the map or in collision in world '" +
+                                  world.name() + "'");
+    start_cells.push_back(c->y * w + c->x);
+  }
+  Observability o;
+  std::string cache_file;
+  if (!cache_dir.empty()) {
+    std::ostringstream name;
+    name << cache_dir << "/observable_" << world.name() << "_" << std::hex << cacheKey(world, starts, radius, range, stride)
+         << ".bin";
+    cache_file = name.str();
+    if (readCache(cache_file, n, o)) {
+      finalise(o);
+      return o;
+    }
+  }
+  // Reachable poses: Dijkstra (octile) over collision-free cells from all starts.
+  std::vector<float> dist(n, std::numeric_limits<float>::infinity());
+  std::vector<std::int8_t> ok(n, -1);  // -1 not tested, 0 collides, 1 free
+  auto free_pose = [&](int i) {
+    auto& v = ok[static_cast<std::size_t>(i)];
+    if (v < 0) {
+      const auto c = world.truth().cellToWorld(i % w, i / w);
+      v = !world.blocked(i % w, i / w) && !world.discCollides(c.x(), c.y(), radius);
+    }
+    return v == 1;
+  };
+  using QE = std::pair<float, int>;
+  std::priority_queue<QE, std::vector<QE>, std::greater<QE>> q;
+  for (int s : start_cells) {
+    dist[static_cast<std::size_t>(s)] = 0.f;
+    q.push({0.f, s});
+  }
+  std::vector<int> reachable;
+  while (!q.empty()) {
+    const auto [d, i] = q.top();
+    q.pop();
+    if (d > dist[static_cast<std::size_t>(i)]) continue;
+    reachable.push_back(i);
+    const int cx = i % w, cy = i / w;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!dx && !dy) continue;
+        const int nx = cx + dx, ny = cy + dy;
+        if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+        const int ni = ny * w + nx;
+        if (!free_pose(ni)) continue;
+        const float nd = d + static_cast<float>(res * ((dx && dy) ? std::sqrt(2.) : 1.));
+        if (nd < dist[static_cast<std::size_t>(ni)]) {
+          dist[static_cast<std::size_t>(ni)] = nd;
+          q.push({nd, ni});
+        }
+      }
+  }
+  // Visibility from sampled poses.
+  const int s = std::max(1, static_cast<int>(std::lround(stride / res)));
+  const int rays = static_cast<int>(std::ceil(2. * M_PI * range / (0.5 * res)));
+  std::vector<double> ca(static_cast<std::size_t>(rays)), sa(static_cast<std::size_t>(rays));
+  for (int k = 0; k < rays; ++k) {
+    ca[static_cast<std::size_t>(k)] = std::cos(2. * M_PI * k / rays);
+    sa[static_cast<std::size_t>(k)] = std::sin(2. * M_PI * k / rays);
+  }
+  o.observable.assign(n, 0);
+  o.reach_distance.assign(n, std::numeric_limits<float>::infinity());
+  const double max_t = range / res;
+  for (int i : reachable) {
+    const int cx = i % w, cy = i / w;
+    bool is_start = false;
+    for (int st : start_cells) is_start = is_start || st == i;
+    if (!is_start && (cx % s != 0 || cy % s != 0)) continue;
+    const float d0 = dist[static_cast<std::size_t>(i)];
+    for (int k = 0; k < rays; ++k) {
+      traverseGrid(cx + 0.5, cy + 0.5, ca[static_cast<std::size_t>(k)], sa[static_cast<std::size_t>(k)], max_t,
+                   [&](int ix, int iy, double) {
+                     if (world.blocked(ix, iy)) return false;
+                     const auto c = static_cast<std::size_t>(iy) * w + ix;
+                     o.observable[c] = 1;
+                     if (d0 < o.reach_distance[c]) o.reach_distance[c] = d0;
+                     return true;
+                   });
+    }
+  }
+  if (!cache_file.empty()) writeCache(cache_file, o);
+  finalise(o);
+  return o;
+}
+
+}  // namespace tmrrt::sim

@@ -1,0 +1,112 @@
+#include "tmrrt/sim/occupancy_mapper.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tmrrt/sim/grid_ray.h"
+
+namespace tmrrt::sim {
+
+using map2d::Cell;
+
+OccupancyMapper::OccupancyMapper(const map2d::GridInfo& info, const MappingParams& params)
+    : info_(info), params_(params) {
+  info_.validate("robot map");
+  const auto n = static_cast<std::size_t>(info_.width) * info_.height;
+  logodds_.assign(n, 0.f);
+  state_.assign(n, static_cast<std::int8_t>(Cell::Unknown));
+  stamp_.assign(n, 0);
+}
+
+void OccupancyMapper::update(int index, float delta, std::vector<CellChange>& changes) {
+  const auto i = static_cast<std::size_t>(index);
+  float& l = logodds_[i];
+  l = std::clamp(l + delta, static_cast<float>(params_.logodds_min), static_cast<float>(params_.logodds_max));
+  const Cell s = l > params_.occupied_threshold ? Cell::Occupied : (l < params_.free_threshold ? Cell::Free : Cell::Unknown);
+  const auto before = static_cast<Cell>(state_[i]);
+  if (s != before) {
+    state_[i] = static_cast<std::int8_t>(s);
+    changes.push_back({index, before, s});
+  }
+}
+
+void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vector<CellChange>& changes) {
+  ++scan_id_;
+  const double res = info_.resolution;
+  const double ox = (pose.x - info_.origin_x) / res, oy = (pose.y - info_.origin_y) / res;
+  const int w = info_.width, h = info_.height;
+  const std::uint32_t hit_mark = 2 * scan_id_ + 1;  // odd: hit this scan; even: updated as free
+  const std::uint32_t free_mark = 2 * scan_id_;
+  hits_.clear();
+  const std::size_t n = scan.ranges.size();
+  // Pass 1: hit cells.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!scan.hit[i]) continue;
+    const double a = pose.yaw + static_cast<double>(i) * scan.angle_increment;
+    const double r = scan.ranges[i] / res + 1e-6;  // just past the cell boundary: inside the hit cell
+    const int ix = static_cast<int>(std::floor(ox + r * std::cos(a)));
+    const int iy = static_cast<int>(std::floor(oy + r * std::sin(a)));
+    if (ix < 0 || iy < 0 || ix >= w || iy >= h) continue;
+    const int idx = iy * w + ix;
+    if (stamp_[static_cast<std::size_t>(idx)] != hit_mark) {
+      stamp_[static_cast<std::size_t>(idx)] = hit_mark;
+      hits_.push_back(idx);
+    }
+  }
+  // Pass 2: free cells along each beam, before its end.
+  const auto miss = static_cast<float>(params_.logodds_miss);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = pose.yaw + static_cast<double>(i) * scan.angle_increment;
+    const double len = scan.ranges[i] / res;
+    const double ca = std::cos(a), sa = std::sin(a);
+    int ex = -1, ey = -1;  // the hit cell of this beam, never marked free
+    if (scan.hit[i]) {
+      ex = static_cast<int>(std::floor(ox + (len + 1e-6) * ca));
+      ey = static_cast<int>(std::floor(oy + (len + 1e-6) * sa));
+    }
+    traverseGrid(ox, oy, ca, sa, len, [&](int ix, int iy, double) {
+      if (ix < 0 || iy < 0 || ix >= w || iy >= h) return false;
+      if (ix == ex && iy == ey) return false;
+      const int idx = iy * w + ix;
+      auto& st = stamp_[static_cast<std::size_t>(idx)];
+      if (st != hit_mark && st != free_mark) {
+        st = free_mark;
+        update(idx, miss, changes);
+      }
+      return true;
+    });
+  }
+  const auto hitv = static_cast<float>(params_.logodds_hit);
+  for (int idx : hits_) update(idx, hitv, changes);
+}
+
+MapPublisher::MapPublisher(const map2d::GridInfo& info)
+    : map_(std::make_shared<map2d::Map2D>(info, Cell::Unknown)),
+      is_dirty_(static_cast<std::size_t>(info.width) * info.height, 0) {}
+
+void MapPublisher::noteChanges(const std::vector<CellChange>& changes) {
+  for (const auto& c : changes) {
+    auto& d = is_dirty_[static_cast<std::size_t>(c.index)];
+    if (!d) {
+      d = 1;
+      dirty_.push_back(c.index);
+    }
+  }
+}
+
+void MapPublisher::publish(const std::vector<std::int8_t>& states, double now) {
+  stamp_ = now;
+  if (dirty_.empty()) return;
+  if (map_.use_count() > 1) {  // a reader holds the current snapshot: leave it alone
+    map_ = std::make_shared<map2d::Map2D>(*map_);
+    ++copies_;
+  }
+  const int w = map_->width();
+  for (int idx : dirty_) {
+    map_->set(idx % w, idx / w, static_cast<Cell>(states[static_cast<std::size_t>(idx)]));
+    is_dirty_[static_cast<std::size_t>(idx)] = 0;
+  }
+  dirty_.clear();
+}
+
+}  // namespace tmrrt::sim

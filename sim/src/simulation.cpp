@@ -1,0 +1,231 @@
+#include "tmrrt/sim/simulation.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "tmrrt/sim/render.h"
+#include "tmrrt/sim/sim_interface.h"
+
+namespace tmrrt::sim {
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+int periodSteps(double rate, double step) { return std::max(1, static_cast<int>(std::lround(1. / (rate * step)))); }
+
+}  // namespace
+
+Simulation::Simulation(std::shared_ptr<const World> world, SimConfig config)
+    : Simulation(std::move(world), config, config.seed) {}
+
+Simulation::Simulation(std::shared_ptr<const World> world, SimConfig config, std::uint64_t seed)
+    : world_(std::move(world)), config_(std::move(config)), lidar_(config_.lidar) {
+  if (!world_) throw std::invalid_argument("simulation: world is null");
+  config_.seed = seed;
+  config_.validate();
+  if (config_.starts.empty()) throw std::invalid_argument("sim config: parameter 'starts' must list at least one robot");
+  if (config_.starts.size() > 250) throw std::invalid_argument("sim config: parameter 'starts' lists more than 250 robots");
+  const double r = config_.robot.radius;
+  for (std::size_t i = 0; i < config_.starts.size(); ++i) {
+    const auto& s = config_.starts[i];
+    if (world_->discCollides(s.x, s.y, r))
+      throw std::invalid_argument("sim config: parameter 'starts[" + std::to_string(i) + "]' is in collision with world '" +
+                                  world_->name() + "'");
+    for (std::size_t j = 0; j < i; ++j)
+      if (std::hypot(s.x - config_.starts[j].x, s.y - config_.starts[j].y) < 2. * r)
+        throw std::invalid_argument("sim config: parameter 'starts[" + std::to_string(i) + "]' overlaps starts[" +
+                                    std::to_string(j) + "]");
+  }
+  obs_ = computeObservability(*world_, config_.starts, r, config_.lidar.range_max, config_.observable_stride,
+                              config_.cache_dir);
+  std::vector<map2d::GridInfo> geoms;
+  for (std::size_t i = 0; i < config_.starts.size(); ++i) {
+    robots_.push_back(std::make_unique<SimRobot>(i, config_.starts[i], *world_, config_, splitmix64(seed + i)));
+    geoms.push_back(robots_.back()->mapper.info());
+  }
+  coverage_ = std::make_unique<CoverageTracker>(*world_, obs_, config_.starts, geoms);
+  interface_ = std::make_unique<SimRobotInterface>(*this);
+  lidar_period_ = periodSteps(config_.lidar.rate, config_.step);
+  publish_period_ = periodSteps(config_.mapping.publish_rate, config_.step);
+  metrics_period_ = periodSteps(config_.metrics_rate, config_.step);
+  for (auto& rb : robots_) sense(*rb);
+  for (auto& rb : robots_) rb->publisher.publish(rb->mapper.states(), 0.);
+  updateCoverageEvents();
+  curve_.emplace_back(0., coverage_->coverage());
+}
+
+Simulation::~Simulation() = default;
+
+assigner::RobotInterface& Simulation::interface() { return *interface_; }
+
+bool Simulation::poseCollides(std::size_t i, double px, double py) const {
+  const double r = config_.robot.radius;
+  if (world_->discCollides(px, py, r)) return true;
+  for (std::size_t j = 0; j < robots_.size(); ++j) {
+    if (j == i) continue;
+    const auto& o = robots_[j]->truth;
+    if ((px - o.x) * (px - o.x) + (py - o.y) * (py - o.y) < 4. * r * r) return true;
+  }
+  return false;
+}
+
+void Simulation::sense(SimRobot& r) {
+  discs_.clear();
+  for (const auto& o : robots_)
+    if (o.get() != &r) discs_.push_back({o->truth.x, o->truth.y, config_.robot.radius});
+  lidar_.scan(*world_, r.truth, discs_, config_.lidar.range_noise_std > 0. ? &r.rng : nullptr, r.scan);
+  r.changes.clear();
+  r.mapper.integrate(r.believed(), r.scan, r.changes);
+  r.costmap.apply(r.changes);
+  r.publisher.noteChanges(r.changes);
+  coverage_->apply(r.index, r.changes);
+  r.navigator.checkPathBlocked();
+}
+
+void Simulation::updateCoverageEvents() {
+  const double c = coverage_->coverage();
+  if (t90_ < 0. && c >= 0.90) t90_ = time();
+  if (t99_ < 0. && c >= 0.99) t99_ = time();
+}
+
+void Simulation::noteStatus(SimRobot& r, GoalStatus before) {
+  const GoalStatus now = r.navigator.status();
+  if (now != before) {
+    if (now == GoalStatus::Succeeded) ++goals_succeeded_;
+    if (now == GoalStatus::Aborted) ++goals_aborted_;
+  }
+  if (!r.faults.status_muted) {
+    r.reported_status = now;
+    r.reported_stamp = time();
+  }
+}
+
+void Simulation::step() {
+  for (auto& h : hooks_) h(*this);
+  const double now = time();
+  const double dt = config_.step;
+  for (auto& rp : robots_) {
+    SimRobot& r = *rp;
+    const GoalStatus before = r.navigator.status();
+    Twist cmd = r.navigator.update(r.believed(), now);
+    noteStatus(r, before);
+    Twist lim = limitTwist(cmd, r.twist, config_.robot, dt, r.faults.speed_factor);
+    if (r.faults.stopped) lim = {};
+    Pose2D next = integrateUnicycle(r.truth, lim, dt);
+    if (poseCollides(r.index, next.x, next.y)) {  // blocked: turn on the spot, or wait
+      next = {r.truth.x, r.truth.y, next.yaw};
+      lim.v = 0.;
+    }
+    const double ds = std::hypot(next.x - r.truth.x, next.y - r.truth.y);
+    const double dyaw = wrapAngle(next.yaw - r.truth.yaw);
+    r.truth = next;
+    r.twist = lim;
+    r.distance += ds;
+    r.drift(ds, dyaw);
+    if ((r.trace.back() - Eigen::Vector2d(next.x, next.y)).norm() >= 0.05) r.trace.emplace_back(next.x, next.y);
+  }
+  ++steps_;
+  if (steps_ % static_cast<std::uint64_t>(lidar_period_) == 0) {
+    for (auto& r : robots_) sense(*r);
+    updateCoverageEvents();
+  }
+  if (steps_ % static_cast<std::uint64_t>(publish_period_) == 0)
+    for (auto& r : robots_)
+      if (!r->faults.map_muted) r->publisher.publish(r->mapper.states(), time());
+  if (steps_ % static_cast<std::uint64_t>(metrics_period_) == 0) curve_.emplace_back(time(), coverage_->coverage());
+  if (video_ && time() >= next_frame_ - 1e-9) {
+    video_->addFrame(*this);
+    next_frame_ += video_period_;
+  }
+}
+
+void Simulation::runFor(double seconds) {
+  const auto n = static_cast<std::uint64_t>(std::llround(seconds / config_.step));
+  for (std::uint64_t i = 0; i < n; ++i) step();
+}
+
+void Simulation::sendGoal(std::size_t i, const Pose2D& goal) {
+  SimRobot& r = *robots_.at(i);
+  if (isBusy(r.navigator.status())) ++goals_preempted_;
+  ++goals_sent_;
+  r.goals.push_back(goal);
+  r.navigator.setGoal(goal, time());
+  if (r.navigator.status() == GoalStatus::Rejected) ++goals_rejected_;
+  if (!r.faults.status_muted) {
+    r.reported_status = r.navigator.status();
+    r.reported_stamp = time();
+  }
+}
+
+void Simulation::cancelGoal(std::size_t i) {
+  SimRobot& r = *robots_.at(i);
+  if (isBusy(r.navigator.status())) ++goals_preempted_;
+  r.navigator.cancel(time());
+  if (!r.faults.status_muted) {
+    r.reported_status = r.navigator.status();
+    r.reported_stamp = time();
+  }
+}
+
+void Simulation::markDone() {
+  if (done_time_ < 0.) done_time_ = time();
+}
+
+void Simulation::countGoalTimeout(std::size_t robot) {
+  (void)robots_.at(robot);
+  ++goals_timed_out_;
+}
+
+bool Simulation::teleport(std::size_t i, const Pose2D& p) {
+  if (poseCollides(i, p.x, p.y)) return false;
+  robots_.at(i)->truth = p;
+  robots_.at(i)->trace.emplace_back(p.x, p.y);
+  return true;
+}
+
+EpisodeMetrics Simulation::metrics() const {
+  EpisodeMetrics m;
+  m.time = time();
+  m.coverage = coverage_->coverage();
+  m.t90 = t90_;
+  m.t99 = t99_;
+  m.done_time = done_time_;
+  double sum = 0.;
+  for (const auto& r : robots_) {
+    m.robot_coverage.push_back(coverage_->robotCoverage(r->index));
+    sum += m.robot_coverage.back();
+    m.distance.push_back(r->distance);
+    m.total_distance += r->distance;
+  }
+  m.overlap = sum - 1.;
+  m.goals_sent = goals_sent_;
+  m.goals_succeeded = goals_succeeded_;
+  m.goals_aborted = goals_aborted_;
+  m.goals_rejected = goals_rejected_;
+  m.goals_preempted = goals_preempted_;
+  m.goals_timed_out = goals_timed_out_;
+  m.stuck = capReached() && t99_ < 0.;
+  m.observable_cells = coverage_->observableCells();
+  m.lower_bound = obs_.lowerBound(config_.robot.max_linear);
+  m.t99_over_bound = (t99_ >= 0. && m.lower_bound > 0.) ? t99_ / m.lower_bound : -1.;
+  m.coverage_curve = curve_;
+  return m;
+}
+
+void Simulation::render(const std::string& png_path, const RenderOptions& options) const {
+  renderPng(*this, png_path, options);
+}
+
+void Simulation::recordVideo(const std::string& path, double period, double fps) {
+  if (!(period > 0.)) throw std::invalid_argument("recordVideo: period must be > 0");
+  video_ = std::make_unique<VideoRecorder>(path, fps);
+  video_period_ = period;
+  next_frame_ = time();
+}
+
+}  // namespace tmrrt::sim

@@ -1,0 +1,62 @@
+// sim_benchmark: simulated seconds per wall second of whole exploration episodes driven by the
+// nearest-frontier picker. Prints one JSON object keyed by scenario ("3_map_b", "10_willow_full").
+// Usage: sim_benchmark [scenario ...]   (default: all); env TMRRT_SIM_SEED overrides the seed.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "tmrrt/sim/scenario.h"
+
+namespace {
+struct Case {
+  std::string key, map;
+  std::size_t robots;
+};
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace tmrrt::sim;
+  std::vector<Case> cases = {{"3_map_a", "map_a", 3},       {"3_map_b", "map_b", 3},
+                             {"3_map_c", "map_c", 3},       {"1_turtlebot3_world", "turtlebot3_world", 1},
+                             {"10_willow_full", "willow-full", 10}};
+  std::vector<std::string> wanted(argv + 1, argv + argc);
+  const char* seed_env = std::getenv("TMRRT_SIM_SEED");
+  const std::uint64_t seed = seed_env ? std::strtoull(seed_env, nullptr, 10) : 1;
+  std::cout << "{";
+  bool first = true;
+  try {
+    for (const auto& c : cases) {
+      if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), c.key) == wanted.end()) continue;
+      SimConfig base;
+      base.cache_dir = std::string(TMRRT_BINARY_DIR) + "/cache";
+      base.time_cap = 3600.;
+      const auto t0 = std::chrono::steady_clock::now();
+      Scenario sc = makeScenario(c.map, std::string(TMRRT_SOURCE_DIR) + "/maps", c.robots, "close", base);
+      Simulation sim(sc.world, sc.config, seed);
+      const auto t1 = std::chrono::steady_clock::now();
+      runFrontierEpisode(sim);
+      const auto t2 = std::chrono::steady_clock::now();
+      const double setup = std::chrono::duration<double>(t1 - t0).count();
+      const double wall = std::chrono::duration<double>(t2 - t1).count();
+      const auto m = sim.metrics();
+      char buf[512];
+      std::snprintf(buf, sizeof buf,
+                    "%s\n  \"%s\": {\"speedup\": %.1f, \"sim_time\": %.2f, \"wall_time\": %.3f, \"setup_time\": %.3f, "
+                    "\"coverage\": %.4f, \"t90\": %.2f, \"t99\": %.2f, \"lower_bound\": %.2f, \"total_distance\": %.2f, "
+                    "\"goals_sent\": %zu, \"goals_aborted\": %zu, \"done\": %s}",
+                    first ? "" : ",", c.key.c_str(), sim.time() / wall, sim.time(), wall, setup, m.coverage, m.t90,
+                    m.t99, m.lower_bound, m.total_distance, m.goals_sent, m.goals_aborted,
+                    sim.done() ? "true" : "false");
+      std::cout << buf << std::flush;
+      first = false;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "sim_benchmark: " << e.what() << "\n";
+    return 1;
+  }
+  std::cout << "\n}\n";
+  return 0;
+}
