@@ -1,0 +1,44 @@
+# Tests of plugins/ (only added when ROS is found).
+#
+# Plain gtests need no ROS master. The rostests start their own master each (rostest picks a free
+# port, so `ctest -j` runs them in parallel) and are registered with ctest by catkin's add_rostest,
+# whose ctest command returns non-zero when a test fails. Test nodes land in
+# ${CATKIN_DEVEL_PREFIX}/lib/tmrrt_exploration where rostest/roslaunch look for them.
+tmrrt_add_gtest(test_ros_conversions
+  SOURCES conversions_test.cpp markers_test.cpp param_reader_test.cpp
+  DEPS tmrrt_ros TIMEOUT 60)
+
+set(TMRRT_ROS_NODE_DIR ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
+
+# tmrrt_ros_test_node(<name> SOURCES ... [GTEST]): a node for the rostests (built with `all`).
+function(tmrrt_ros_test_node name)
+  cmake_parse_arguments(ARG "GTEST" "" "SOURCES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE tmrrt_ros ${catkin_LIBRARIES} Threads::Threads)
+  if(ARG_GTEST)
+    target_link_libraries(${name} PRIVATE GTest::gtest)
+  endif()
+  target_compile_definitions(${name} PRIVATE TMRRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  tmrrt_target_settings(${name})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${TMRRT_ROS_NODE_DIR})
+endfunction()
+
+tmrrt_ros_test_node(tmrrt_fake_move_base SOURCES fake_move_base.cpp)
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  # tmrrt_add_rostest(<file.test> TIMEOUT <s> DEPENDS <targets>): one rostest, run by ctest.
+  function(tmrrt_add_rostest file)
+    cmake_parse_arguments(ARG "" "TIMEOUT" "DEPENDS" ${ARGN})
+    add_rostest(${file} DEPENDENCIES ${ARG_DEPENDS})
+    file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${file})
+    string(REPLACE "/" "_" rel ${rel})
+    set_tests_properties(_ctest_${PROJECT_NAME}_rostest_${rel} PROPERTIES TIMEOUT ${ARG_TIMEOUT})
+  endfunction()
+
+  tmrrt_ros_test_node(test_ros_robot_interface GTEST SOURCES ros_robot_interface_rostest.cpp)
+  tmrrt_add_rostest(ros_robot_interface.test TIMEOUT 90
+    DEPENDS test_ros_robot_interface tmrrt_fake_move_base)
+  tmrrt_ros_test_node(test_ros_params GTEST SOURCES param_reader_rostest.cpp)
+  tmrrt_add_rostest(ros_params.test TIMEOUT 60 DEPENDS test_ros_params)
+endif()
