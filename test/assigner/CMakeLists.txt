@@ -1,0 +1,13 @@
+tmrrt_add_gtest(test_assigner
+  SOURCES
+    params_test.cpp
+    equations_test.cpp
+    filter_test.cpp
+    path_cost_test.cpp
+    tmrrt_strategy_test.cpp
+    rrt_strategy_test.cpp
+    greedy_strategy_test.cpp
+    utility_strategy_test.cpp
+    termination_test.cpp
+  DEPS tmrrt_assigner
+  TIMEOUT 60)
