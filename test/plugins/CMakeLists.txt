@@ -42,3 +42,15 @@ if(CATKIN_ENABLE_TESTING)
   tmrrt_ros_test_node(test_ros_params GTEST SOURCES param_reader_rostest.cpp)
   tmrrt_add_rostest(ros_params.test TIMEOUT 60 DEPENDS test_ros_params)
 endif()
+
+# ROS traffic between two network namespaces over a veth pair (prints SKIPPED, counted as skipped,
+# without root or netns support).
+add_test(NAME ros_netns_traffic
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh --build-dir ${CMAKE_BINARY_DIR} --timeout 60)
+set_tests_properties(ros_netns_traffic PROPERTIES TIMEOUT 90 SKIP_REGULAR_EXPRESSION "SKIPPED")
+
+# RViz renders under Xvfb and the screenshot's 3D view is not blank.
+add_test(NAME ros_rviz_screenshot
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/rviz_screenshot
+          --out ${CMAKE_CURRENT_BINARY_DIR}/rviz_screenshot_test.png --wait 6)
+set_tests_properties(ros_rviz_screenshot PROPERTIES TIMEOUT 60)
