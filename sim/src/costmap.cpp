@@ -75,6 +75,7 @@ void Costmap::refresh() {
   const int w = info_.width, h = info_.height;
   const float unknown_extra = static_cast<float>(nav_.unknown_cost);
   const float caution_extra = static_cast<float>(nav_.caution_cost);
+  bool changed = false;
   for (int p : pdirty_list_) {
     const int px = p % pw_, py = p / pw_;
     float best = kLethal;
@@ -87,10 +88,12 @@ void Costmap::refresh() {
         if (state_[i] == static_cast<std::int8_t>(Cell::Unknown)) c += unknown_extra;
         best = std::min(best, c);
       }
+    if (pcost_[static_cast<std::size_t>(p)] != best) changed = true;
     pcost_[static_cast<std::size_t>(p)] = best;
     pdirty_[static_cast<std::size_t>(p)] = 0;
   }
   pdirty_list_.clear();
+  if (changed) ++version_;
 }
 
 int Costmap::planCellOf(double x, double y) const {

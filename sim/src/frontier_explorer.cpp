@@ -24,8 +24,12 @@ NearestFrontierExplorer::NearestFrontierExplorer(assigner::RobotInterface& robot
 
 bool NearestFrontierExplorer::isFrontier(const map2d::Map2D& m, int x, int y) const {
   if (m.get(x, y) != Cell::Free) return false;
-  return m.get(x + 1, y) == Cell::Unknown || m.get(x - 1, y) == Cell::Unknown || m.get(x, y + 1) == Cell::Unknown ||
-         m.get(x, y - 1) == Cell::Unknown;
+  // A free cell with at least `min_unknown_neighbours` unknown cells among its 8 neighbours, so
+  // that one-cell gaps in a mapped wall (grazing beams) do not count.
+  int unknown = 0;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) unknown += (dx || dy) && m.get(x + dx, y + dy) == Cell::Unknown;
+  return unknown >= params_.min_unknown_neighbours;
 }
 
 bool NearestFrontierExplorer::pick(std::size_t i, const map2d::Map2D& m, const Pose2D& pose, Pose2D& goal) {

@@ -6,6 +6,13 @@
 
 namespace tmrrt::sim {
 
+Lidar::Lidar(const LidarParams& params) : params_(params) {
+  for (int i = 0; i < params_.beams; ++i) {
+    cos_.push_back(std::cos(2. * M_PI * i / params_.beams));
+    sin_.push_back(std::sin(2. * M_PI * i / params_.beams));
+  }
+}
+
 void Lidar::scan(const World& world, const Pose2D& pose, const std::vector<Disc>& others, std::mt19937_64* rng,
                  Scan& out) const {
   const int n = params_.beams;
@@ -23,10 +30,11 @@ void Lidar::scan(const World& world, const Pose2D& pose, const std::vector<Disc>
     const double dx = d.x - pose.x, dy = d.y - pose.y;
     if (std::hypot(dx, dy) < params_.range_max + d.radius) near.push_back(d);
   }
+  const double cy = std::cos(pose.yaw), sy = std::sin(pose.yaw);
   std::normal_distribution<double> noise(0., params_.range_noise_std);
   for (int i = 0; i < n; ++i) {
-    const double a = pose.yaw + i * out.angle_increment;
-    const double dx = std::cos(a), dy = std::sin(a);
+    const auto k = static_cast<std::size_t>(i);
+    const double dx = cy * cos_[k] - sy * sin_[k], dy = sy * cos_[k] + cy * sin_[k];
     double range = params_.range_max;
     bool hit = false;
     traverseGrid(ox, oy, dx, dy, max_t, [&](int ix, int iy, double t) {

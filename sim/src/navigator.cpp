@@ -34,10 +34,17 @@ void Navigator::cancel(double now) {
 
 bool Navigator::replan(const Pose2D& pose) {
   costmap_.refresh();
-  ++plans_;
   const int s = costmap_.planCellOf(pose.x, pose.y);
   const int g = costmap_.planCellOf(goal_.x, goal_.y);
+  // The same costmap gives the same failure from any start in the same component: skip the search
+  // (an exact shortcut - a failed search explored the start's whole component).
+  if (!have_path_ && failed_version_ == costmap_.version() && s == failed_start_) return false;
+  ++plans_;
   const bool ok = planner_.plan(costmap_, s, g, cells_);
+  if (!ok) {
+    failed_version_ = costmap_.version();
+    failed_start_ = s;
+  }
   expanded_ += planner_.expanded();
   path_.clear();
   path_index_ = 0;
@@ -70,6 +77,7 @@ Twist Navigator::update(const Pose2D& pose, double now) {
     status_stamp_ = now;
     replan_now_ = true;
     fail_since_ = -1.;
+    failed_version_ = ~0ull;
     progress_pos_ = {pose.x, pose.y};
     progress_time_ = now;
   }

@@ -39,13 +39,22 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
   const std::uint32_t free_mark = 2 * scan_id_;
   hits_.clear();
   const std::size_t n = scan.ranges.size();
+  if (cos_.size() != n || (n > 1 && std::abs(std::atan2(sin_[1], cos_[1]) - scan.angle_increment) > 1e-12)) {
+    cos_.resize(n);
+    sin_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      cos_[i] = std::cos(static_cast<double>(i) * scan.angle_increment);
+      sin_[i] = std::sin(static_cast<double>(i) * scan.angle_increment);
+    }
+  }
+  const double cy = std::cos(pose.yaw), sy = std::sin(pose.yaw);
   // Pass 1: hit cells.
   for (std::size_t i = 0; i < n; ++i) {
     if (!scan.hit[i]) continue;
-    const double a = pose.yaw + static_cast<double>(i) * scan.angle_increment;
+    const double ca = cy * cos_[i] - sy * sin_[i], sa = sy * cos_[i] + cy * sin_[i];
     const double r = scan.ranges[i] / res + 1e-6;  // just past the cell boundary: inside the hit cell
-    const int ix = static_cast<int>(std::floor(ox + r * std::cos(a)));
-    const int iy = static_cast<int>(std::floor(oy + r * std::sin(a)));
+    const int ix = static_cast<int>(std::floor(ox + r * ca));
+    const int iy = static_cast<int>(std::floor(oy + r * sa));
     if (ix < 0 || iy < 0 || ix >= w || iy >= h) continue;
     const int idx = iy * w + ix;
     if (stamp_[static_cast<std::size_t>(idx)] != hit_mark) {
@@ -56,9 +65,8 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
   // Pass 2: free cells along each beam, before its end.
   const auto miss = static_cast<float>(params_.logodds_miss);
   for (std::size_t i = 0; i < n; ++i) {
-    const double a = pose.yaw + static_cast<double>(i) * scan.angle_increment;
     const double len = scan.ranges[i] / res;
-    const double ca = std::cos(a), sa = std::sin(a);
+    const double ca = cy * cos_[i] - sy * sin_[i], sa = sy * cos_[i] + cy * sin_[i];
     int ex = -1, ey = -1;  // the hit cell of this beam, never marked free
     if (scan.hit[i]) {
       ex = static_cast<int>(std::floor(ox + (len + 1e-6) * ca));

@@ -42,13 +42,18 @@ int main(int argc, char** argv) {
       const double setup = std::chrono::duration<double>(t1 - t0).count();
       const double wall = std::chrono::duration<double>(t2 - t1).count();
       const auto m = sim.metrics();
-      char buf[512];
+      std::size_t plans = 0, expanded = 0;
+      for (std::size_t r = 0; r < sim.robotCount(); ++r) {
+        plans += sim.robot(r).navigator.plans();
+        expanded += sim.robot(r).navigator.expanded();
+      }
+      char buf[640];
       std::snprintf(buf, sizeof buf,
                     "%s\n  \"%s\": {\"speedup\": %.1f, \"sim_time\": %.2f, \"wall_time\": %.3f, \"setup_time\": %.3f, "
                     "\"coverage\": %.4f, \"t90\": %.2f, \"t99\": %.2f, \"lower_bound\": %.2f, \"total_distance\": %.2f, "
-                    "\"goals_sent\": %zu, \"goals_aborted\": %zu, \"done\": %s}",
+                    "\"goals_sent\": %zu, \"goals_aborted\": %zu, \"plans\": %zu, \"expanded_per_plan\": %zu, \"done\": %s}",
                     first ? "" : ",", c.key.c_str(), sim.time() / wall, sim.time(), wall, setup, m.coverage, m.t90,
-                    m.t99, m.lower_bound, m.total_distance, m.goals_sent, m.goals_aborted,
+                    m.t99, m.lower_bound, m.total_distance, m.goals_sent, m.goals_aborted, plans, plans ? expanded / plans : 0,
                     sim.done() ? "true" : "false");
       std::cout << buf << std::flush;
       first = false;

@@ -24,6 +24,8 @@ class Costmap {
   void apply(const std::vector<CellChange>& changes);
   /// Recompute the planning cells touched since the last refresh.
   void refresh();
+  /// Incremented by refresh() whenever a planning cost changed (plans on equal versions agree).
+  std::uint64_t version() const { return version_; }
 
   const map2d::GridInfo& info() const { return info_; }
   bool lethal(int map_index) const { return lethal_[static_cast<std::size_t>(map_index)] > 0; }
@@ -56,6 +58,7 @@ class Costmap {
   std::vector<float> pcost_;
   std::vector<std::uint8_t> pdirty_;
   std::vector<int> pdirty_list_;
+  std::uint64_t version_{0};
 };
 
 }  // namespace tmrrt::sim

@@ -15,6 +15,7 @@ struct FrontierExplorerParams {
   double clearance{0.3};        ///< no occupied cell within this distance of a goal [m]
   double separation{1.5};       ///< keep goals this far from other robots' goals [m]
   double blacklist_radius{0.5}; ///< aborted goals exclude frontiers within this distance [m]
+  int min_unknown_neighbours{1};  ///< a frontier cell has at least this many unknown 8-neighbours
 };
 
 /// \brief Each idle robot gets the nearest frontier cell (free, next to unknown) by BFS over the free

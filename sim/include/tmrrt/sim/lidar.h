@@ -25,7 +25,7 @@ struct Disc {
 /// \brief Casts `beams` rays over 360 deg up to range_max on the world's blocked cells.
 class Lidar {
  public:
-  explicit Lidar(const LidarParams& params) : params_(params) {}
+  explicit Lidar(const LidarParams& params);
   /// Scan from a world pose. `others` are discs the beams also stop at; `rng` (may be null) draws
   /// the Gaussian range noise of hits. Hits closer than range_min are reported as no return.
   void scan(const World& world, const Pose2D& pose, const std::vector<Disc>& others, std::mt19937_64* rng,
@@ -33,6 +33,7 @@ class Lidar {
 
  private:
   LidarParams params_;
+  std::vector<double> cos_, sin_;  ///< beam directions at yaw 0
 };
 
 }  // namespace tmrrt::sim

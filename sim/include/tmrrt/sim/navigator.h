@@ -58,6 +58,8 @@ class Navigator {
   bool replan_now_{false};
   double next_plan_{0.};
   double fail_since_{-1.};
+  std::uint64_t failed_version_{~0ull};  ///< costmap version of the last failed plan
+  int failed_start_{-1};                 ///< its start cell
   Eigen::Vector2d progress_pos_{0., 0.};
   double progress_time_{0.};
   std::size_t plans_{0}, expanded_{0};

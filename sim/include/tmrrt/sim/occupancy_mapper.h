@@ -41,6 +41,7 @@ class OccupancyMapper {
   std::vector<std::int8_t> state_;
   std::vector<std::uint32_t> stamp_;  ///< scan id of the last update of a cell
   std::vector<int> hits_;
+  std::vector<double> cos_, sin_;  ///< beam directions of the last scan layout at yaw 0
   std::uint32_t scan_id_{0};
 };
 

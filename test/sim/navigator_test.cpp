@@ -1,0 +1,96 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_worlds.h"
+#include "tmrrt/sim/simulation.h"
+
+using namespace tmrrt::sim;
+using tmrrt::assigner::GoalStatus;
+
+namespace {
+// Room of 6 x 3 m (free x in [0.5, 6.5), y in [0.5, 3.5)) with a wall block in the middle
+// (x in [3.0, 3.5), y in [0.5, 2.5)) that forces a detour, and a sealed room to the east.
+std::shared_ptr<const World> world() {
+  test::Builder b(200, 80);
+  b.room(10, 10, 130, 70).fill(60, 10, 70, 50, tmrrt::map2d::Cell::Occupied).room(150, 10, 190, 70);
+  return b.world();
+}
+SimConfig config() {
+  SimConfig c;
+  c.starts = {{1.5, 1.5, 0.}};
+  return c;
+}
+GoalStatus runUntilDone(Simulation& sim, double cap) {
+  auto& io = sim.interface();
+  while (sim.time() < cap && tmrrt::assigner::isBusy(io.goalStatus(0).status)) sim.step();
+  return io.goalStatus(0).status;
+}
+}  // namespace
+
+TEST(Navigator, ReachesAReachableGoalAroundAnObstacle) {
+  Simulation sim(world(), config());
+  auto& io = sim.interface();
+  EXPECT_EQ(io.goalStatus(0).status, GoalStatus::NoGoal);
+  ASSERT_TRUE(io.sendGoal(0, {4.0, 0.0, 0.}));  // map frame: world (5.5, 1.5), behind the block
+  EXPECT_EQ(io.goalStatus(0).status, GoalStatus::Pending);
+  sim.step();
+  EXPECT_EQ(io.goalStatus(0).status, GoalStatus::Active);
+  EXPECT_EQ(runUntilDone(sim, 120.), GoalStatus::Succeeded);
+  const auto p = io.pose(0)->pose;
+  EXPECT_LE(std::hypot(p.x - 4.0, p.y - 0.0), 0.3);
+  EXPECT_GT(sim.robot(0).distance, 4.0);  // it went around the block
+  EXPECT_EQ(sim.metrics().goals_succeeded, 1u);
+}
+
+TEST(Navigator, AbortsAnUnreachableGoal) {
+  Simulation sim(world(), config());
+  sim.runFor(1.);
+  auto& io = sim.interface();
+  io.sendGoal(0, {7.0, 0.0, 0.});  // world (8.5, 1.5): inside the sealed room
+  const auto status = runUntilDone(sim, 200.);
+  EXPECT_EQ(status, GoalStatus::Aborted);
+  EXPECT_EQ(sim.metrics().goals_aborted, 1u);
+}
+
+TEST(Navigator, AbortsAGoalInsideAWall) {
+  Simulation sim(world(), config());
+  auto& io = sim.interface();
+  io.sendGoal(0, {1.75, -0.5, 0.});  // world (3.25, 1.0): inside the block, seen from the start
+  const auto status = runUntilDone(sim, 60.);
+  EXPECT_EQ(status, GoalStatus::Aborted);
+  // After planner_patience (5 s) of failed plans, without moving.
+  EXPECT_NEAR(io.goalStatus(0).stamp, sim.config().navigator.planner_patience, 0.2);
+  EXPECT_LT(sim.robot(0).distance, 0.05);
+}
+
+TEST(Navigator, AbortsWithoutProgress) {
+  Simulation sim(world(), config());
+  auto& io = sim.interface();
+  sim.faults(0).stopped = true;  // the wheels do not turn: a path exists, no progress
+  io.sendGoal(0, {1.0, 1.0, 0.});
+  const auto status = runUntilDone(sim, 60.);
+  EXPECT_EQ(status, GoalStatus::Aborted);
+  EXPECT_NEAR(io.goalStatus(0).stamp, sim.config().navigator.progress_timeout, 0.2);
+}
+
+TEST(Navigator, CancelPreemptsAndRejectsBadGoals) {
+  Simulation sim(world(), config());
+  auto& io = sim.interface();
+  io.sendGoal(0, {4.0, 0.0, 0.});
+  sim.runFor(2.);
+  EXPECT_EQ(io.goalStatus(0).status, GoalStatus::Active);
+  io.cancelGoal(0);
+  EXPECT_EQ(io.goalStatus(0).status, GoalStatus::Preempted);
+  sim.runFor(1.);
+  EXPECT_EQ(io.goalStatus(0).status, GoalStatus::Preempted);
+  EXPECT_NEAR(sim.robot(0).twist.v, 0., 1e-12);  // it stops
+  io.sendGoal(0, {NAN, 0., 0.});
+  EXPECT_EQ(io.goalStatus(0).status, GoalStatus::Rejected);
+  io.sendGoal(0, {1000., 0., 0.});
+  EXPECT_EQ(io.goalStatus(0).status, GoalStatus::Rejected);
+  const auto m = sim.metrics();
+  EXPECT_EQ(m.goals_sent, 3u);
+  EXPECT_EQ(m.goals_preempted, 1u);
+  EXPECT_EQ(m.goals_rejected, 2u);
+}

@@ -1,0 +1,120 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include "test_worlds.h"
+#include "tmrrt/sim/frontier_explorer.h"
+#include "tmrrt/sim/scenario.h"
+#include "tmrrt/sim/simulation.h"
+
+using namespace tmrrt::sim;
+
+namespace {
+Scenario mapA(std::size_t robots, SimConfig base = {}) {
+  base.cache_dir = std::string(TMRRT_BINARY_DIR) + "/cache";
+  return makeScenario("map_a", std::string(TMRRT_SOURCE_DIR) + "/maps", robots, "close", base);
+}
+void expectNoOverlap(const Simulation& sim) {
+  const double r = sim.config().robot.radius;
+  for (std::size_t i = 0; i < sim.robotCount(); ++i) {
+    const auto& a = sim.robot(i).truth;
+    ASSERT_FALSE(sim.world().discCollides(a.x, a.y, r)) << "robot " << i << " in a wall at t = " << sim.time();
+    for (std::size_t j = i + 1; j < sim.robotCount(); ++j) {
+      const auto& b = sim.robot(j).truth;
+      ASSERT_GE(std::hypot(a.x - b.x, a.y - b.y), 2 * r) << "robots " << i << ", " << j << " at t = " << sim.time();
+    }
+  }
+}
+}  // namespace
+
+TEST(Simulation, RobotsNeverOverlapWallsOrEachOther) {
+  Scenario sc = mapA(3);
+  Simulation sim(sc.world, sc.config, 5);
+  NearestFrontierExplorer explorer(sim.interface());
+  const double vmax = sim.config().robot.max_linear * sim.config().step;
+  while (sim.time() < 90.) {
+    explorer.update();
+    std::vector<Pose2D> before;
+    for (std::size_t i = 0; i < sim.robotCount(); ++i) before.push_back(sim.robot(i).truth);
+    sim.step();
+    expectNoOverlap(sim);
+    for (std::size_t i = 0; i < sim.robotCount(); ++i) {
+      const auto& p = sim.robot(i).truth;
+      ASSERT_LE(std::hypot(p.x - before[i].x, p.y - before[i].y), vmax + 1e-12);
+    }
+  }
+  EXPECT_GT(sim.metrics().coverage, 0.5);
+}
+
+TEST(Simulation, HeadOnRobotsWaitInsteadOfPassingThrough) {
+  // Corridor 6 x 0.6 m: two robots swap ends; they can never pass, so they must stop.
+  test::Builder b(140, 40);
+  b.room(10, 14, 130, 26);
+  SimConfig c;
+  c.starts = {{1.0, 1.0, 0.}, {6.0, 1.0, M_PI}};
+  Simulation sim(b.world(), c);
+  auto& io = sim.interface();
+  io.sendGoal(0, {5.0, 0., 0.});
+  io.sendGoal(1, {5.0, 0., 0.});  // robot 1's frame points west
+  for (int k = 0; k < 1200; ++k) {
+    sim.step();
+    expectNoOverlap(sim);
+  }
+  EXPECT_NE(io.goalStatus(0).status, tmrrt::assigner::GoalStatus::Succeeded);
+}
+
+TEST(Simulation, SameSeedSameEpisodeBitForBit) {
+  SimConfig base;
+  base.lidar.range_noise_std = 0.01;
+  base.localisation_noise.enabled = true;
+  auto run = [&](std::uint64_t seed) {
+    Scenario sc = mapA(2, base);
+    auto sim = std::make_unique<Simulation>(sc.world, sc.config, seed);
+    NearestFrontierExplorer explorer(sim->interface());
+    while (sim->time() < 40.) {
+      explorer.update();
+      sim->step();
+    }
+    return sim;
+  };
+  auto a = run(11), b = run(11), c = run(12);
+  for (std::size_t i = 0; i < a->robotCount(); ++i) {
+    EXPECT_EQ(std::memcmp(&a->robot(i).truth, &b->robot(i).truth, sizeof(Pose2D)), 0);
+    EXPECT_EQ(a->robot(i).mapper.states(), b->robot(i).mapper.states());
+    EXPECT_EQ(a->robot(i).distance, b->robot(i).distance);
+  }
+  EXPECT_EQ(a->metrics().toJson(true), b->metrics().toJson(true));
+  EXPECT_NE(a->robot(0).mapper.states(), c->robot(0).mapper.states());
+}
+
+TEST(Simulation, InterfaceFramesAndCoverage) {
+  Scenario sc = mapA(3);
+  Simulation sim(sc.world, sc.config);
+  auto& io = sim.interface();
+  ASSERT_EQ(io.robotCount(), 3u);
+  EXPECT_EQ(io.robotName(0), "robot_1");
+  const auto init = io.initialPose(1);
+  ASSERT_TRUE(init.has_value());
+  EXPECT_DOUBLE_EQ(init->x, sc.config.starts[1].x);
+  const auto p = io.pose(1)->pose;  // map frame: at the origin
+  EXPECT_NEAR(p.x, 0., 1e-12);
+  EXPECT_NEAR(p.y, 0., 1e-12);
+  const auto snap = io.map(0);
+  ASSERT_TRUE(snap.map);
+  EXPECT_GT(snap.map->count(tmrrt::map2d::Cell::Free), 1000u);
+  const auto m = sim.metrics();
+  EXPECT_GT(m.coverage, 0.05);
+  EXPECT_LT(m.coverage, 0.6);
+  EXPECT_GT(m.lower_bound, 5.);
+  EXPECT_NEAR(m.overlap, m.robot_coverage[0] + m.robot_coverage[1] + m.robot_coverage[2] - 1., 1e-12);
+  EXPECT_THROW(io.pose(3), std::out_of_range);
+  sim.countGoalTimeout(2);
+  sim.markDone();
+  EXPECT_EQ(sim.metrics().goals_timed_out, 1u);
+  EXPECT_DOUBLE_EQ(sim.metrics().done_time, 0.);
+  const std::string png = std::string(TMRRT_BINARY_DIR) + "/test_sim_render.png";
+  sim.render(png);
+  EXPECT_TRUE(std::filesystem::exists(png));
+}
