@@ -27,13 +27,25 @@ CellIndex defaultStart(const map2d::Map2D& truth) {
   for (int l = 2; l < n; ++l)
     if (stats.at<int>(l, cv::CC_STAT_AREA) > stats.at<int>(best_label, cv::CC_STAT_AREA))
       best_label = l;
+  // Clearance [cells] of each free cell: distance to the nearest cell that is not free.
+  cv::Mat clearance;
+  cv::Mat padded;
+  cv::copyMakeBorder(free_mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::distanceTransform(padded, clearance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  float max_clearance = 0.f;
+  for (int y = 0; y < truth.height(); ++y)
+    for (int x = 0; x < truth.width(); ++x)
+      if (labels.at<int>(y, x) == best_label)
+        max_clearance = std::max(max_clearance, clearance.at<float>(y + 1, x + 1));
+  const double wanted =
+      std::min(1.0 / truth.resolution(), 0.5 * static_cast<double>(max_clearance));
   const double cx = 0.5 * (truth.width() - 1), cy = 0.5 * (truth.height() - 1);
   CellIndex best{0, 0};
   double best_d = std::numeric_limits<double>::infinity();
   for (int y = 0; y < truth.height(); ++y) {
     const int* row = labels.ptr<int>(y);
     for (int x = 0; x < truth.width(); ++x) {
-      if (row[x] != best_label) continue;
+      if (row[x] != best_label || clearance.at<float>(y + 1, x + 1) < wanted) continue;
       const double d = (x - cx) * (x - cx) + (y - cy) * (y - cy);
       if (d < best_d) {
         best_d = d;

@@ -6,8 +6,10 @@
 
 namespace tmrrt::ompl_frontier {
 
-/// The free cell of the largest 4-connected free region nearest to the map centre (ties: lowest
-/// row, then column). Throws std::invalid_argument if the map has no free cell.
+/// A start cell: in the largest 4-connected free region, among its cells whose clearance (distance
+/// to the nearest cell that is not free) is at least min(1 m, half the region's largest clearance),
+/// the one nearest to the map centre (ties: lowest row, then column). Throws
+/// std::invalid_argument if the map has no free cell.
 map2d::CellIndex defaultStart(const map2d::Map2D& truth);
 
 /// 0.3 x the longer side [m] of the bounding box of the free cells (0 when there is none).
