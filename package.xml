@@ -37,5 +37,6 @@
   <test_depend>gtest</test_depend>
 
   <export>
+    <nodelet plugin="${prefix}/plugins/nodelet_plugins.xml"/>
   </export>
 </package>

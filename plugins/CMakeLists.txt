@@ -12,3 +12,8 @@ target_include_directories(tmrrt_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 # devel/setup.bash (and the env.sh that ctest runs rostests under) puts /usr/share on
 # ROS_PACKAGE_PATH, where Debian installs nodelet & co.
 catkin_add_env_hooks(99.tmrrt_usr_share SHELLS sh DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/env-hooks)
+
+# tmrrt_nodelets: the nodelets (exported in nodelet_plugins.xml through package.xml).
+tmrrt_add_library(tmrrt_nodelets
+  SOURCES src/nodelets/robot_monitor.cpp
+  PUBLIC_DEPS tmrrt_ros)

@@ -41,6 +41,9 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDS test_ros_robot_interface tmrrt_fake_move_base)
   tmrrt_ros_test_node(test_ros_params GTEST SOURCES param_reader_rostest.cpp)
   tmrrt_add_rostest(ros_params.test TIMEOUT 60 DEPENDS test_ros_params)
+  tmrrt_ros_test_node(test_robot_monitor GTEST SOURCES robot_monitor_rostest.cpp)
+  tmrrt_add_rostest(robot_monitor.test TIMEOUT 60
+    DEPENDS test_robot_monitor tmrrt_nodelets tmrrt_fake_move_base)
 endif()
 
 # ROS traffic between two network namespaces over a veth pair (prints SKIPPED, counted as skipped,
