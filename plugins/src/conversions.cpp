@@ -32,8 +32,9 @@ InputError::InputError(const std::string& source, const std::string& field,
 double yawOf(const geometry_msgs::Quaternion& q, const std::string& source,
              const std::string& field) {
   if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w))
-    throw InputError(source, field, "is not finite (" + num(q.x) + ", " + num(q.y) + ", " +
-                                        num(q.z) + ", " + num(q.w) + ")");
+    throw InputError(
+        source, field,
+        "is not finite (" + num(q.x) + ", " + num(q.y) + ", " + num(q.z) + ", " + num(q.w) + ")");
   const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
   if (norm < 1e-6) throw InputError(source, field, "is a zero quaternion");
   const double x = q.x / norm, y = q.y / norm, z = q.z / norm, w = q.w / norm;
@@ -47,11 +48,13 @@ map2d::Map2D fromMsg(const nav_msgs::OccupancyGrid& msg, const std::string& sour
   if (!std::isfinite(res) || res <= 0.)
     throw InputError(source, "info.resolution", "must be finite and > 0 (got " + num(res) + ")");
   if (info.width > static_cast<std::uint32_t>(map2d::kMaxGridSide))
-    throw InputError(source, "info.width", std::to_string(info.width) + " exceeds " +
-                                               std::to_string(map2d::kMaxGridSide) + " cells");
+    throw InputError(
+        source, "info.width",
+        std::to_string(info.width) + " exceeds " + std::to_string(map2d::kMaxGridSide) + " cells");
   if (info.height > static_cast<std::uint32_t>(map2d::kMaxGridSide))
-    throw InputError(source, "info.height", std::to_string(info.height) + " exceeds " +
-                                                std::to_string(map2d::kMaxGridSide) + " cells");
+    throw InputError(
+        source, "info.height",
+        std::to_string(info.height) + " exceeds " + std::to_string(map2d::kMaxGridSide) + " cells");
   const std::uint64_t cells = std::uint64_t{info.width} * info.height;
   if (cells > options.max_cells)
     throw InputError(source, "info.width*info.height",
@@ -59,9 +62,9 @@ map2d::Map2D fromMsg(const nav_msgs::OccupancyGrid& msg, const std::string& sour
                          std::to_string(cells) + " cells exceeds the limit of " +
                          std::to_string(options.max_cells));
   if (msg.data.size() != cells)
-    throw InputError(source, "data", "has " + std::to_string(msg.data.size()) +
-                                         " values, info.width * info.height is " +
-                                         std::to_string(cells));
+    throw InputError(source, "data",
+                     "has " + std::to_string(msg.data.size()) +
+                         " values, info.width * info.height is " + std::to_string(cells));
   const auto& p = info.origin.position;
   if (!finite3(p.x, p.y, p.z))
     throw InputError(source, "info.origin.position",

@@ -27,7 +27,9 @@ visualization_msgs::Marker base(const MarkerStyle& style, int id, int type) {
   return m;
 }
 
-bool finite(const Eigen::Vector2d& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+bool finite(const Eigen::Vector2d& p) {
+  return std::isfinite(p.x()) && std::isfinite(p.y());
+}
 
 geometry_msgs::Point point(const Eigen::Vector2d& p) {
   geometry_msgs::Point q;
@@ -59,17 +61,16 @@ visualization_msgs::Marker treeMarker(const std::vector<Edge2D>& edges, const Ma
   return m;
 }
 
-visualization_msgs::MarkerArray goalMarkers(const std::vector<std::optional<assigner::Pose2D>>& goals,
-                                            const std::vector<std::string>& names,
-                                            const MarkerStyle& style) {
+visualization_msgs::MarkerArray goalMarkers(
+    const std::vector<std::optional<assigner::Pose2D>>& goals,
+    const std::vector<std::string>& names, const MarkerStyle& style) {
   visualization_msgs::MarkerArray out;
   for (std::size_t i = 0; i < goals.size(); ++i) {
     const int id = style.id + 2 * static_cast<int>(i);
     const auto& g = goals[i];
     auto arrow = base(style, id, visualization_msgs::Marker::ARROW);
     auto text = base(style, id + 1, visualization_msgs::Marker::TEXT_VIEW_FACING);
-    const bool valid =
-        g && std::isfinite(g->x) && std::isfinite(g->y) && std::isfinite(g->yaw);
+    const bool valid = g && std::isfinite(g->x) && std::isfinite(g->y) && std::isfinite(g->yaw);
     if (!valid) {
       arrow.action = text.action = visualization_msgs::Marker::DELETE;
     } else {

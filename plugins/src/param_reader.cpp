@@ -203,7 +203,9 @@ YAML::Node ParamReader::remaining() const {
   return out;
 }
 
-std::string ParamReader::qualified(const std::string& key) const { return join(ns_, key); }
+std::string ParamReader::qualified(const std::string& key) const {
+  return join(ns_, key);
+}
 
 std::string ParamReader::dump(const YAML::Node& node) {
   YAML::Emitter e;

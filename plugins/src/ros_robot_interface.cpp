@@ -25,14 +25,22 @@ using MoveBaseClient = actionlib::SimpleActionClient<move_base_msgs::MoveBaseAct
 GoalStatus fromClientState(const actionlib::SimpleClientGoalState& s) {
   using S = actionlib::SimpleClientGoalState;
   switch (s.state_) {
-    case S::PENDING: return GoalStatus::Pending;
-    case S::ACTIVE: return GoalStatus::Active;
-    case S::RECALLED: return GoalStatus::Recalled;
-    case S::REJECTED: return GoalStatus::Rejected;
-    case S::PREEMPTED: return GoalStatus::Preempted;
-    case S::ABORTED: return GoalStatus::Aborted;
-    case S::SUCCEEDED: return GoalStatus::Succeeded;
-    case S::LOST: return GoalStatus::Lost;
+    case S::PENDING:
+      return GoalStatus::Pending;
+    case S::ACTIVE:
+      return GoalStatus::Active;
+    case S::RECALLED:
+      return GoalStatus::Recalled;
+    case S::REJECTED:
+      return GoalStatus::Rejected;
+    case S::PREEMPTED:
+      return GoalStatus::Preempted;
+    case S::ABORTED:
+      return GoalStatus::Aborted;
+    case S::SUCCEEDED:
+      return GoalStatus::Succeeded;
+    case S::LOST:
+      return GoalStatus::Lost;
   }
   return GoalStatus::Lost;
 }
@@ -62,16 +70,17 @@ bool throttle(ros::SteadyTime& last, double period) {
 // --- parameters ---------------------------------------------------------------------------------
 
 std::vector<std::string> RosRobotInterfaceParams::keys() {
-  return {"robot_namelist",         "robot_map_topic",       "robot_map_frame",
+  return {"robot_namelist",         "robot_map_topic",        "robot_map_frame",
           "robot_base_frame",       "robot_move_base_action", "robot_init_pose_param",
-          "map_occupied_threshold", "map_free_threshold",    "max_map_cells",
+          "map_occupied_threshold", "map_free_threshold",     "max_map_cells",
           "check_goal_in_map",      "navigator_check_period", "navigator_warn_period"};
 }
 
 std::string RosRobotInterfaceParams::expand(const std::string& pattern, const std::string& robot) {
   static const std::string kKey = "{robot}";
   std::string out = pattern;
-  for (auto pos = out.find(kKey); pos != std::string::npos; pos = out.find(kKey, pos + robot.size()))
+  for (auto pos = out.find(kKey); pos != std::string::npos;
+       pos = out.find(kKey, pos + robot.size()))
     out.replace(pos, kKey.size(), robot);
   return out;
 }
@@ -85,8 +94,8 @@ RosRobotInterfaceParams RosRobotInterfaceParams::read(ParamReader& r) {
   for (const auto& name : p.robot_namelist) {
     std::string error;
     if (!ros::names::validate(name, error))
-      throw ParamError(r.qualified("robot_namelist"), "has an invalid robot name '" + name +
-                                                          "': " + error);
+      throw ParamError(r.qualified("robot_namelist"),
+                       "has an invalid robot name '" + name + "': " + error);
     if (!seen.insert(name).second)
       throw ParamError(r.qualified("robot_namelist"), "names robot '" + name + "' twice");
   }
@@ -118,8 +127,7 @@ RosRobotInterfaceParams RosRobotInterfaceParams::read(ParamReader& r) {
         [](const int& v) { return v <= 0 ? std::string("must be > 0") : std::string(); });
   r.get("check_goal_in_map", p.check_goal_in_map);
   auto positive = [](const double& v) {
-    return !std::isfinite(v) || v <= 0. ? std::string("must be finite and > 0 [s]")
-                                        : std::string();
+    return !std::isfinite(v) || v <= 0. ? std::string("must be finite and > 0 [s]") : std::string();
   };
   r.get("navigator_check_period", p.navigator_check_period, positive);
   r.get("navigator_warn_period", p.navigator_warn_period, positive);
@@ -150,8 +158,8 @@ struct RosRobotInterface::Robot {
 
 RosRobotInterface::Robot& RosRobotInterface::robot(std::size_t i) const {
   if (i >= robots_.size())
-    throw std::out_of_range("RosRobotInterface: robot index " + std::to_string(i) + " >= " +
-                            std::to_string(robots_.size()) + " robots");
+    throw std::out_of_range("RosRobotInterface: robot index " + std::to_string(i) +
+                            " >= " + std::to_string(robots_.size()) + " robots");
   return *robots_[i];
 }
 
@@ -242,10 +250,9 @@ RosRobotInterface::RosRobotInterface(ros::NodeHandle nh, RosRobotInterfaceParams
     r->client = std::make_unique<MoveBaseClient>(nh_, r->action, true);
     robots_.push_back(std::move(r));
   }
-  navigator_timer_ = nh_.createSteadyTimer(ros::WallDuration(params_.navigator_check_period),
-                                           [this](const ros::SteadyTimerEvent&) {
-                                             checkNavigators();
-                                           });
+  navigator_timer_ =
+      nh_.createSteadyTimer(ros::WallDuration(params_.navigator_check_period),
+                            [this](const ros::SteadyTimerEvent&) { checkNavigators(); });
 }
 
 RosRobotInterface::~RosRobotInterface() {
@@ -265,9 +272,10 @@ void RosRobotInterface::checkNavigators() {
       ROS_INFO("%s: move_base action server %s connected", r.name.c_str(), r.action.c_str());
       r.last_nav_warn = ros::SteadyTime();
     } else if (!connected && throttle(r.last_nav_warn, params_.navigator_warn_period)) {
-      ROS_WARN("%s: move_base action server %s is not connected: no goals for this robot (the "
-               "others keep working)",
-               r.name.c_str(), r.action.c_str());
+      ROS_WARN(
+          "%s: move_base action server %s is not connected: no goals for this robot (the "
+          "others keep working)",
+          r.name.c_str(), r.action.c_str());
     }
     r.connected = connected;
   }
@@ -275,11 +283,17 @@ void RosRobotInterface::checkNavigators() {
 
 // --- RobotInterface -----------------------------------------------------------------------------
 
-double RosRobotInterface::now() const { return ros::Time::now().toSec(); }
+double RosRobotInterface::now() const {
+  return ros::Time::now().toSec();
+}
 
-std::size_t RosRobotInterface::robotCount() const { return robots_.size(); }
+std::size_t RosRobotInterface::robotCount() const {
+  return robots_.size();
+}
 
-std::string RosRobotInterface::robotName(std::size_t i) const { return robot(i).name; }
+std::string RosRobotInterface::robotName(std::size_t i) const {
+  return robot(i).name;
+}
 
 std::optional<assigner::Pose2D> RosRobotInterface::initialPose(std::size_t i) const {
   return robot(i).initial_pose;
@@ -425,7 +439,9 @@ std::string RosRobotInterface::lastGoalError(std::size_t i) const {
   return r.goal_error;
 }
 
-const std::string& RosRobotInterface::mapFrame(std::size_t i) const { return robot(i).map_frame; }
+const std::string& RosRobotInterface::mapFrame(std::size_t i) const {
+  return robot(i).map_frame;
+}
 const std::string& RosRobotInterface::baseFrame(std::size_t i) const {
   return robot(i).base_frame;
 }

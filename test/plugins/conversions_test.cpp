@@ -1,4 +1,5 @@
-// OccupancyGrid / Pose / Transform conversions: every bad field refused with its name, never a crash.
+// OccupancyGrid / Pose / Transform conversions: every bad field refused with its name, never a
+// crash.
 #include <cmath>
 #include <limits>
 

@@ -78,7 +78,7 @@ TEST(XmlRpcToYaml, UnsetIsNullAndBinaryIsRefusedWithItsPath) {
   XmlRpcValue v;
   v["group"]["blob"] = XmlRpcValue(static_cast<void*>(const_cast<char*>("ab")), 2);
   EXPECT_EQ(paramName([&] { tp::toYaml(v, "/ns"); }), "/ns/group/blob");
-  struct tm t{};
+  struct tm t {};
   XmlRpcValue d;
   d["list"][0] = XmlRpcValue(&t);
   EXPECT_EQ(paramName([&] { tp::toYaml(d, "/ns"); }), "/ns/list[0]");
@@ -118,9 +118,7 @@ TEST(ParamReader, ReadsTypedValuesKeepsDefaultsAndNamesErrors) {
             }),
             "/assigner/cycle_rate");
   // The check also runs on a default.
-  EXPECT_EQ(paramName([&] {
-              r.get("absent", absent, [](const double&) { return "always bad"; });
-            }),
+  EXPECT_EQ(paramName([&] { r.get("absent", absent, [](const double&) { return "always bad"; }); }),
             "/assigner/absent");
 }
 

@@ -10,8 +10,8 @@
 #include <memory>
 #include <thread>
 
-#include <gtest/gtest.h>
 #include <geometry_msgs/TransformStamped.h>
+#include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -61,7 +61,8 @@ class RosRobotInterfaceTest : public ::testing::Test {
   static void SetUpTestSuite() {
     ros::NodeHandle nh, pnh("~");
     tp::ParamReader reader(tp::readNamespace(pnh), pnh.getNamespace());
-    robots_ = std::make_unique<tp::RosRobotInterface>(nh, tp::RosRobotInterfaceParams::read(reader));
+    robots_ =
+        std::make_unique<tp::RosRobotInterface>(nh, tp::RosRobotInterfaceParams::read(reader));
     for (int r = 1; r <= 4; ++r) {
       const std::string name = "robot_" + std::to_string(r);
       pubs_.push_back(nh.advertise<nav_msgs::OccupancyGrid>("/" + name + "/map", 1, true));
@@ -198,8 +199,7 @@ TEST_F(RosRobotInterfaceTest, GoalGoesActiveThenSucceeded) {
   ASSERT_TRUE(robots_->currentGoal(0).has_value());
   EXPECT_DOUBLE_EQ(robots_->currentGoal(0)->x, 1.0);
   ASSERT_TRUE(waitStatus(0, GoalStatus::Active, 5.)) << toString(robots_->goalStatus(0).status);
-  ASSERT_TRUE(waitStatus(0, GoalStatus::Succeeded, 10.))
-      << toString(robots_->goalStatus(0).status);
+  ASSERT_TRUE(waitStatus(0, GoalStatus::Succeeded, 10.)) << toString(robots_->goalStatus(0).status);
   const auto s = robots_->goalStatus(0);
   EXPECT_GE(s.stamp - t0, 0.9);  // the fake succeeds after 1 s
   EXPECT_FALSE(robots_->currentGoal(0).has_value());
@@ -218,8 +218,7 @@ TEST_F(RosRobotInterfaceTest, CancelIsARealCancel) {
   ASSERT_TRUE(robots_->sendGoal(3, {0.5, 0.5, 0.}));
   ASSERT_TRUE(waitStatus(3, GoalStatus::Active, 5.));
   robots_->cancelGoal(3);
-  ASSERT_TRUE(waitStatus(3, GoalStatus::Preempted, 10.))
-      << toString(robots_->goalStatus(3).status);
+  ASSERT_TRUE(waitStatus(3, GoalStatus::Preempted, 10.)) << toString(robots_->goalStatus(3).status);
   robots_->cancelGoal(3);  // nothing to cancel: a no-op
   EXPECT_EQ(robots_->goalStatus(3).status, GoalStatus::Preempted);
 }

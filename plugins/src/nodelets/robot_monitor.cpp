@@ -8,9 +8,9 @@
 #include <vector>
 
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <pluginlib/class_list_macros.hpp>
 
 #include "tmrrt/plugins/markers.h"
 #include "tmrrt/plugins/param_reader.h"
@@ -40,7 +40,8 @@ class RobotMonitorNodelet : public nodelet::Nodelet {
       return;
     }
     pub_ = nh.advertise<visualization_msgs::MarkerArray>("exploration_markers", 1);
-    timer_ = nh.createTimer(ros::Duration(1. / rate), [this](const ros::TimerEvent&) { publish(); });
+    timer_ =
+        nh.createTimer(ros::Duration(1. / rate), [this](const ros::TimerEvent&) { publish(); });
     NODELET_INFO("monitoring %zu robots at %.1f Hz", robots_->robotCount(), rate);
   }
 

@@ -41,9 +41,10 @@ struct GridConversionOptions {
 
 /// nav_msgs/OccupancyGrid -> Map2D. Refuses (InputError naming `source` and the field) a data size
 /// != width * height, a zero/negative/non-finite resolution, a non-finite origin, an origin
-/// quaternion that is not finite, not normalisable, not a pure yaw rotation, or whose yaw would move
-/// some cell by more than half a cell (the shared map type has no rotated origin), sizes beyond
-/// `max_cells` / kMaxGridSide, and data values outside [-1, 100]. Never crashes on any message.
+/// quaternion that is not finite, not normalisable, not a pure yaw rotation, or whose yaw would
+/// move some cell by more than half a cell (the shared map type has no rotated origin), sizes
+/// beyond `max_cells` / kMaxGridSide, and data values outside [-1, 100]. Never crashes on any
+/// message.
 map2d::Map2D fromMsg(const nav_msgs::OccupancyGrid& msg, const std::string& source,
                      const GridConversionOptions& options = {});
 

@@ -8,10 +8,10 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
 #include <ros/time.h>
 #include <visualization_msgs/Marker.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <Eigen/Core>
 
 #include "tmrrt/assigner/robot_interface.h"
 
@@ -39,9 +39,9 @@ visualization_msgs::Marker treeMarker(const std::vector<Edge2D>& edges, const Ma
 /// Per robot i an ARROW (id = style.id + 2i) at its goal and a TEXT with its name (id + 2i + 1);
 /// a robot without a goal (nullopt, or a non-finite one) gets DELETE actions for both ids, so a
 /// reached goal disappears. `names` must have the size of `goals` (missing names are left blank).
-visualization_msgs::MarkerArray goalMarkers(const std::vector<std::optional<assigner::Pose2D>>& goals,
-                                            const std::vector<std::string>& names,
-                                            const MarkerStyle& style);
+visualization_msgs::MarkerArray goalMarkers(
+    const std::vector<std::optional<assigner::Pose2D>>& goals,
+    const std::vector<std::string>& names, const MarkerStyle& style);
 
 /// A DELETEALL marker for `style.ns` (clears the namespace, e.g. on reset).
 visualization_msgs::Marker deleteAllMarker(const MarkerStyle& style);

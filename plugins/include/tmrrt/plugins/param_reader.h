@@ -4,8 +4,8 @@
 // The whole namespace is fetched once as an XmlRpcValue and converted to a YAML::Node (toYaml), so
 // a YAML loader of the cores (e.g. the assigner's ExplorationParams loader, which refuses unknown
 // keys and out-of-range values) reads rosparam exactly as it reads a config file: names, defaults
-// and validation are identical by construction. ParamReader reads the ROS-only keys (robot_namelist,
-// frame names, ...) into plain structs and hands the rest on (remaining()).
+// and validation are identical by construction. ParamReader reads the ROS-only keys
+// (robot_namelist, frame names, ...) into plain structs and hands the rest on (remaining()).
 #pragma once
 
 #include <sstream>
@@ -60,7 +60,8 @@ std::vector<std::string> warnUnknownParams(const ros::NodeHandle& nh,
 /// names the fully qualified parameter. Absent keys keep the field's default.
 class ParamReader {
  public:
-  /// `params` must be a map or null; `ns` is the namespace used in error messages, e.g. "/assigner".
+  /// `params` must be a map or null; `ns` is the namespace used in error messages, e.g.
+  /// "/assigner".
   ParamReader(YAML::Node params, std::string ns);
 
   /// Reads `key` into `value` if present. Returns whether it was present. Throws ParamError on a

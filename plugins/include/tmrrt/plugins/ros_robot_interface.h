@@ -38,19 +38,19 @@ namespace tmrrt::plugins {
 
 /// \brief Parameters of RosRobotInterface, read from the private namespace with these names.
 struct RosRobotInterfaceParams {
-  std::vector<std::string> robot_namelist;           ///< list or "robot_1,robot_2"
-  std::string robot_map_topic{"/{robot}/map"};       ///< nav_msgs/OccupancyGrid per robot
-  std::string robot_map_frame{"{robot}/map"};        ///< frame of the robot's own map
-  std::string robot_base_frame{"{robot}/base_link"}; ///< the robot's body frame
+  std::vector<std::string> robot_namelist;            ///< list or "robot_1,robot_2"
+  std::string robot_map_topic{"/{robot}/map"};        ///< nav_msgs/OccupancyGrid per robot
+  std::string robot_map_frame{"{robot}/map"};         ///< frame of the robot's own map
+  std::string robot_base_frame{"{robot}/base_link"};  ///< the robot's body frame
   std::string robot_move_base_action{"/{robot}/move_base"};
   /// Prefix of the known start pose parameters (+ "x", "y", "yaw").
   std::string robot_init_pose_param{"/{robot}/map_merge/init_pose_"};
-  int map_occupied_threshold{65};            ///< OccupancyGrid value >= this: occupied
-  int map_free_threshold{19};                ///< OccupancyGrid value in [0, this]: free
-  int max_map_cells{8192 * 8192};            ///< larger robot maps are refused [cells]
-  bool check_goal_in_map{true};              ///< refuse goals outside the robot's map
-  double navigator_check_period{1.0};        ///< [s, wall] how often action servers are checked
-  double navigator_warn_period{10.0};        ///< [s, wall] repeat of the "no move_base" warning
+  int map_occupied_threshold{65};      ///< OccupancyGrid value >= this: occupied
+  int map_free_threshold{19};          ///< OccupancyGrid value in [0, this]: free
+  int max_map_cells{8192 * 8192};      ///< larger robot maps are refused [cells]
+  bool check_goal_in_map{true};        ///< refuse goals outside the robot's map
+  double navigator_check_period{1.0};  ///< [s, wall] how often action servers are checked
+  double navigator_warn_period{10.0};  ///< [s, wall] repeat of the "no move_base" warning
 
   /// The parameter names above (for warnUnknownParams).
   static std::vector<std::string> keys();
