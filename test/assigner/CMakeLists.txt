@@ -9,5 +9,6 @@ tmrrt_add_gtest(test_assigner
     greedy_strategy_test.cpp
     utility_strategy_test.cpp
     termination_test.cpp
+    episode_test.cpp
   DEPS tmrrt_assigner
   TIMEOUT 60)
