@@ -31,8 +31,9 @@ cv::Mat frontierMask(const map2d::Map2D& map) {
 
 std::vector<FrontierCluster> extractFrontiers(const map2d::Map2D& map, int min_cluster_size) {
   if (min_cluster_size < 1)
-    throw std::invalid_argument("extractFrontiers: parameter 'min_cluster_size' must be >= 1, got " +
-                                std::to_string(min_cluster_size));
+    throw std::invalid_argument(
+        "extractFrontiers: parameter 'min_cluster_size' must be >= 1, got " +
+        std::to_string(min_cluster_size));
   std::vector<FrontierCluster> out;
   if (map.empty()) return out;
   const cv::Mat mask = frontierMask(map);
@@ -46,17 +47,18 @@ std::vector<FrontierCluster> extractFrontiers(const map2d::Map2D& map, int min_c
     FrontierCluster c;
     c.cells.reserve(static_cast<std::size_t>(area));
     // OpenCV's centroid is the mean cell index; a cell's centre is at index + 0.5.
-    c.centroid = map.origin() + (Eigen::Vector2d(centroids.at<double>(l, 0),
-                                                 centroids.at<double>(l, 1)) +
-                                 Eigen::Vector2d(0.5, 0.5)) *
-                                    map.resolution();
+    c.centroid =
+        map.origin() + (Eigen::Vector2d(centroids.at<double>(l, 0), centroids.at<double>(l, 1)) +
+                        Eigen::Vector2d(0.5, 0.5)) *
+                           map.resolution();
     out.push_back(std::move(c));
   }
   for (int y = 0; y < map.height(); ++y) {
     const int* row = labels.ptr<int>(y);
     for (int x = 0; x < map.width(); ++x)
       if (row[x] > 0 && index[static_cast<std::size_t>(row[x])] >= 0)
-        out[static_cast<std::size_t>(index[static_cast<std::size_t>(row[x])])].cells.push_back({x, y});
+        out[static_cast<std::size_t>(index[static_cast<std::size_t>(row[x])])].cells.push_back(
+            {x, y});
   }
   std::stable_sort(out.begin(), out.end(), [](const FrontierCluster& a, const FrontierCluster& b) {
     return a.size() > b.size();
@@ -75,7 +77,8 @@ ClusterRecall::ClusterRecall(const map2d::Map2D& map, const std::vector<Frontier
   offsets_.push_back({0, 0});
   for (std::size_t i = 0; i < clusters.size(); ++i)
     for (const CellIndex& c : clusters[i].cells)
-      if (map.inBounds(c)) labels_[static_cast<std::size_t>(c.y) * info_.width + c.x] = static_cast<int>(i);
+      if (map.inBounds(c))
+        labels_[static_cast<std::size_t>(c.y) * info_.width + c.x] = static_cast<int>(i);
 }
 
 std::size_t ClusterRecall::recalled(const std::vector<Eigen::Vector2d>& points) const {
@@ -101,7 +104,8 @@ std::size_t ClusterRecall::recalled(const std::vector<Eigen::Vector2d>& points) 
 }
 
 double ClusterRecall::recall(const std::vector<Eigen::Vector2d>& points) const {
-  return clusters_ == 0 ? 1. : static_cast<double>(recalled(points)) / static_cast<double>(clusters_);
+  return clusters_ == 0 ? 1.
+                        : static_cast<double>(recalled(points)) / static_cast<double>(clusters_);
 }
 
 }  // namespace tmrrt::ompl_frontier

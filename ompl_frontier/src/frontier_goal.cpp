@@ -52,7 +52,8 @@ bool FrontierGoal::isSatisfied(const ompl::base::State* st, double* distance) co
 }
 
 void FrontierGoal::sampleGoal(ompl::base::State* st) const {
-  if (cells_.empty()) throw std::logic_error("FrontierGoal::sampleGoal: the map has no frontier cell");
+  if (cells_.empty())
+    throw std::logic_error("FrontierGoal::sampleGoal: the map has no frontier cell");
   const auto i = static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(cells_.size()) - 1));
   fromVector(map_->cellToWorld(cells_[i]), st);
 }

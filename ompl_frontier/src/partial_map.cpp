@@ -96,7 +96,8 @@ map2d::Map2D partiallyExplored(const map2d::Map2D& truth, const CellIndex& start
       }
     for (int k = 0; k < 4; ++k) {
       const int x = c.x + dx4[k], y = c.y + dy4[k];
-      if (!truth.inBounds(x, y) || out[idx(x, y)] != static_cast<std::int8_t>(Cell::Unknown)) continue;
+      if (!truth.inBounds(x, y) || out[idx(x, y)] != static_cast<std::int8_t>(Cell::Unknown))
+        continue;
       if (truth.cellUnchecked(x, y) != Cell::Free) continue;
       const double ddx = x - start.x, ddy = y - start.y;
       if (ddx * ddx + ddy * ddy > r2) continue;

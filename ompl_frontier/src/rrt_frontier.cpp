@@ -18,9 +18,9 @@ namespace ob = ompl::base;
 using Clock = std::chrono::steady_clock;
 
 struct RRTFrontier::Call {
-  std::vector<Eigen::Vector2d> found;   ///< frontier points of this call [m]
-  const ob::Goal* goal{nullptr};        ///< goal for solution paths (solve() only)
-  bool solved{false};                   ///< a solution path was added in this call
+  std::vector<Eigen::Vector2d> found;  ///< frontier points of this call [m]
+  const ob::Goal* goal{nullptr};       ///< goal for solution paths (solve() only)
+  bool solved{false};                  ///< a solution path was added in this call
   Clock::time_point start{Clock::now()};
 };
 
@@ -65,7 +65,9 @@ RRTFrontier::RRTFrontier(const ob::SpaceInformationPtr& si, std::shared_ptr<cons
 RRTFrontier::RRTFrontier(std::shared_ptr<const map2d::Map2D> map)
     : RRTFrontier(ownSpace(map), map) {}
 
-RRTFrontier::~RRTFrontier() { freeMemory(); }
+RRTFrontier::~RRTFrontier() {
+  freeMemory();
+}
 
 void RRTFrontier::setRange(double range) {
   if (!std::isfinite(range) || range <= 0.)
@@ -74,7 +76,9 @@ void RRTFrontier::setRange(double range) {
   range_ = range;
 }
 
-void RRTFrontier::setSeed(std::uint_fast32_t seed) { rng_.setLocalSeed(seed); }
+void RRTFrontier::setSeed(std::uint_fast32_t seed) {
+  rng_.setLocalSeed(seed);
+}
 
 void RRTFrontier::setup() {
   ob::Planner::setup();
@@ -115,7 +119,8 @@ void RRTFrontier::clear() {
 }
 
 void RRTFrontier::setMap(std::shared_ptr<const map2d::Map2D> map) {
-  if (!map || map->empty()) throw std::invalid_argument("RRTFrontier::setMap: the map is null or empty");
+  if (!map || map->empty())
+    throw std::invalid_argument("RRTFrontier::setMap: the map is null or empty");
   std::lock_guard<std::mutex> lock(map_mutex_);
   pending_map_ = std::move(map);
   map_pending_.store(true, std::memory_order_release);
@@ -172,7 +177,8 @@ bool RRTFrontier::iterate(Call& call) {
   Motion* near = nn_->nearest(&query);
   const Eigen::Vector2d d = query.pos - near->pos;
   const double len = d.norm();
-  const Eigen::Vector2d x_new = len > range_ ? Eigen::Vector2d(near->pos + d * (range_ / len)) : query.pos;
+  const Eigen::Vector2d x_new =
+      len > range_ ? Eigen::Vector2d(near->pos + d * (range_ / len)) : query.pos;
   const MotionClass mc = classifyMotion(*map_, near->pos, x_new);
   ++iterations_;
   if (mc.type == EdgeClass::Obstacle) return false;
@@ -189,7 +195,8 @@ bool RRTFrontier::iterate(Call& call) {
   // Frontier.
   call.found.push_back(mc.frontier);
   ++frontiers_total_;
-  if (first_frontier_time_.load() < 0.) first_frontier_time_ = busy_time_ + secondsSince(call.start);
+  if (first_frontier_time_.load() < 0.)
+    first_frontier_time_ = busy_time_ + secondsSince(call.start);
   FrontierRecord rec;
   rec.state = si_->allocState();
   rec.parent = near;
@@ -237,7 +244,8 @@ std::vector<Eigen::Vector2d> RRTFrontier::detect(std::size_t iterations) {
   if (!isSetup()) setup();
   refreshMap();
   if (!ensureRoot())
-    throw std::logic_error("RRTFrontier::detect: no root: call setRobotPose() or set a start state");
+    throw std::logic_error(
+        "RRTFrontier::detect: no root: call setRobotPose() or set a start state");
   Call call;
   std::size_t i = 0;
   return run([&] { return i++ >= iterations; }, call);
@@ -247,7 +255,8 @@ std::vector<Eigen::Vector2d> RRTFrontier::detect(const ob::PlannerTerminationCon
   if (!isSetup()) setup();
   refreshMap();
   if (!ensureRoot())
-    throw std::logic_error("RRTFrontier::detect: no root: call setRobotPose() or set a start state");
+    throw std::logic_error(
+        "RRTFrontier::detect: no root: call setRobotPose() or set a start state");
   Call call;
   return run([&] { return ptc(); }, call);
 }
@@ -308,7 +317,8 @@ void RRTFrontier::getPlannerData(ob::PlannerData& data) const {
   }
   for (const FrontierRecord& r : records_) {
     if (r.parent != nullptr)
-      data.addEdge(ob::PlannerDataVertex(r.parent->state), ob::PlannerDataVertex(r.state, kFrontierTag));
+      data.addEdge(ob::PlannerDataVertex(r.parent->state),
+                   ob::PlannerDataVertex(r.state, kFrontierTag));
     else
       data.addVertex(ob::PlannerDataVertex(r.state, kFrontierTag));
   }

@@ -46,7 +46,8 @@ inline double number(const std::map<std::string, std::string>& a, const std::str
     used = 0;
   }
   if (used != it->second.size() || !std::isfinite(v))
-    throw std::invalid_argument("option '--" + key + "' must be a number, got '" + it->second + "'");
+    throw std::invalid_argument("option '--" + key + "' must be a number, got '" + it->second +
+                                "'");
   return v;
 }
 
@@ -54,8 +55,8 @@ inline long integer(const std::map<std::string, std::string>& a, const std::stri
                     long fallback, long min_value) {
   const double v = number(a, key, static_cast<double>(fallback));
   if (v != static_cast<double>(static_cast<long>(v)) || v < static_cast<double>(min_value))
-    throw std::invalid_argument("option '--" + key + "' must be an integer >= " +
-                                std::to_string(min_value));
+    throw std::invalid_argument("option '--" + key +
+                                "' must be an integer >= " + std::to_string(min_value));
   return static_cast<long>(v);
 }
 

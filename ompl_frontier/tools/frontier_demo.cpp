@@ -30,9 +30,13 @@ constexpr const char* kUsage =
 
 int run(int argc, char** argv) {
   const auto args = of::cli::parse(argc, argv,
-                                   {{"map", true}, {"out", true}, {"seed", false},
-                                    {"iterations", false}, {"start", false},
-                                    {"known-radius", false}, {"range", false}});
+                                   {{"map", true},
+                                    {"out", true},
+                                    {"seed", false},
+                                    {"iterations", false},
+                                    {"start", false},
+                                    {"known-radius", false},
+                                    {"range", false}});
   if (args.count("help")) {
     std::cout << kUsage;
     return 0;
@@ -55,7 +59,8 @@ int run(int argc, char** argv) {
   detector.setRobotPose(start_w);
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<Eigen::Vector2d> frontiers = detector.detect(iterations);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const auto clusters = of::extractFrontiers(*explored, 1);
   const of::ClusterRecall scorer(*explored, clusters, 2. * explored->resolution());
@@ -81,7 +86,8 @@ int run(int argc, char** argv) {
   };
   for (const auto& [a, b] : detector.treeEdges())
     cv::line(img, px(a), px(b), cv::Scalar(200, 90, 20), 1, cv::LINE_AA);
-  for (const auto& f : frontiers) cv::circle(img, px(f), std::max(2, scale), cv::Scalar(0, 0, 230), -1);
+  for (const auto& f : frontiers)
+    cv::circle(img, px(f), std::max(2, scale), cv::Scalar(0, 0, 230), -1);
   cv::drawMarker(img, px(start_w), cv::Scalar(200, 0, 200), cv::MARKER_STAR, 8 + 4 * scale, 2);
 
   const std::filesystem::path out(args.at("out"));

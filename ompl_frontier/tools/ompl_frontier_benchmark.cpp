@@ -115,9 +115,15 @@ std::string fixed(double v, int digits) {
 
 int run(int argc, char** argv) {
   const auto args = of::cli::parse(argc, argv,
-                                   {{"map", true}, {"time", true}, {"runs", true}, {"out", true},
-                                    {"seed", false}, {"start", false}, {"known-radius", false},
-                                    {"range", false}, {"goal-radius", false}});
+                                   {{"map", true},
+                                    {"time", true},
+                                    {"runs", true},
+                                    {"out", true},
+                                    {"seed", false},
+                                    {"start", false},
+                                    {"known-radius", false},
+                                    {"range", false},
+                                    {"goal-radius", false}});
   if (args.count("help")) {
     std::cout << kUsage;
     return 0;
@@ -133,7 +139,8 @@ int run(int argc, char** argv) {
   const m2::CellIndex start_cell =
       args.count("start") ? of::cli::cellOf(truth, args.at("start")) : of::defaultStart(truth);
   const double known_radius = of::cli::number(args, "known-radius", of::defaultKnownRadius(truth));
-  auto map = std::make_shared<const m2::Map2D>(of::partiallyExplored(truth, start_cell, known_radius));
+  auto map =
+      std::make_shared<const m2::Map2D>(of::partiallyExplored(truth, start_cell, known_radius));
   const double res = map->resolution();
   const double range = of::cli::number(args, "range", 1.0);
   const double goal_radius = of::cli::number(args, "goal-radius", 2. * res);
@@ -153,11 +160,13 @@ int run(int argc, char** argv) {
   const double ns_raster = checkerNanoseconds(si, *raster, *map, passes);
   const double ns_octree = checkerNanoseconds(si, *octree, *map, passes);
 
-  // --- plain-API figures of the detector ----------------------------------------------------------
+  // --- plain-API figures of the detector
+  // ----------------------------------------------------------
   const DetectorFigures global = measureDetector(map, start, false, range, seed, runs, scorer);
   const DetectorFigures local = measureDetector(map, start, true, range, seed, runs, scorer);
 
-  // --- ompl::tools::Benchmark ---------------------------------------------------------------------
+  // --- ompl::tools::Benchmark
+  // ---------------------------------------------------------------------
   og::SimpleSetup ss(si);
   ss.setStartState([&] {
     ob::ScopedState<> s(si);
@@ -166,8 +175,7 @@ int run(int argc, char** argv) {
   }());
   auto goal = std::make_shared<of::FrontierGoal>(si, map, goal_radius);
   ss.setGoal(goal);
-  const std::string exp_name =
-      "frontiers_" + std::filesystem::path(map_file).stem().string();
+  const std::string exp_name = "frontiers_" + std::filesystem::path(map_file).stem().string();
   ompl::tools::Benchmark bench(ss, exp_name);
   bench.addExperimentParameter("map_file", "VARCHAR(512)", map_file);
   bench.addExperimentParameter("map_resolution", "REAL", fixed(res, 4));
@@ -176,9 +184,9 @@ int run(int argc, char** argv) {
   bench.addExperimentParameter("known_radius", "REAL", fixed(known_radius, 3));
   bench.addExperimentParameter("known_free_cells", "INTEGER",
                                std::to_string(map->count(m2::Cell::Free)));
-  bench.addExperimentParameter("known_area", "REAL",
-                               fixed((map->count(m2::Cell::Free) + map->count(m2::Cell::Occupied)) *
-                                         res * res, 2));
+  bench.addExperimentParameter(
+      "known_area", "REAL",
+      fixed((map->count(m2::Cell::Free) + map->count(m2::Cell::Occupied)) * res * res, 2));
   bench.addExperimentParameter("frontier_clusters", "INTEGER", std::to_string(clusters.size()));
   bench.addExperimentParameter("frontier_cells", "INTEGER",
                                std::to_string(goal->frontierCells().size()));
@@ -204,7 +212,8 @@ int run(int argc, char** argv) {
   Clock::time_point run_start;
   bench.setPreRunEvent([&](const ob::PlannerPtr&) { run_start = Clock::now(); });
   std::map<std::string, std::vector<double>> first_times;  // per planner, solved runs [s]
-  bench.setPostRunEvent([&](const ob::PlannerPtr& planner, ompl::tools::Benchmark::RunProperties& run) {
+  bench.setPostRunEvent([&](const ob::PlannerPtr& planner,
+                            ompl::tools::Benchmark::RunProperties& run) {
     std::vector<Eigen::Vector2d> points;
     double first = -1.;
     if (auto* f = dynamic_cast<of::RRTFrontier*>(planner.get())) {
@@ -214,7 +223,8 @@ int run(int argc, char** argv) {
       const auto pdef = planner->getProblemDefinition();
       if (pdef->hasExactSolution()) {
         const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
-        if (path->getStateCount() > 0) points.push_back(of::toVector(path->getState(path->getStateCount() - 1)));
+        if (path->getStateCount() > 0)
+          points.push_back(of::toVector(path->getState(path->getStateCount() - 1)));
         auto it = run.find("time REAL");
         first = it != run.end() ? std::stod(it->second)
                                 : std::chrono::duration<double>(Clock::now() - run_start).count();
@@ -251,20 +261,22 @@ int run(int argc, char** argv) {
   // --- table ----------------------------------------------------------------------------------
   std::cout << "map " << map_file << ": " << map->width() << " x " << map->height() << " cells at "
             << res << " m; explored within " << fixed(known_radius, 2) << " m of ("
-            << fixed(start.x(), 2) << ", " << fixed(start.y(), 2) << "): "
-            << map->count(m2::Cell::Free) << " free cells, " << clusters.size()
+            << fixed(start.x(), 2) << ", " << fixed(start.y(), 2)
+            << "): " << map->count(m2::Cell::Free) << " free cells, " << clusters.size()
             << " frontier clusters (" << goal->frontierCells().size() << " cells)\n"
             << "range " << range << " m, " << runs << " run(s), " << time
             << " s per benchmark run, seed " << seed << "; recall: a cluster counts when a detected"
             << " point's cell centre lies within " << recall_radius << " m (2 cells) of one of its"
             << " cells\n\n";
   auto mean = [](const std::vector<double>& v) {
-    return v.empty() ? -1. : std::accumulate(v.begin(), v.end(), 0.) / static_cast<double>(v.size());
+    return v.empty() ? -1.
+                     : std::accumulate(v.begin(), v.end(), 0.) / static_cast<double>(v.size());
   };
   std::cout << std::left << std::setw(20) << "planner" << std::right << std::setw(12) << "iter/s"
             << std::setw(12) << "insert/s" << std::setw(14) << "first [ms]" << std::setw(10)
             << "R@10ms" << std::setw(10) << "R@50ms" << std::setw(10) << "R@100ms" << std::setw(12)
-            << "frontiers" << std::setw(10) << "R@limit" << "\n";
+            << "frontiers" << std::setw(10) << "R@limit"
+            << "\n";
   auto row = [&](const std::string& name, const DetectorFigures* f) {
     std::cout << std::left << std::setw(20) << name << std::right;
     if (f != nullptr) {
@@ -272,8 +284,8 @@ int run(int argc, char** argv) {
                 << (f->insertions_per_s > 0. ? fixed(f->insertions_per_s, 0) : std::string("-"))
                 << std::setw(14)
                 << (f->first_found > 0 ? fixed(1e3 * f->first_frontier_s, 3) : std::string("none"))
-                << std::setw(10) << fixed(f->recall[0], 3) << std::setw(10) << fixed(f->recall[1], 3)
-                << std::setw(10) << fixed(f->recall[2], 3);
+                << std::setw(10) << fixed(f->recall[0], 3) << std::setw(10)
+                << fixed(f->recall[1], 3) << std::setw(10) << fixed(f->recall[2], 3);
     } else {
       const double m = mean(first_times[name]);
       std::cout << std::setw(12) << "-" << std::setw(12) << "-" << std::setw(14)

@@ -78,7 +78,8 @@ TEST_F(MapIoFiles, EachBadFieldIsNamed) {
   const std::string base_org = "image: m.pgm\nresolution: 0.1\n";
   EXPECT_EQ(errorField(yaml("resolution: 0.1\norigin: [0, 0, 0]\n", false)), "image");
   EXPECT_EQ(errorField(yaml("image: ''\nresolution: 0.1\norigin: [0, 0, 0]\n", false)), "image");
-  EXPECT_EQ(errorField(yaml("image: [a, b]\nresolution: 0.1\norigin: [0, 0, 0]\n", false)), "image");
+  EXPECT_EQ(errorField(yaml("image: [a, b]\nresolution: 0.1\norigin: [0, 0, 0]\n", false)),
+            "image");
   EXPECT_EQ(errorField(yaml(base_org, false)), "origin");
   EXPECT_EQ(errorField(yaml(base_res, false)), "resolution");
   EXPECT_EQ(errorField(yaml(base_res + "resolution: 0\n", false)), "resolution");
@@ -118,7 +119,8 @@ TEST_F(MapIoFiles, MissingAndBrokenFilesNameTheFile) {
     EXPECT_EQ(e.file(), (dir_ / "nope.yaml").string());
   }
   // Missing image file: the YAML's field 'image' is named, with the image path.
-  const std::string missing_image = write("mi.yaml", "image: gone.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
+  const std::string missing_image =
+      write("mi.yaml", "image: gone.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
   try {
     loadMap(missing_image);
     FAIL() << "no error";
@@ -128,7 +130,8 @@ TEST_F(MapIoFiles, MissingAndBrokenFilesNameTheFile) {
   }
   // Undecodable image: the image file is named.
   write("junk.pgm", "this is not an image");
-  const std::string junk = write("junk.yaml", "image: junk.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
+  const std::string junk =
+      write("junk.yaml", "image: junk.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
   try {
     loadMap(junk);
     FAIL() << "no error";
@@ -160,8 +163,8 @@ TEST_F(MapIoFiles, RawModeReadsOccupancyValues) {
   img.at<std::uint8_t>(0, 2) = 50;   // between the thresholds: unknown
   img.at<std::uint8_t>(0, 3) = 255;  // > 100: unknown
   cv::imwrite((dir_ / "raw.png").string(), img);
-  const Map2D map = loadMap(
-      write("raw.yaml", "image: raw.png\nresolution: 0.1\norigin: [0, 0, 0]\nmode: raw\n"));
+  const Map2D map =
+      loadMap(write("raw.yaml", "image: raw.png\nresolution: 0.1\norigin: [0, 0, 0]\nmode: raw\n"));
   EXPECT_EQ(map.at(0, 0), Cell::Free);
   EXPECT_EQ(map.at(1, 0), Cell::Occupied);
   EXPECT_EQ(map.at(2, 0), Cell::Unknown);
@@ -171,7 +174,8 @@ TEST_F(MapIoFiles, RawModeReadsOccupancyValues) {
 TEST_F(MapIoFiles, SaveLoadRoundTrip) {
   Map2D map(GridInfo{7, 5, 0.05, -1.25, 3.5});
   for (int y = 0; y < 5; ++y)
-    for (int x = 0; x < 7; ++x) map.set(x, y, static_cast<Cell>((x + 2 * y) % 3 == 0 ? 0 : (x + y) % 3 == 1 ? 100 : -1));
+    for (int x = 0; x < 7; ++x)
+      map.set(x, y, static_cast<Cell>((x + 2 * y) % 3 == 0 ? 0 : (x + y) % 3 == 1 ? 100 : -1));
   saveMap(map, (dir_ / "rt").string());
   const Map2D back = loadMap((dir_ / "rt.yaml").string());
   ASSERT_EQ(back.width(), 7);

@@ -29,7 +29,8 @@ TEST(BenchmarkLog, RoundTripsThroughOmplBenchmarkStatistics) {
   ASSERT_TRUE(fs::exists(db));
   EXPECT_GT(fs::file_size(db), 0u);
   const std::string py =
-      "/usr/bin/python3 -c \"import sqlite3; c = sqlite3.connect('" + db.string() + "'); "
+      "/usr/bin/python3 -c \"import sqlite3; c = sqlite3.connect('" + db.string() +
+      "'); "
       "print(c.execute('SELECT COUNT(*) FROM plannerConfigs').fetchone()[0]); "
       "print(c.execute('SELECT COUNT(*) FROM runs').fetchone()[0]); "
       "print(c.execute('SELECT COUNT(*) FROM runs WHERE frontiers > 0').fetchone()[0]); "
@@ -44,7 +45,7 @@ TEST(BenchmarkLog, RoundTripsThroughOmplBenchmarkStatistics) {
   std::string names;
   std::getline(in >> std::ws, names);
   EXPECT_EQ(configs, 4);
-  EXPECT_EQ(runs, 8);  // 4 planners x 2 runs
+  EXPECT_EQ(runs, 8);            // 4 planners x 2 runs
   EXPECT_GE(with_frontiers, 4);  // at least both RRTFrontier configurations found frontiers
   EXPECT_DOUBLE_EQ(resolution, 0.05);
   EXPECT_NE(names.find("RRTFrontierGlobal"), std::string::npos) << names;

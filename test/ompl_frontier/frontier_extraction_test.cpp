@@ -82,8 +82,8 @@ TEST(PartiallyExplored, RevealsReachableFreeCellsWithinTheRadiusAndTheirWalls) {
   EXPECT_TRUE(near.treeAndRasterAgree());
   // Behind the wall: not seen through it; reached only through the door when it is in range.
   const Map2D wall = partiallyExplored(truth, {14, 1}, 0.35);  // door (15, 5) is 4.1 cells away
-  EXPECT_EQ(wall.at(15, 1), Cell::Occupied);  // seen wall
-  EXPECT_EQ(wall.at(16, 1), Cell::Unknown);   // 2 cells away, behind the wall
+  EXPECT_EQ(wall.at(15, 1), Cell::Occupied);                   // seen wall
+  EXPECT_EQ(wall.at(16, 1), Cell::Unknown);                    // 2 cells away, behind the wall
   EXPECT_EQ(wall.at(15, 5), Cell::Unknown);
   const Map2D door = partiallyExplored(truth, {14, 1}, 0.45);
   EXPECT_EQ(door.at(15, 5), Cell::Free);

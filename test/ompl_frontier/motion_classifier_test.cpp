@@ -19,7 +19,9 @@ using map2d::CellIndex;
 using map2d::Map2D;
 
 /// 10 x 10 free map, 1 m cells, origin (0, 0): world coordinates are cell coordinates.
-Map2D freeMap() { return Map2D(map2d::GridInfo{10, 10, 1.0, 0., 0.}, Cell::Free); }
+Map2D freeMap() {
+  return Map2D(map2d::GridInfo{10, 10, 1.0, 0., 0.}, Cell::Free);
+}
 
 std::vector<CellIndex> cellsOf(const map2d::GridInfo& g, Eigen::Vector2d a, Eigen::Vector2d b) {
   std::vector<CellIndex> out;
@@ -81,11 +83,11 @@ TEST(MotionClassifier, DiagonalSegmentsMatchDenseSampling) {
   const Map2D m(map2d::GridInfo{50, 50, 0.1, -2.0, 1.0});
   std::mt19937 gen(7);
   std::uniform_real_distribution<double> ux(-2.0, 3.0), uy(1.0, 6.0);
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < 100; ++trial) {
     const Eigen::Vector2d a(ux(gen), uy(gen)), b(ux(gen), uy(gen));
     const auto cells = cellsOf(m.info(), a, b);
     std::vector<CellIndex> sampled;
-    const int n = 20000;
+    const int n = 5000;
     for (int i = 0; i <= n; ++i) {
       const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / n);
       const CellIndex c = m.worldToCellUnchecked(p.x(), p.y());

@@ -51,7 +51,8 @@ TEST(RRTFrontier, FindsTheKnownFrontierOfASyntheticMap) {
   EXPECT_GT(det.treeSize(), 10u);
   EXPECT_GE(det.firstFrontierTime(), 0.);
   // The tree stays in free space.
-  for (const auto& n : det.treeNodes()) EXPECT_EQ(map->get(map->worldToCellUnchecked(n.x(), n.y())), Cell::Free);
+  for (const auto& n : det.treeNodes())
+    EXPECT_EQ(map->get(map->worldToCellUnchecked(n.x(), n.y())), Cell::Free);
   // max_frontiers stops the call.
   det.setMaxFrontiers(2);
   EXPECT_EQ(det.detect(100000).size(), 2u);
@@ -169,7 +170,8 @@ TEST(RRTFrontier, SolvesAFrontierGoalWithAnExactValidPath) {
   ob::PlannerData data(si);
   planner->getPlannerData(data);
   std::size_t tagged = 0;
-  for (unsigned i = 0; i < data.numVertices(); ++i) tagged += data.getVertex(i).getTag() == RRTFrontier::kFrontierTag;
+  for (unsigned i = 0; i < data.numVertices(); ++i)
+    tagged += data.getVertex(i).getTag() == RRTFrontier::kFrontierTag;
   EXPECT_EQ(tagged, 1u);
   EXPECT_EQ(data.numVertices(), planner->treeSize() + 1);
   EXPECT_EQ(data.numStartVertices(), 1u);
@@ -179,7 +181,8 @@ TEST(RRTFrontier, SolvesAFrontierGoalWithAnExactValidPath) {
   ss.clear();
   ss.setPlanner(std::make_shared<ompl::geometric::RRTConnect>(si));
   EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
-  EXPECT_TRUE(goal->isSatisfied(ss.getSolutionPath().getState(ss.getSolutionPath().getStateCount() - 1)));
+  EXPECT_TRUE(
+      goal->isSatisfied(ss.getSolutionPath().getState(ss.getSolutionPath().getStateCount() - 1)));
 }
 
 TEST(FrontierGoal, DistanceAndSamples) {

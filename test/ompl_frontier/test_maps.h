@@ -14,8 +14,10 @@ inline std::shared_ptr<map2d::Map2D> room(int unknown_from = 30) {
   for (int y = 0; y < 20; ++y)
     for (int x = 0; x < 40; ++x) {
       map2d::Cell c = map2d::Cell::Free;
-      if (x >= unknown_from) c = map2d::Cell::Unknown;
-      else if (x == 0 || y == 0 || y == 19) c = map2d::Cell::Occupied;
+      if (x >= unknown_from)
+        c = map2d::Cell::Unknown;
+      else if (x == 0 || y == 0 || y == 19)
+        c = map2d::Cell::Occupied;
       m->set(x, y, c);
     }
   return m;

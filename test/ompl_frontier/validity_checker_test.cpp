@@ -37,11 +37,11 @@ TEST(ValidityChecker, FreeIsValidUnknownOccupiedOutsideAreNot) {
     const auto c0 = makeValidityChecker(si, cmap, 0., b);
     EXPECT_EQ(c0->backend(), b);
     EXPECT_TRUE(validAt(si, *c0, 0.35, 0.35));
-    EXPECT_TRUE(validAt(si, *c0, 0.45, 0.35));   // next to the wall
-    EXPECT_FALSE(validAt(si, *c0, 0.55, 0.35));  // occupied
-    EXPECT_FALSE(validAt(si, *c0, 0.85, 0.35));  // unknown
-    EXPECT_FALSE(validAt(si, *c0, -0.01, 0.35)); // outside
-    EXPECT_FALSE(validAt(si, *c0, 0.35, 1.0));   // on the far edge: outside
+    EXPECT_TRUE(validAt(si, *c0, 0.45, 0.35));    // next to the wall
+    EXPECT_FALSE(validAt(si, *c0, 0.55, 0.35));   // occupied
+    EXPECT_FALSE(validAt(si, *c0, 0.85, 0.35));   // unknown
+    EXPECT_FALSE(validAt(si, *c0, -0.01, 0.35));  // outside
+    EXPECT_FALSE(validAt(si, *c0, 0.35, 1.0));    // on the far edge: outside
     // Robot radius 0.2 m = 2 cells: cell x = 3 (2 cells from the wall) is now invalid, x = 2 valid.
     const auto c2 = makeValidityChecker(si, cmap, 0.2, b);
     EXPECT_TRUE(validAt(si, *c2, 0.25, 0.55));

@@ -31,7 +31,8 @@ std::vector<FrontierCluster> extractFrontiers(const map2d::Map2D& map, int min_c
 /// \brief Recall of frontier clusters by a set of detected points.
 ///
 /// A cluster is recalled when the cell of some point has its centre within `radius` [m] of the
-/// centre of one of the cluster's cells (the benchmark uses 2 cells). Build once per map, score many point sets.
+/// centre of one of the cluster's cells (the benchmark uses 2 cells). Build once per map, score
+/// many point sets.
 class ClusterRecall {
  public:
   ClusterRecall(const map2d::Map2D& map, const std::vector<FrontierCluster>& clusters,

@@ -17,10 +17,10 @@ namespace tmrrt::ompl_frontier {
 ///
 /// distanceGoal() is the distance [m] from the centre of the state's cell to the centre of the
 /// nearest unknown cell (cells outside the map are unknown; 0 outside the map), from an exact
-/// Euclidean distance transform computed once. Satisfied when it is <= `radius`. Sampleable: sampleGoal()
-/// draws the centre of a uniformly chosen frontier cell (free with an unknown 8-neighbour), which
-/// satisfies the goal because `radius` must be >= sqrt(2) cells. The map is a fixed snapshot; make a
-/// new goal for a new map.
+/// Euclidean distance transform computed once. Satisfied when it is <= `radius`. Sampleable:
+/// sampleGoal() draws the centre of a uniformly chosen frontier cell (free with an unknown
+/// 8-neighbour), which satisfies the goal because `radius` must be >= sqrt(2) cells. The map is a
+/// fixed snapshot; make a new goal for a new map.
 class FrontierGoal : public ompl::base::GoalSampleableRegion {
  public:
   /// Throws std::invalid_argument naming `radius` if it is below sqrt(2) x resolution.

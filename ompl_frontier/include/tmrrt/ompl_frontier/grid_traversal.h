@@ -58,8 +58,8 @@ void traverseSegment(const map2d::GridInfo& g, const Eigen::Vector2d& a, const E
   const Eigen::Vector2d pb = (b - o) / g.resolution;
   const Eigen::Vector2d d = pb - pa;
   double t0 = 0., t1 = 1.;
-  if (!detail::clipToBox(pa, d, Eigen::Vector2d(-1., -1.), Eigen::Vector2d(g.width + 1., g.height + 1.),
-                         t0, t1))
+  if (!detail::clipToBox(pa, d, Eigen::Vector2d(-1., -1.),
+                         Eigen::Vector2d(g.width + 1., g.height + 1.), t0, t1))
     return;
   const Eigen::Vector2d p0 = pa + t0 * d;
   const Eigen::Vector2d p1 = pa + t1 * d;

@@ -10,10 +10,10 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
 #include <ompl/base/Planner.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 #include <ompl/util/RandomNumbers.h>
+#include <Eigen/Core>
 
 #include "tmrrt/map2d/map2d.h"
 #include "tmrrt/ompl_frontier/state_space.h"
@@ -29,20 +29,20 @@ namespace tmrrt::ompl_frontier {
 /// nearest tree node (OMPL NearestNeighbors, GNAT by default), steers towards the sample by at most
 /// `range` [m] and classifies the edge with classifyMotion(): a Free edge adds the new node, a
 /// Frontier edge yields a frontier point (centre of the first unknown cell; not added to the tree),
-/// an Obstacle edge is discarded. Global mode keeps the tree; local mode clears it and re-roots it at
-/// the robot pose (setRobotPose(), else the problem's first start state) after every detection.
+/// an Obstacle edge is discarded. Global mode keeps the tree; local mode clears it and re-roots it
+/// at the robot pose (setRobotPose(), else the problem's first start state) after every detection.
 ///
 /// Two ways to use it:
 /// - Pipeline: construct with a map, setRobotPose(), then call detect(iterations) or detect(ptc)
 ///   every cycle; it returns the frontier points found in that call. setMap() swaps the map (from
-///   any thread, also while detect()/solve() runs); the tree is kept as is: nodes that are no longer
-///   free stay but only yield Obstacle edges (their own cell is the first one walked), so they never
-///   produce wrong frontier points from occupied space.
+///   any thread, also while detect()/solve() runs); the tree is kept as is: nodes that are no
+///   longer free stay but only yield Obstacle edges (their own cell is the first one walked), so
+///   they never produce wrong frontier points from occupied space.
 /// - OMPL: solve(ptc) on a problem with a start state and (usually) a FrontierGoal. The first
 ///   frontier of each call whose edge has a free stretch before the unknown cell becomes an exact
-///   solution path: root ... nearest node, then a point inside the last free cell before the unknown
-///   cell (which satisfies a FrontierGoal). solve() returns after `max_frontiers` frontiers in the
-///   call (0: only at the termination condition); takeFrontiers() returns the points.
+///   solution path: root ... nearest node, then a point inside the last free cell before the
+///   unknown cell (which satisfies a FrontierGoal). solve() returns after `max_frontiers` frontiers
+///   in the call (0: only at the termination condition); takeFrontiers() returns the points.
 ///
 /// Deterministic for a given seed (setSeed(); otherwise the seed comes from ompl::RNG's global
 /// sequence, see ompl::RNG::setSeed). The map must not be modified while the planner holds it:
@@ -93,7 +93,8 @@ class RRTFrontier : public ompl::base::Planner {
   /// Frontier points found by solve() since the last call (detect() returns its own directly).
   std::vector<Eigen::Vector2d> takeFrontiers();
 
-  // --- progress (atomics; safe to read from another thread) ---------------------------------------
+  // --- progress (atomics; safe to read from another thread)
+  // ---------------------------------------
   std::uint64_t frontierCount() const { return frontiers_total_.load(); }
   std::uint64_t iterationCount() const { return iterations_.load(); }
   std::size_t treeSize() const { return tree_size_.load(); }
@@ -128,7 +129,9 @@ class RRTFrontier : public ompl::base::Planner {
   bool ensureRoot();
   /// One iteration; returns true when it produced a frontier.
   bool iterate(Call& call);
-  double distanceFunction(const Motion* a, const Motion* b) const { return (a->pos - b->pos).norm(); }
+  double distanceFunction(const Motion* a, const Motion* b) const {
+    return (a->pos - b->pos).norm();
+  }
   template <class Stop>
   std::vector<Eigen::Vector2d> run(Stop&& stop, Call& call);
 

@@ -4,8 +4,8 @@
 #include <memory>
 #include <optional>
 
-#include <Eigen/Core>
 #include <ompl/base/SpaceInformation.h>
+#include <Eigen/Core>
 
 #include "tmrrt/map2d/map2d.h"
 #include "tmrrt/ompl_frontier/validity_checker.h"

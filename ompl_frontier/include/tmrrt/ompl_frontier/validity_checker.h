@@ -43,8 +43,8 @@ class MapValidityChecker : public ompl::base::StateValidityChecker {
 
  protected:
   std::shared_ptr<const map2d::Map2D> map_;
-  double robot_radius_{0.};                 ///< [m]
-  std::vector<map2d::CellIndex> offsets_;   ///< the robot's disc, without (0, 0)
+  double robot_radius_{0.};                ///< [m]
+  std::vector<map2d::CellIndex> offsets_;  ///< the robot's disc, without (0, 0)
 };
 
 /// \brief Checker reading the raster view (Map2D::cellUnchecked).
@@ -56,7 +56,8 @@ class RasterValidityChecker final : public MapValidityChecker {
   CheckerBackend backend() const override { return CheckerBackend::Raster; }
 };
 
-/// \brief Checker querying the OcTree of record (tree.search(map.keyOf(x, y)), map2d::classifyNode).
+/// \brief Checker querying the OcTree of record (tree.search(map.keyOf(x, y)),
+/// map2d::classifyNode).
 class OcTreeValidityChecker final : public MapValidityChecker {
  public:
   using MapValidityChecker::MapValidityChecker;
