@@ -35,7 +35,9 @@ std::vector<GridFrontier> searchFrontiers(const map2d::Map2D& map, const Eigen::
   const double res = map.resolution();
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   auto idx = [w](int x, int y) { return static_cast<std::size_t>(y) * w + x; };
-  auto cell = [&](std::size_t i) { return map.cellUnchecked(static_cast<int>(i % w), static_cast<int>(i / w)); };
+  auto cell = [&](std::size_t i) {
+    return map.cellUnchecked(static_cast<int>(i % w), static_cast<int>(i / w));
+  };
   const int dx4[4] = {1, -1, 0, 0};
   const int dy4[4] = {0, 0, 1, -1};
 

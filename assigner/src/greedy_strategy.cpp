@@ -11,9 +11,13 @@ void GreedyStrategy::configure(const ExplorationParams& params) {
   p_ = params.greedy;
 }
 
-void GreedyStrategy::reset() { robots_.clear(); }
+void GreedyStrategy::reset() {
+  robots_.clear();
+}
 
-std::size_t GreedyStrategy::frontierCount(std::size_t i) const { return robots_.at(i).frontiers; }
+std::size_t GreedyStrategy::frontierCount(std::size_t i) const {
+  return robots_.at(i).frontiers;
+}
 
 std::size_t GreedyStrategy::frontierCount() const {
   std::size_t n = 0;
@@ -61,7 +65,8 @@ void GreedyStrategy::plan(const AssignmentInput& input, std::size_t i, std::vect
     }
     if (!best) {
       // explore_lite stops: cancels the running goal.
-      if (r.busy() && !cancelled_for_timeout) out.push_back(Decision::cancel(i, DecisionReason::NoFrontier));
+      if (r.busy() && !cancelled_for_timeout)
+        out.push_back(Decision::cancel(i, DecisionReason::NoFrontier));
       return;
     }
     const Eigen::Vector2d target = best->centroid;
@@ -81,9 +86,9 @@ void GreedyStrategy::plan(const AssignmentInput& input, std::size_t i, std::vect
       continue;  // makePlan() again with the goal blacklisted
     }
     if (same_goal) return;  // still pursuing the same goal
-    out.push_back(Decision::sendGoal(i, target, std::numeric_limits<double>::infinity(),
-                                     r.busy() ? DecisionReason::Reassigned
-                                              : DecisionReason::Assigned));
+    out.push_back(
+        Decision::sendGoal(i, target, std::numeric_limits<double>::infinity(),
+                           r.busy() ? DecisionReason::Reassigned : DecisionReason::Assigned));
     return;
   }
 }

@@ -26,7 +26,8 @@ bool forEachCellInDisc(const map2d::Map2D& map, const Eigen::Vector2d& p, double
 
 }  // namespace
 
-int countCells(const map2d::Map2D& map, const Eigen::Vector2d& p, double radius, map2d::Cell state) {
+int countCells(const map2d::Map2D& map, const Eigen::Vector2d& p, double radius,
+               map2d::Cell state) {
   int count = 0;
   forEachCellInDisc(map, p, radius, [&](map2d::Cell s, const Eigen::Vector2d&) {
     count += s == state ? 1 : 0;
@@ -40,8 +41,8 @@ double informationGain(const map2d::Map2D& map, const Eigen::Vector2d& p, double
   return countCells(map, p, radius, map2d::Cell::Unknown) * res * res;
 }
 
-double sharedUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, const Eigen::Vector2d& q,
-                         double radius) {
+double sharedUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p,
+                         const Eigen::Vector2d& q, double radius) {
   if ((p - q).norm() > 2. * radius + map.resolution()) return 0.;
   const double r2 = radius * radius;
   int count = 0;

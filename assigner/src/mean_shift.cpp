@@ -21,7 +21,8 @@ constexpr std::size_t kQuery = std::numeric_limits<std::size_t>::max();
 class PointIndex {
  public:
   explicit PointIndex(const std::vector<Eigen::Vector2d>& points) : points_(points) {
-    nn_.setDistanceFunction([this](std::size_t a, std::size_t b) { return (at(a) - at(b)).norm(); });
+    nn_.setDistanceFunction(
+        [this](std::size_t a, std::size_t b) { return (at(a) - at(b)).norm(); });
     std::vector<std::size_t> all(points.size());
     std::iota(all.begin(), all.end(), 0);
     nn_.add(all);
@@ -71,9 +72,10 @@ std::vector<Cluster> meanShift(const std::vector<Eigen::Vector2d>& points, doubl
       Eigen::Vector2d sum(0., 0.);
       double weight = 0.;
       for (std::size_t i : nbh) {
-        const double w = kernel == MeanShiftKernel::Gaussian
-                             ? std::exp(-(points[i] - m).squaredNorm() / (2. * bandwidth * bandwidth))
-                             : 1.;
+        const double w =
+            kernel == MeanShiftKernel::Gaussian
+                ? std::exp(-(points[i] - m).squaredNorm() / (2. * bandwidth * bandwidth))
+                : 1.;
         sum += w * points[i];
         weight += w;
       }
@@ -91,7 +93,8 @@ std::vector<Cluster> meanShift(const std::vector<Eigen::Vector2d>& points, doubl
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     if (modes[a].support != modes[b].support) return modes[a].support > modes[b].support;
-    if (modes[a].centre.x() != modes[b].centre.x()) return modes[a].centre.x() < modes[b].centre.x();
+    if (modes[a].centre.x() != modes[b].centre.x())
+      return modes[a].centre.x() < modes[b].centre.x();
     return modes[a].centre.y() < modes[b].centre.y();
   });
   std::vector<Cluster> out;

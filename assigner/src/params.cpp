@@ -42,7 +42,8 @@ class FieldTable {
   explicit FieldTable(const std::string& file) : file_(file) {}
 
   void number(const std::string& key, double& target) {
-    fields_.push_back({key, [this, key, &target](const YAML::Node& n) { target = asDouble(key, n); },
+    fields_.push_back({key,
+                       [this, key, &target](const YAML::Node& n) { target = asDouble(key, n); },
                        [&target] { return printDouble(target); }});
   }
   void optionalNumber(const std::string& key, std::optional<double>& target) {
@@ -57,11 +58,13 @@ class FieldTable {
                        [&target] { return target ? printDouble(*target) : std::string("~"); }});
   }
   void text(const std::string& key, std::string& target) {
-    fields_.push_back({key, [this, key, &target](const YAML::Node& n) { target = asString(key, n); },
+    fields_.push_back({key,
+                       [this, key, &target](const YAML::Node& n) { target = asString(key, n); },
                        [&target] { return target; }});
   }
   template <typename E>
-  void choice(const std::string& key, E& target, const std::vector<std::pair<std::string, E>>& opts) {
+  void choice(const std::string& key, E& target,
+              const std::vector<std::pair<std::string, E>>& opts) {
     fields_.push_back({key,
                        [this, key, &target, opts](const YAML::Node& n) {
                          const std::string s = asString(key, n);
@@ -148,13 +151,14 @@ FieldTable makeTable(ExplorationParams& p, const std::string& file) {
   t.number("utility.max_range", p.utility.max_range);
   t.choice<UtilityInit>("utility.initial_utility", p.utility.initial_utility,
                         {{"one", UtilityInit::One}, {"info_gain", UtilityInit::InfoGain}});
-  t.choice<UtilityDiscount>("utility.discount", p.utility.discount,
-                            {{"subtract", UtilityDiscount::Subtract},
-                             {"multiply", UtilityDiscount::Multiply}});
+  t.choice<UtilityDiscount>(
+      "utility.discount", p.utility.discount,
+      {{"subtract", UtilityDiscount::Subtract}, {"multiply", UtilityDiscount::Multiply}});
 
   t.number("filter.bandwidth", p.filter.bandwidth);
-  t.choice<MeanShiftKernel>("filter.kernel", p.filter.kernel,
-                            {{"flat", MeanShiftKernel::Flat}, {"gaussian", MeanShiftKernel::Gaussian}});
+  t.choice<MeanShiftKernel>(
+      "filter.kernel", p.filter.kernel,
+      {{"flat", MeanShiftKernel::Flat}, {"gaussian", MeanShiftKernel::Gaussian}});
   t.number("filter.gain_radius", p.filter.gain_radius);
   t.number("filter.min_info_gain", p.filter.min_info_gain);
   t.number("filter.inflation_radius", p.filter.inflation_radius);
@@ -195,7 +199,9 @@ ParamError::ParamError(const std::string& key, const std::string& message, const
     : std::invalid_argument(describe(key, message, file)), key_(key), file_(file) {}
 
 static void validateParams(const ExplorationParams& p, const std::string& file) {
-  auto positive = [&](const std::string& key, double v) { check(file, key, v, 0., kInf, true, true); };
+  auto positive = [&](const std::string& key, double v) {
+    check(file, key, v, 0., kInf, true, true);
+  };
   auto nonNegative = [&](const std::string& key, double v) {
     check(file, key, v, 0., kInf, false, true);
   };
@@ -219,8 +225,8 @@ static void validateParams(const ExplorationParams& p, const std::string& file) 
   positive("tmrrt.t_pm", p.tmrrt.t_pm);
   positive("tmrrt.z", p.tmrrt.z);
   if (p.tmrrt.duration_min_distance) {
-    check(file, "tmrrt.duration_min_distance", *p.tmrrt.duration_min_distance, 0., p.tmrrt.z,
-          false, false);
+    check(file, "tmrrt.duration_min_distance", *p.tmrrt.duration_min_distance, 0., p.tmrrt.z, false,
+          false);
   } else if (p.tmrrt.h_rad > p.tmrrt.z) {
     throw ParamError("tmrrt.z", "must be >= tmrrt.h_rad (the lower bound of Eq. 4's middle branch)",
                      file);
@@ -255,7 +261,9 @@ static void validateParams(const ExplorationParams& p, const std::string& file) 
   positive("detector.local_eta", p.detector.local_eta);
 }
 
-void ExplorationParams::validate() const { validateParams(*this, ""); }
+void ExplorationParams::validate() const {
+  validateParams(*this, "");
+}
 
 ExplorationParams paramsFromYamlString(const std::string& yaml, const std::string& file) {
   YAML::Node root;
@@ -277,7 +285,8 @@ ExplorationParams paramsFromYamlString(const std::string& yaml, const std::strin
     const std::string key = kv.first.as<std::string>();
     if (isSection(table, key)) {
       if (!kv.second.IsMap()) throw ParamError(key, "expected a mapping of keys", file);
-      for (const auto& inner : kv.second) readOne(key + "." + inner.first.as<std::string>(), inner.second);
+      for (const auto& inner : kv.second)
+        readOne(key + "." + inner.first.as<std::string>(), inner.second);
     } else {
       readOne(key, kv.second);
     }
@@ -315,11 +324,17 @@ std::string toYamlString(const ExplorationParams& params) {
   return os.str();
 }
 
-const char* toString(CostMode m) { return m == CostMode::Path ? "path" : "euclidean"; }
-const char* toString(MeanShiftKernel k) { return k == MeanShiftKernel::Gaussian ? "gaussian" : "flat"; }
+const char* toString(CostMode m) {
+  return m == CostMode::Path ? "path" : "euclidean";
+}
+const char* toString(MeanShiftKernel k) {
+  return k == MeanShiftKernel::Gaussian ? "gaussian" : "flat";
+}
 const char* toString(UtilityDiscount d) {
   return d == UtilityDiscount::Multiply ? "multiply" : "subtract";
 }
-const char* toString(UtilityInit u) { return u == UtilityInit::InfoGain ? "info_gain" : "one"; }
+const char* toString(UtilityInit u) {
+  return u == UtilityInit::InfoGain ? "info_gain" : "one";
+}
 
 }  // namespace tmrrt::assigner

@@ -77,7 +77,9 @@ double PathCostField::cost(const Eigen::Vector2d& goal, double goal_tolerance) c
   const double res = info_.resolution;
   const int gx = static_cast<int>(std::floor((goal.x() - info_.origin_x) / res));
   const int gy = static_cast<int>(std::floor((goal.y() - info_.origin_y) / res));
-  auto inBounds = [&](int x, int y) { return x >= 0 && y >= 0 && x < info_.width && y < info_.height; };
+  auto inBounds = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < info_.width && y < info_.height;
+  };
   auto at = [&](int x, int y) { return dist_[static_cast<std::size_t>(y) * info_.width + x]; };
   if (inBounds(gx, gy) && std::isfinite(at(gx, gy))) return at(gx, gy);
   double best = std::numeric_limits<double>::infinity();
@@ -101,8 +103,8 @@ const PathCostField& PathCostCache::field(std::size_t i,
                                           const Eigen::Vector2d& start) {
   if (entries_.size() <= i) entries_.resize(i + 1);
   Entry& e = entries_[i];
-  const map2d::CellIndex s = map ? map->worldToCellUnchecked(start.x(), start.y())
-                                 : map2d::CellIndex{};
+  const map2d::CellIndex s =
+      map ? map->worldToCellUnchecked(start.x(), start.y()) : map2d::CellIndex{};
   if (!map) {
     e = Entry{};
     return e.field;

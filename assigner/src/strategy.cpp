@@ -98,7 +98,9 @@ void validateInput(const AssignmentInput& input) {
   }
 }
 
-std::vector<Decision> AssignmentStrategy::monitor(const AssignmentInput&) { return {}; }
+std::vector<Decision> AssignmentStrategy::monitor(const AssignmentInput&) {
+  return {};
+}
 
 std::vector<Decision> AssignmentStrategy::step(AssignmentInput& input) {
   if (!input.rng) throw std::invalid_argument("AssignmentStrategy::step: input.rng is null");

@@ -5,7 +5,9 @@
 
 namespace tmrrt::assigner {
 
-Termination::Termination(double settle_time) { setSettleTime(settle_time); }
+Termination::Termination(double settle_time) {
+  setSettleTime(settle_time);
+}
 
 void Termination::setSettleTime(double settle_time) {
   if (!std::isfinite(settle_time) || settle_time < 0.) {

@@ -87,7 +87,8 @@ bool TmrrtStrategy::passesMemory(const AssignmentInput& input, std::size_t robot
   // goals of the input are checked too in case they were not sent by this instance).
   for (std::size_t j = 0; j < input.robots.size(); ++j) {
     if (j == robot) continue;
-    if (j < history_.size() && within(history_[j], candidate, p_.other_history_radius)) return false;
+    if (j < history_.size() && within(history_[j], candidate, p_.other_history_radius))
+      return false;
     const RobotState& o = input.robots[j];
     if (o.has_goal && (o.goal - candidate).norm() <= p_.other_history_radius) return false;
   }

@@ -76,8 +76,8 @@ EpisodeResult runEpisode(const std::string& strategy, unsigned seed) {
       }
     }
     for (int k = 0; k < 30 && !candidates.empty(); ++k) {
-      points.push_back(candidates[std::uniform_int_distribution<std::size_t>(
-          0, candidates.size() - 1)(rng)]);
+      points.push_back(
+          candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng)]);
     }
     if (!in.map || in.map->revision() != known->revision()) {
       in.map = std::make_shared<const map2d::Map2D>(*known);  // a snapshot, as the merger gives
@@ -104,8 +104,9 @@ EpisodeResult runEpisode(const std::string& strategy, unsigned seed) {
       r.pose.x += step.x();
       r.pose.y += step.y();
     }
-    const std::size_t remaining =
-        strategy == "greedy" ? static_cast<GreedyStrategy&>(*s).frontierCount() : in.frontiers.size();
+    const std::size_t remaining = strategy == "greedy"
+                                      ? static_cast<GreedyStrategy&>(*s).frontierCount()
+                                      : in.frontiers.size();
     if (term.update(in.now, remaining)) {
       res.done = true;
       res.time = in.now;

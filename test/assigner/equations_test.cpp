@@ -32,9 +32,9 @@ TEST(RelativeDistance, ClampsAndMiddle) {
 }
 
 TEST(AdaptiveDuration, ThreeBranches) {
-  TmrrtParams p;  // t_pm 8, h_rad 3 (the lower bound), z 10
-  EXPECT_DOUBLE_EQ(adaptiveDuration(2.0, p), 8.0);    // d < h_rad -> t_pm
-  EXPECT_DOUBLE_EQ(adaptiveDuration(3.0, p), 24.0);   // h_rad <= d <= z -> t_pm d
+  TmrrtParams p;                                     // t_pm 8, h_rad 3 (the lower bound), z 10
+  EXPECT_DOUBLE_EQ(adaptiveDuration(2.0, p), 8.0);   // d < h_rad -> t_pm
+  EXPECT_DOUBLE_EQ(adaptiveDuration(3.0, p), 24.0);  // h_rad <= d <= z -> t_pm d
   EXPECT_DOUBLE_EQ(adaptiveDuration(5.5, p), 44.0);
   EXPECT_DOUBLE_EQ(adaptiveDuration(10.0, p), 80.0);
   EXPECT_DOUBLE_EQ(adaptiveDuration(12.0, p), 80.0);  // d > z -> t_pm z
@@ -54,7 +54,7 @@ TEST(Revenue, Equation1) {
 TEST(Interruption, NearAndFarOnly) {
   TmrrtParams p;  // h_rad 3 -> near bound 4.5 m; rp_dist 18 -> far bound 27 m
   EXPECT_TRUE(interruptible(1.0, p));
-  EXPECT_TRUE(interruptible(4.5, p));    // dist > 4.5 is needed to skip
+  EXPECT_TRUE(interruptible(4.5, p));  // dist > 4.5 is needed to skip
   EXPECT_FALSE(interruptible(4.51, p));
   EXPECT_FALSE(interruptible(20.0, p));
   EXPECT_FALSE(interruptible(27.0, p));  // dist <= 27 still skips

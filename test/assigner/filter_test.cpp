@@ -48,8 +48,8 @@ TEST(MeanShift, IsDeterministicAndGaussianFindsTheMean) {
     EXPECT_EQ(a[i].centre.x(), b[i].centre.x());
     EXPECT_EQ(a[i].centre.y(), b[i].centre.y());
   }
-  const auto g = meanShift({{-0.1, 0.}, {0.1, 0.}, {0., 0.1}, {0., -0.1}}, 0.3,
-                           MeanShiftKernel::Gaussian);
+  const auto g =
+      meanShift({{-0.1, 0.}, {0.1, 0.}, {0., 0.1}, {0., -0.1}}, 0.3, MeanShiftKernel::Gaussian);
   ASSERT_EQ(g.size(), 1u);
   EXPECT_NEAR(g[0].centre.norm(), 0., 1e-3);  // stops moving at 1e-3 * bandwidth
 }
@@ -94,12 +94,12 @@ TEST(FrontierFilter, KeepsATrueFrontierAndDropsTheRest) {
   ExplorationParams params;
   FrontierFilter filter(params);
   const std::vector<V> pts{
-      {4.98, 5.0}, {5.02, 5.1}, {5.0, 4.9},  // on the free/unknown border: a frontier
-      {2.5, 6.0},  {2.55, 6.0},              // deep in free space: explored
-      {8.0, 5.0},  {8.05, 5.0},              // deep in unknown space: isolated
-      {5.0, 1.2},  {5.05, 1.25},             // next to the wall: obstacle zone
-      {5.0, 8.0},  {5.02, 8.0},              // next to an invalid point
-      {2.05, 2.05},                          // the unknown pocket: low information gain
+      {4.98, 5.0},  {5.02, 5.1},  {5.0, 4.9},  // on the free/unknown border: a frontier
+      {2.5, 6.0},   {2.55, 6.0},               // deep in free space: explored
+      {8.0, 5.0},   {8.05, 5.0},               // deep in unknown space: isolated
+      {5.0, 1.2},   {5.05, 1.25},              // next to the wall: obstacle zone
+      {5.0, 8.0},   {5.02, 8.0},               // next to an invalid point
+      {2.05, 2.05},                            // the unknown pocket: low information gain
   };
   const auto out = filter.update(pts, *m, 1.0, {{5.1, 8.0}});
   ASSERT_EQ(out.size(), 1u);

@@ -13,7 +13,7 @@ using test::fillRect;
 using test::makeMap;
 
 TEST(PathCost, GoesAroundWallsAndReportsUnreachable) {
-  auto m = makeMap(100, 60, 0.1, Cell::Free);  // 10 x 6 m
+  auto m = makeMap(100, 60, 0.1, Cell::Free);        // 10 x 6 m
   fillRect(*m, 5.0, 0.0, 5.1, 5.0, Cell::Occupied);  // wall at x = 5 with a gap above y = 5
   const PathCostField f(*m, {2.55, 2.55});
   const double straight = (Eigen::Vector2d(7.55, 2.55) - Eigen::Vector2d(2.55, 2.55)).norm();

@@ -54,7 +54,9 @@ inline RobotState busyRobot(double x, double y, const Eigen::Vector2d& goal, dou
   return r;
 }
 
-inline Frontier frontier(double x, double y, double gain) { return {Eigen::Vector2d(x, y), gain}; }
+inline Frontier frontier(double x, double y, double gain) {
+  return {Eigen::Vector2d(x, y), gain};
+}
 
 /// Decisions of one type.
 inline std::vector<Decision> ofType(const std::vector<Decision>& ds, Decision::Type t) {

@@ -160,7 +160,8 @@ TEST(TmrrtStrategy, TwoIdleRobotsNeverGetTheSameFrontier) {
       std::set<std::pair<double, double>> points;
       for (const auto& x : d) points.insert({x.point.x(), x.point.y()});
       EXPECT_EQ(points.size(), d.size()) << "seed " << seed;
-      EXPECT_EQ(d.size(), radius > 0. ? 2u : 3u) << "seed " << seed;  // (2.1, 0) is 0.1 m from (2, 0)
+      EXPECT_EQ(d.size(), radius > 0. ? 2u : 3u)
+          << "seed " << seed;  // (2.1, 0) is 0.1 m from (2, 0)
     }
   }
   Fixture one;
@@ -170,8 +171,8 @@ TEST(TmrrtStrategy, TwoIdleRobotsNeverGetTheSameFrontier) {
 }
 
 TEST(TmrrtStrategy, RevenueUsesGoalsAssignedEarlierInTheCycle) {
-  // Both robots at the origin. Robot A (first in the shuffled order) takes F1 = (5, 0). For robot B,
-  // F2 = (5.5, 0) is 0.5 m from A's new goal: f = 0.5 / 18, R = -5.26, while F3 = (-10, 0) has
+  // Both robots at the origin. Robot A (first in the shuffled order) takes F1 = (5, 0). For robot
+  // B, F2 = (5.5, 0) is 0.5 m from A's new goal: f = 0.5 / 18, R = -5.26, while F3 = (-10, 0) has
   // f = 15 / 18, R = -2.5. With A's old goal (its position) instead, F2 would win (-2.84 vs -5).
   std::set<int> first_robot;
   for (unsigned seed = 0; seed < 20; ++seed) {

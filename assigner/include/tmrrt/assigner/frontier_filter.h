@@ -24,9 +24,9 @@ struct Frontier {
 enum class DropReason : int {
   Explored = 0,  ///< known free and no unknown cell within window_radius
   Obstacle,      ///< an occupied cell within inflation_radius (the inflated obstacle zone)
-  Isolated,      ///< no free cell within window_radius (all unknown: not reachable from known space)
-  Invalid,       ///< within invalid_distance of a point of the invalid list
-  LowGain,       ///< unknown area within gain_radius below min_info_gain
+  Isolated,  ///< no free cell within window_radius (all unknown: not reachable from known space)
+  Invalid,   ///< within invalid_distance of a point of the invalid list
+  LowGain,   ///< unknown area within gain_radius below min_info_gain
   Count
 };
 const char* toString(DropReason r);

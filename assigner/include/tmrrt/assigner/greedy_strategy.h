@@ -19,12 +19,13 @@ namespace tmrrt::assigner {
 /// Each robot plans at planner_frequency, and at once after its goal SUCCEEDED or failed, on its
 /// own map when RobotState::own_map is given (world frame), else on the merged map: frontiers by
 /// searchFrontiers (BFS from the robot through free cells, size >= min_frontier_size), those on the
-/// robot's blacklist dropped (within 5 cells per axis of a blacklisted goal), cost = potential_scale
-/// * min_distance - gain_scale * size, goal = the min-cost frontier's centroid. The same goal (exact
-/// equality, as explore_lite) is not re-sent; progress = the frontier's min_distance decreasing; a
-/// goal without progress for progress_timeout is blacklisted and the robot re-plans; a goal the
-/// navigator ABORTED (or REJECTED / LOST) is blacklisted. Blacklists are per robot and never shared
-/// (no MarkInvalid decisions); the filter's frontiers and input.invalid are not used.
+/// robot's blacklist dropped (within 5 cells per axis of a blacklisted goal), cost =
+/// potential_scale
+/// * min_distance - gain_scale * size, goal = the min-cost frontier's centroid. The same goal
+/// (exact equality, as explore_lite) is not re-sent; progress = the frontier's min_distance
+/// decreasing; a goal without progress for progress_timeout is blacklisted and the robot re-plans;
+/// a goal the navigator ABORTED (or REJECTED / LOST) is blacklisted. Blacklists are per robot and
+/// never shared (no MarkInvalid decisions); the filter's frontiers and input.invalid are not used.
 class GreedyStrategy : public AssignmentStrategy {
  public:
   GreedyStrategy() = default;
@@ -37,7 +38,9 @@ class GreedyStrategy : public AssignmentStrategy {
   std::size_t frontierCount(std::size_t i) const;
   /// Sum of frontierCount over the robots (0: greedy has nothing left to explore).
   std::size_t frontierCount() const;
-  const std::vector<Eigen::Vector2d>& blacklist(std::size_t i) const { return robots_.at(i).blacklist; }
+  const std::vector<Eigen::Vector2d>& blacklist(std::size_t i) const {
+    return robots_.at(i).blacklist;
+  }
   /// explore_lite's frontierCost [m-equivalent].
   double frontierCost(const GridFrontier& f) const;
 
@@ -46,9 +49,9 @@ class GreedyStrategy : public AssignmentStrategy {
     std::vector<Eigen::Vector2d> blacklist;
     bool has_prev_goal{false};
     Eigen::Vector2d prev_goal{0., 0.};
-    double prev_distance{std::numeric_limits<double>::infinity()};  ///< [m]
-    double last_progress{0.};                                      ///< [s]
-    double next_plan{-std::numeric_limits<double>::infinity()};    ///< [s]
+    double prev_distance{std::numeric_limits<double>::infinity()};        ///< [m]
+    double last_progress{0.};                                             ///< [s]
+    double next_plan{-std::numeric_limits<double>::infinity()};           ///< [s]
     double handled_goal_start{-std::numeric_limits<double>::infinity()};  ///< result handled
     std::size_t frontiers{0};
   };

@@ -1,7 +1,8 @@
 // Small read-only queries on the cleaned merged map used by the filter and the strategies:
-// information gain (unknown area in a disc), the discount area of rrt_exploration, and window tests.
-// A cell belongs to a disc of radius r around p when its centre is within r of p. Cells outside the
-// map count as unknown (Map2D::get), so a frontier at the edge of a growing map keeps its gain.
+// information gain (unknown area in a disc), the discount area of rrt_exploration, and window
+// tests. A cell belongs to a disc of radius r around p when its centre is within r of p. Cells
+// outside the map count as unknown (Map2D::get), so a frontier at the edge of a growing map keeps
+// its gain.
 #pragma once
 
 #include <Eigen/Core>
@@ -14,8 +15,8 @@ namespace tmrrt::assigner {
 double informationGain(const map2d::Map2D& map, const Eigen::Vector2d& p, double radius);
 
 /// Unknown area within `radius` of both p and q [m^2] (rrt_exploration's `discount`, in m^2).
-double sharedUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, const Eigen::Vector2d& q,
-                         double radius);
+double sharedUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p,
+                         const Eigen::Vector2d& q, double radius);
 
 /// Number of cells in `state` within `radius` of p (cells outside the map read as unknown).
 int countCells(const map2d::Map2D& map, const Eigen::Vector2d& p, double radius, map2d::Cell state);

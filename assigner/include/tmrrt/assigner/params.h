@@ -36,17 +36,17 @@ enum class UtilityInit { One, InfoGain };
 
 /// \brief TM-RRT assigner (Eqs. 1-4, Algorithms 1-2 of the paper).
 struct TmrrtParams {
-  double lambda{3.0};     ///< λ, weight of I·f (public code: info_multiplier) [1/m]
-  double rp_dist{18.0};   ///< relative-position distance of f (paper, simulation) [m]
-  double h_rad{3.0};      ///< hysteresis radius (public code: hysteresis_radius) [m]
-  double h_gain{3.0};     ///< hysteresis gain, > 1 (paper, simulation: h = 3)
-  double t_pm{8.0};       ///< adaptive duration, time per metre (paper's "k = 8") [s/m]
-  double z{10.0};         ///< distance above which the duration stops growing [m]
+  double lambda{3.0};    ///< λ, weight of I·f (public code: info_multiplier) [1/m]
+  double rp_dist{18.0};  ///< relative-position distance of f (paper, simulation) [m]
+  double h_rad{3.0};     ///< hysteresis radius (public code: hysteresis_radius) [m]
+  double h_gain{3.0};    ///< hysteresis gain, > 1 (paper, simulation: h = 3)
+  double t_pm{8.0};      ///< adaptive duration, time per metre (paper's "k = 8") [s/m]
+  double z{10.0};        ///< distance above which the duration stops growing [m]
   /// Distance below which the duration is t_pm alone [m]; unset = h_rad as printed in Eq. 4
   /// (the public code hard-codes 1 m).
   std::optional<double> duration_min_distance;
-  double own_history_radius{0.1};    ///< refuse a goal this close to the robot's own history [m]
-  double other_history_radius{0.3};  ///< ... to any goal of another robot's history [m]
+  double own_history_radius{0.1};     ///< refuse a goal this close to the robot's own history [m]
+  double other_history_radius{0.3};   ///< ... to any goal of another robot's history [m]
   double interrupt_near_factor{1.5};  ///< busy robot interruptible when d < factor * h_rad
   double interrupt_far_factor{1.5};   ///< ... or when d > factor * rp_dist
   /// A busy robot is not interruptible for this long after its goal was sent [s] (public code;
@@ -67,8 +67,8 @@ struct RrtParams {
 
 /// \brief explore_lite (Hörner) run independently on every robot; defaults of explore_lite.
 struct GreedyParams {
-  double potential_scale{3.0};    ///< weight of the distance to the frontier [1/m]
-  double gain_scale{1.0};         ///< weight of the frontier size [1/m]
+  double potential_scale{3.0};     ///< weight of the distance to the frontier [1/m]
+  double gain_scale{1.0};          ///< weight of the frontier size [1/m]
   double min_frontier_size{0.75};  ///< smallest frontier kept [m]
   double progress_timeout{30.0};   ///< blacklist the goal after this long without progress [s]
   double planner_frequency{1.0};   ///< replanning rate per robot [Hz]
@@ -86,10 +86,11 @@ struct UtilityParams {
 struct FilterParams {
   double bandwidth{0.3};  ///< mean-shift bandwidth [m]
   MeanShiftKernel kernel{MeanShiftKernel::Flat};
-  double gain_radius{0.5};       ///< radius of the filter's info-gain test [m] (ref: 0.5 * 1.0)
-  double min_info_gain{0.2};     ///< drop a centre whose unknown area within gain_radius is below [m^2]
+  double gain_radius{0.5};  ///< radius of the filter's info-gain test [m] (ref: 0.5 * 1.0)
+  double min_info_gain{
+      0.2};  ///< drop a centre whose unknown area within gain_radius is below [m^2]
   double inflation_radius{0.25};  ///< drop a centre within this distance of an occupied cell [m]
-  double window_radius{0.3};     ///< explored = no unknown cell within; isolated = no free cell [m]
+  double window_radius{0.3};  ///< explored = no unknown cell within; isolated = no free cell [m]
 };
 
 /// \brief The RRT frontier detectors (steering step, OMPL's "range").
@@ -104,8 +105,8 @@ struct ExplorationParams {
   double cycle_rate{20.0};        ///< decision cycles per second [Hz] (TM-RRT 3-robot launch)
   double info_radius{1.0};        ///< radius of the information gain I [m]
   CostMode cost_mode{CostMode::Euclidean};
-  double invalid_distance{0.5};   ///< a point this close to an invalid point is invalid [m]
-  double settle_time{10.0};       ///< done after this long without a valid frontier [s]
+  double invalid_distance{0.5};  ///< a point this close to an invalid point is invalid [m]
+  double settle_time{10.0};      ///< done after this long without a valid frontier [s]
   TmrrtParams tmrrt;
   RrtParams rrt;
   GreedyParams greedy;

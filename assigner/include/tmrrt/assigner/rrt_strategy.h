@@ -19,8 +19,9 @@ namespace tmrrt::assigner {
 /// here the input clock is compared, nothing blocks):
 ///  - a robot is busy while its goal is PENDING / ACTIVE; the others are available;
 ///  - I'_c = I_c - sum over every robot's assigned point g (its open goal, else its last goal, else
-///    its position at the first cycle - the reference's `assigned_point`) of the unknown area within
-///    info_radius of both c and g [m^2] (the reference subtracts 1 per cell from a value in m^2);
+///    its position at the first cycle - the reference's `assigned_point`) of the unknown area
+///    within info_radius of both c and g [m^2] (the reference subtracts 1 per cell from a value in
+///    m^2);
 ///  - for available robots, R = info_multiplier * I'_c * (hysteresis_gain if |x_r - c| <=
 ///    hysteresis_radius else 1) - |x_r - c|;
 ///  - if no robot is available, busy robots are scored the same way, except that a centroid within
@@ -45,7 +46,7 @@ class RrtStrategy : public AssignmentStrategy {
 
  private:
   RrtParams p_;
-  double info_radius_{1.0};  ///< [m]
+  double info_radius_{1.0};                                           ///< [m]
   double next_assignment_{-std::numeric_limits<double>::infinity()};  ///< [s]
   std::vector<Eigen::Vector2d> assigned_;  ///< last assigned point per robot
   std::vector<bool> has_assigned_;

@@ -55,9 +55,9 @@ struct RobotState {
 
 /// \brief Everything a strategy sees in one cycle.
 struct AssignmentInput {
-  double now{0.};                  ///< [s], the interface clock
-  std::vector<RobotState> robots;  ///< index = robot index of the RobotInterface
-  std::vector<Frontier> frontiers;  ///< the filter's output (centres with I)
+  double now{0.};                           ///< [s], the interface clock
+  std::vector<RobotState> robots;           ///< index = robot index of the RobotInterface
+  std::vector<Frontier> frontiers;          ///< the filter's output (centres with I)
   std::shared_ptr<const map2d::Map2D> map;  ///< the cleaned merged map (world frame)
   std::vector<Eigen::Vector2d> invalid;     ///< the invalid frontier list [m]
   std::mt19937* rng{nullptr};  ///< seeded by the caller; strategies draw from it (never null)
@@ -89,12 +89,13 @@ struct Decision {
   static Decision sendGoal(std::size_t robot, const Eigen::Vector2d& point, double deadline,
                            DecisionReason reason = DecisionReason::Assigned);
   static Decision cancel(std::size_t robot, DecisionReason reason);
-  static Decision markInvalid(std::size_t robot, const Eigen::Vector2d& point, DecisionReason reason);
+  static Decision markInvalid(std::size_t robot, const Eigen::Vector2d& point,
+                              DecisionReason reason);
 };
 
 /// Update `input` as executing `decisions` would: SendGoal opens the goal (has_goal, goal,
-/// goal_start = input.now, goal_deadline), Cancel closes it, MarkInvalid appends to the invalid list.
-/// Throws std::out_of_range for a robot index outside input.robots.
+/// goal_start = input.now, goal_deadline), Cancel closes it, MarkInvalid appends to the invalid
+/// list. Throws std::out_of_range for a robot index outside input.robots.
 void applyDecisions(AssignmentInput& input, const std::vector<Decision>& decisions);
 
 /// Throws std::invalid_argument naming the field on a null rng, a non-finite pose, goal, frontier

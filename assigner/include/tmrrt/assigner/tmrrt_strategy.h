@@ -21,14 +21,15 @@ namespace tmrrt::assigner {
 /// navigator reported ABORTED / REJECTED / LOST -> the goal goes to the invalid list and the robot
 /// is released (idle).
 ///
-/// assign() (Algorithm 2): robots in an order shuffled with input.rng. A busy robot is skipped while
-/// it is within non_interrupt_time of its goal start, or when near_factor * h_rad < |x_r - x_g'| <=
-/// far_factor * rp_dist. Otherwise its frontiers are ranked by R = lambda h I f - C (descending) and
-/// the first that passes the three memory checks - not within invalid_distance of an invalid point,
-/// not within own_history_radius of the robot's own goal history, not within other_history_radius of
-/// another robot's history or current goal - is sent with t_ge = now + k and added to the robot's
-/// history. f uses the other robots' current goals (an idle robot's goal is its position) including
-/// goals assigned earlier in the same cycle; a frontier is given to at most one robot per cycle.
+/// assign() (Algorithm 2): robots in an order shuffled with input.rng. A busy robot is skipped
+/// while it is within non_interrupt_time of its goal start, or when near_factor * h_rad < |x_r -
+/// x_g'| <= far_factor * rp_dist. Otherwise its frontiers are ranked by R = lambda h I f - C
+/// (descending) and the first that passes the three memory checks - not within invalid_distance of
+/// an invalid point, not within own_history_radius of the robot's own goal history, not within
+/// other_history_radius of another robot's history or current goal - is sent with t_ge = now + k
+/// and added to the robot's history. f uses the other robots' current goals (an idle robot's goal
+/// is its position) including goals assigned earlier in the same cycle; a frontier is given to at
+/// most one robot per cycle.
 class TmrrtStrategy : public AssignmentStrategy {
  public:
   TmrrtStrategy() = default;
