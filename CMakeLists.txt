@@ -43,7 +43,7 @@ endif()
 
 if(TMRRT_ROS)
   set(tmrrt_include_dirs "")
-  foreach(component map2d ompl_frontier octomap_merge assigner sim)
+  foreach(component map2d ompl_frontier octomap_merge assigner sim explore)
     if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${component}/include)
       list(APPEND tmrrt_include_dirs ${component}/include)
     endif()
@@ -70,7 +70,7 @@ if(TMRRT_FUZZ)
 endif()
 
 # --- components, in dependency order (lowest first) ------------------------------------------------
-foreach(component map2d ompl_frontier octomap_merge assigner sim)
+foreach(component map2d ompl_frontier octomap_merge assigner sim explore)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

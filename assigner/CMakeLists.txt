@@ -26,3 +26,11 @@ tmrrt_add_library(tmrrt_assigner
   PUBLIC_DEPS tmrrt_robot_interface tmrrt_map2d Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp ${OMPL_LIBRARIES})
 target_include_directories(tmrrt_assigner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+
+# tmrrt_pipeline: the exploration pipeline (merge -> cleanup -> detectors -> filter -> assignment)
+# driven through the robot interface, and its combined configuration.
+tmrrt_add_library(tmrrt_pipeline
+  INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include
+  SOURCES src/pipeline_config.cpp src/exploration_system.cpp
+  PUBLIC_DEPS tmrrt_assigner tmrrt_octomap_merge tmrrt_ompl_frontier
+  PRIVATE_DEPS yaml-cpp)

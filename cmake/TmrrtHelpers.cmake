@@ -24,7 +24,8 @@ function(tmrrt_add_executable name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
-  target_compile_definitions(${name} PRIVATE TMRRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE TMRRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             TMRRT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   tmrrt_target_settings(${name})
 endfunction()
 

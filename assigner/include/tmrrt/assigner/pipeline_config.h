@@ -1,0 +1,51 @@
+// The whole configuration of one exploration system: the decision logic (ExplorationParams), the
+// map merger and cleanup (octomap_merge::MergeParams) and the pipeline's own rates and fault
+// handling. One YAML file holds all three (config/sim.yaml): the sections `merge:` and `pipeline:`
+// are read here, everything else by loadParams()'s rules. The ROS nodelets read the same keys from
+// rosparam, so names, defaults and validation are identical by construction.
+#pragma once
+
+#include <string>
+
+#include "tmrrt/assigner/params.h"
+#include "tmrrt/octomap_merge/params.h"
+
+namespace tmrrt::assigner {
+
+/// Where the robots' transforms to the merged frame come from.
+enum class PoseMode {
+  Known,     ///< RobotInterface::initialPose (the reference merger's init_pose parameters)
+  Estimate,  ///< feature-based estimation by the merger, even when initial poses are known
+};
+
+/// \brief Rates and fault handling of the pipeline (ExplorationSystem).
+struct PipelineParams {
+  double merge_rate{4.0};  ///< map merges per second [Hz] (reference merger: 4)
+  /// RRT iterations per second of the global detector [1/s] (reference: 100 Hz, one each).
+  double global_iterations_per_s{100.0};
+  double local_iterations_per_s{100.0};  ///< ... of each robot's local detector [1/s]
+  PoseMode poses{PoseMode::Known};
+  /// A robot whose pose has not been updated for this long [s] is treated as lost: skipped by
+  /// the assigner, its goal released for the others, its map kept in the merge.
+  double robot_timeout{5.0};
+
+  void validate() const;  ///< throws ParamError naming the key ("pipeline.merge_rate")
+};
+
+/// \brief Everything one exploration system reads.
+struct PipelineConfig {
+  ExplorationParams exploration;
+  octomap_merge::MergeParams merge;
+  PipelineParams pipeline;
+};
+
+/// Parse YAML text; unknown keys, wrong types and out-of-range values throw ParamError naming the
+/// key (and `file`).
+PipelineConfig pipelineConfigFromYamlString(const std::string& yaml, const std::string& file = "");
+/// Load a YAML file (ParamError with the file name when it cannot be read or parsed).
+PipelineConfig loadPipelineConfig(const std::string& path);
+/// Apply one override "key=value" (dotted key, e.g. "tmrrt.rp_dist=13") to YAML text; throws
+/// ParamError when the override is not of that form.
+std::string applyOverride(const std::string& yaml, const std::string& assignment);
+
+}  // namespace tmrrt::assigner

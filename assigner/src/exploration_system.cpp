@@ -1,0 +1,296 @@
+#include "tmrrt/assigner/exploration_system.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "tmrrt/assigner/strategy_registry.h"
+#include "tmrrt/octomap_merge/map_merger.h"
+#include "tmrrt/ompl_frontier/rrt_frontier.h"
+
+namespace tmrrt::assigner {
+namespace {
+
+octomap_merge::Pose2D toMerge(const Pose2D& p) {
+  return {p.x, p.y, p.yaw};
+}
+Pose2D fromMerge(const octomap_merge::Pose2D& p) {
+  return {p.x, p.y, p.yaw};
+}
+
+bool finitePose(const Pose2D& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
+}
+
+}  // namespace
+
+ExplorationSystem::ExplorationSystem(RobotInterface& robots, const PipelineConfig& config,
+                                     std::uint32_t seed)
+    : ExplorationSystem(robots, config, seed, makeStrategy(config.exploration.strategy)) {}
+
+ExplorationSystem::ExplorationSystem(RobotInterface& robots, const PipelineConfig& config,
+                                     std::uint32_t seed,
+                                     std::unique_ptr<AssignmentStrategy> strategy)
+    : robots_(robots), config_(config), seed_(seed), rng_(seed) {
+  config_.exploration.validate();
+  config_.pipeline.validate();
+  merger_ = std::make_unique<octomap_merge::MapMerger>(config_.merge);
+  filter_.configure(config_.exploration);
+  configureStrategy(std::move(strategy));
+  reset();
+}
+
+ExplorationSystem::~ExplorationSystem() = default;
+
+void ExplorationSystem::configureStrategy(std::unique_ptr<AssignmentStrategy> strategy) {
+  if (!strategy) throw std::invalid_argument("ExplorationSystem: no assignment strategy");
+  strategy->configure(config_.exploration);
+  strategy_ = std::move(strategy);
+}
+
+void ExplorationSystem::reset() {
+  const std::size_t n = robots_.robotCount();
+  merger_ = std::make_unique<octomap_merge::MapMerger>(config_.merge);
+  global_.reset();
+  locals_.clear();
+  locals_.resize(n);
+  filter_.reset();
+  strategy_->reset();
+  rng_.seed(seed_);
+  states_.assign(n, RobotState{});
+  for (std::size_t i = 0; i < n; ++i) states_[i].name = robots_.robotName(i);
+  lost_.assign(n, false);
+  world_poses_.assign(n, std::nullopt);
+  fed_maps_.assign(n, nullptr);
+  local_budget_.assign(n, 0.);
+  frontiers_.clear();
+  invalid_.clear();
+  last_detections_.clear();
+  counters_ = {};
+  last_merge_ = -1e300;
+  last_detect_ = -1.;
+  global_budget_ = 0.;
+  have_map_ = false;
+  last_frontier_time_ = -1.;
+  done_ = false;
+  done_time_ = -1.;
+}
+
+CycleReport ExplorationSystem::cycle() {
+  const double now = robots_.now();
+  CycleReport report;
+  report.time = now;
+  report.merged = updateMaps(now);
+  const std::vector<Eigen::Vector2d> points = detect(now);
+  report.detected = points.size();
+  report.frontiers = filter(points, now).size();
+  report.decisions = assign(now);
+  report.left_out = merger_->result().left_out;
+  ++counters_.cycles;
+  return report;
+}
+
+bool ExplorationSystem::updateMaps(double now) {
+  if (now - last_merge_ < 1. / config_.pipeline.merge_rate) return false;
+  last_merge_ = now;
+  for (std::size_t i = 0; i < fed_maps_.size(); ++i) {
+    const MapSnapshot snap = robots_.map(i);
+    if (snap.map && snap.map.get() == fed_maps_[i]) continue;  // same object: revision tells
+    std::optional<octomap_merge::Pose2D> init;
+    if (config_.pipeline.poses == PoseMode::Known) {
+      const std::optional<Pose2D> p = robots_.initialPose(i);
+      if (p && finitePose(*p)) init = toMerge(*p);
+    }
+    merger_->setRobot(i, snap.map, init);
+    fed_maps_[i] = snap.map.get();
+  }
+  const octomap_merge::MergeResult& result = merger_->merge(now);
+  ++counters_.merges;
+  if (result.grid_changed) {
+    // The merged grid grew: the detectors' state spaces cover the old rectangle.
+    global_.reset();
+    for (auto& l : locals_) l.reset();
+  }
+  const bool any_merged = result.left_out.size() < result.robots.size();
+  if (any_merged && !have_map_) last_frontier_time_ = now;
+  have_map_ = have_map_ || any_merged;
+  return true;
+}
+
+std::shared_ptr<const map2d::Map2D> ExplorationSystem::cleanedSnapshot() const {
+  // Non-owning: the merger owns the map and updates it in place only inside updateMaps().
+  return std::shared_ptr<const map2d::Map2D>(std::shared_ptr<const map2d::Map2D>(), &cleanedMap());
+}
+
+std::vector<Eigen::Vector2d> ExplorationSystem::detect(double now) {
+  std::vector<Eigen::Vector2d> points;
+  if (!have_map_ || cleanedMap().empty()) return points;
+  const double dt = last_detect_ < 0. ? 1. / config_.exploration.cycle_rate : now - last_detect_;
+  last_detect_ = now;
+  if (dt <= 0.) return points;
+  refreshRobots(now);
+  const auto map = cleanedSnapshot();
+
+  auto run = [&](std::unique_ptr<ompl_frontier::RRTFrontier>& det, bool local, double eta,
+                 const Eigen::Vector2d& root, double& budget, double rate, std::uint32_t seed) {
+    budget += rate * dt;
+    const auto iterations = static_cast<std::size_t>(budget);
+    budget -= static_cast<double>(iterations);
+    if (!det) {
+      det = std::make_unique<ompl_frontier::RRTFrontier>(map);
+      det->setRange(eta);
+      det->setLocal(local);
+      det->setMaxFrontiers(0);
+      det->setSeed(seed);
+      det->setRobotPose(root);
+    } else {
+      det->setMap(map);
+      if (local) det->setRobotPose(root);
+    }
+    if (iterations == 0) return;
+    const std::vector<Eigen::Vector2d> found = det->detect(iterations);
+    points.insert(points.end(), found.begin(), found.end());
+  };
+
+  const auto& d = config_.exploration.detector;
+  for (std::size_t i = 0; i < world_poses_.size(); ++i) {
+    if (!world_poses_[i] || lost_[i]) continue;
+    const Eigen::Vector2d p(world_poses_[i]->x, world_poses_[i]->y);
+    run(global_, false, d.global_eta, p, global_budget_, config_.pipeline.global_iterations_per_s,
+        seed_ * 7919u + 1u);
+    break;  // the global tree is rooted once, at the first robot with a pose
+  }
+  for (std::size_t i = 0; i < world_poses_.size(); ++i) {
+    if (!world_poses_[i] || lost_[i]) continue;
+    const Eigen::Vector2d p(world_poses_[i]->x, world_poses_[i]->y);
+    run(locals_[i], true, d.local_eta, p, local_budget_[i], config_.pipeline.local_iterations_per_s,
+        seed_ * 7919u + 101u + static_cast<std::uint32_t>(i));
+  }
+  last_detections_ = points;
+  return points;
+}
+
+const std::vector<Frontier>& ExplorationSystem::filter(const std::vector<Eigen::Vector2d>& points,
+                                                       double now) {
+  if (!have_map_) return frontiers_;
+  frontiers_ = filter_.update(points, cleanedMap(), now, invalid_);
+  if (!frontiers_.empty()) {
+    last_frontier_time_ = now;
+  } else if (!done_ && last_frontier_time_ >= 0. &&
+             now - last_frontier_time_ >= config_.exploration.settle_time) {
+    done_ = true;
+    done_time_ = now;
+  }
+  return frontiers_;
+}
+
+void ExplorationSystem::refreshRobots(double now) {
+  for (std::size_t i = 0; i < states_.size(); ++i) {
+    RobotState& s = states_[i];
+    const std::optional<PoseStamped2D> pose = robots_.pose(i);
+    const bool fresh = pose && finitePose(pose->pose) &&
+                       now - pose->stamp <= config_.pipeline.robot_timeout &&
+                       robots_.navigatorAvailable(i);
+    world_poses_[i].reset();
+    if (pose && finitePose(pose->pose)) {
+      const auto w = merger_->mapToWorld(i, toMerge(pose->pose));
+      if (w) world_poses_[i] = fromMerge(*w);
+    }
+    if (!fresh && !lost_[i]) {
+      lost_[i] = true;
+      ++counters_.robots_lost;
+      s.has_goal = false;  // free its goal for the others; its map stays in the merge
+      // TODO(lead): strategy_->releaseRobot(i) once strategies expose it.
+    } else if (fresh && lost_[i]) {
+      lost_[i] = false;
+      ++counters_.robots_recovered;
+    }
+    const StatusStamped status = robots_.goalStatus(i);
+    s.status = status.status;
+    s.status_stamp = status.stamp;
+    s.has_pose = !lost_[i] && world_poses_[i].has_value();
+    if (world_poses_[i]) s.pose = *world_poses_[i];
+  }
+}
+
+std::vector<Decision> ExplorationSystem::assign(double now) {
+  refreshRobots(now);
+  if (!have_map_) return {};
+  AssignmentInput input;
+  input.now = now;
+  input.robots = states_;
+  input.frontiers = frontiers_;
+  input.map = cleanedSnapshot();
+  input.invalid = invalid_;
+  input.rng = &rng_;
+  const std::vector<Decision> decisions = strategy_->step(input);
+  states_ = std::move(input.robots);
+  invalid_ = std::move(input.invalid);
+  execute(decisions, now);
+  return decisions;
+}
+
+void ExplorationSystem::execute(const std::vector<Decision>& decisions, double now) {
+  (void)now;
+  for (const Decision& d : decisions) {
+    if (d.robot >= states_.size()) continue;
+    RobotState& s = states_[d.robot];
+    switch (d.type) {
+      case Decision::Type::SendGoal: {
+        const auto goal = merger_->worldToMap(
+            d.robot,
+            octomap_merge::Pose2D{d.point.x(), d.point.y(),
+                                  std::atan2(d.point.y() - s.pose.y, d.point.x() - s.pose.x)});
+        if (!goal || !robots_.sendGoal(d.robot, fromMerge(*goal))) {
+          ++counters_.send_failures;
+          s.has_goal = false;
+          break;
+        }
+        ++counters_.goals_sent;
+        if (d.reason == DecisionReason::Reassigned) ++counters_.reassignments;
+        break;
+      }
+      case Decision::Type::Cancel:
+        if (isBusy(robots_.goalStatus(d.robot).status)) robots_.cancelGoal(d.robot);
+        if (d.reason == DecisionReason::Timeout) ++counters_.timeouts;
+        if (d.reason == DecisionReason::NavigatorFailure) ++counters_.navigator_failures;
+        break;
+      case Decision::Type::MarkInvalid:
+        break;  // applyDecisions already appended it to the invalid list
+    }
+  }
+}
+
+const map2d::Map2D& ExplorationSystem::mergedMap() const {
+  return merger_->map();
+}
+
+const map2d::Map2D& ExplorationSystem::cleanedMap() const {
+  const map2d::Map2D* cleaned = merger_->cleanedMap();
+  return cleaned != nullptr ? *cleaned : merger_->map();
+}
+
+const octomap_merge::MergeResult& ExplorationSystem::mergeResult() const {
+  return merger_->result();
+}
+
+std::vector<RobotView> ExplorationSystem::robots() const {
+  std::vector<RobotView> out(states_.size());
+  for (std::size_t i = 0; i < states_.size(); ++i) {
+    out[i].name = states_[i].name;
+    out[i].lost = lost_[i];
+    out[i].world_pose = world_poses_[i];
+    out[i].state = states_[i];
+  }
+  return out;
+}
+
+const ompl_frontier::RRTFrontier* ExplorationSystem::localDetector(std::size_t i) const {
+  return i < locals_.size() ? locals_[i].get() : nullptr;
+}
+
+std::optional<Eigen::Vector2d> ExplorationSystem::currentGoal(std::size_t i) const {
+  if (i >= states_.size() || !states_[i].has_goal) return std::nullopt;
+  return states_[i].goal;
+}
+
+}  // namespace tmrrt::assigner

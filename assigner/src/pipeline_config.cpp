@@ -1,0 +1,229 @@
+#include "tmrrt/assigner/pipeline_config.h"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+namespace tmrrt::assigner {
+namespace {
+
+using Reader = std::function<void(const YAML::Node&)>;
+
+/// Strict reader of one YAML section: every key must be known; values are converted with the key
+/// named in every error.
+class Section {
+ public:
+  Section(std::string prefix, std::string file)
+      : prefix_(std::move(prefix)), file_(std::move(file)) {}
+
+  void number(const std::string& key, double& target) {
+    readers_[key] = [this, key, &target](const YAML::Node& n) {
+      try {
+        target = n.as<double>();
+      } catch (const YAML::Exception&) {
+        throw ParamError(full(key), "must be a number", file_);
+      }
+      if (!std::isfinite(target)) throw ParamError(full(key), "must be finite", file_);
+    };
+  }
+  void integer(const std::string& key, int& target) {
+    readers_[key] = [this, key, &target](const YAML::Node& n) {
+      try {
+        target = n.as<int>();
+      } catch (const YAML::Exception&) {
+        throw ParamError(full(key), "must be an integer", file_);
+      }
+    };
+  }
+  void flag(const std::string& key, bool& target) {
+    readers_[key] = [this, key, &target](const YAML::Node& n) {
+      try {
+        target = n.as<bool>();
+      } catch (const YAML::Exception&) {
+        throw ParamError(full(key), "must be true or false", file_);
+      }
+    };
+  }
+  template <typename E>
+  void choice(const std::string& key, E& target, std::map<std::string, E> options) {
+    readers_[key] = [this, key, &target, options](const YAML::Node& n) {
+      std::string s;
+      try {
+        s = n.as<std::string>();
+      } catch (const YAML::Exception&) {
+        throw ParamError(full(key), "must be a string", file_);
+      }
+      const auto it = options.find(s);
+      if (it == options.end()) {
+        std::string names;
+        for (const auto& [name, value] : options) names += (names.empty() ? "" : " | ") + name;
+        throw ParamError(full(key), "'" + s + "' is not one of " + names, file_);
+      }
+      target = it->second;
+    };
+  }
+  void section(const std::string& key, Section& sub) {
+    readers_[key] = [&sub](const YAML::Node& n) { sub.read(n); };
+  }
+
+  void read(const YAML::Node& node) const {
+    if (!node.IsMap()) throw ParamError(prefix_, "must be a mapping of keys", file_);
+    for (const auto& kv : node) {
+      const std::string key = kv.first.as<std::string>();
+      const auto it = readers_.find(key);
+      if (it == readers_.end()) throw ParamError(full(key), "unknown parameter", file_);
+      it->second(kv.second);
+    }
+  }
+
+  std::string full(const std::string& key) const { return prefix_ + "." + key; }
+
+ private:
+  std::string prefix_;
+  std::string file_;
+  std::map<std::string, Reader> readers_;
+};
+
+/// Run a struct's validate() and turn its std::invalid_argument into a ParamError.
+template <typename T>
+void validateAs(const T& params, const std::string& prefix, const std::string& file) {
+  try {
+    params.validate();
+  } catch (const ParamError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    throw ParamError(prefix, e.what(), file);
+  }
+}
+
+void readMerge(const YAML::Node& node, octomap_merge::MergeParams& m, const std::string& file) {
+  using octomap_merge::FeatureType;
+  using octomap_merge::FusionMode;
+  Section merge("merge", file);
+  Section cleanup("merge.cleanup", file);
+  Section estimation("merge.estimation", file);
+  merge.number("resolution", m.resolution);
+  merge.number("grow_step_m", m.grow_step_m);
+  merge.choice<FusionMode>("fusion", m.fusion,
+                           {{"max", FusionMode::Max}, {"logodds", FusionMode::LogOdds}});
+  merge.section("cleanup", cleanup);
+  merge.section("estimation", estimation);
+  cleanup.flag("enabled", m.cleanup.enabled);
+  cleanup.integer("iterations", m.cleanup.iterations);
+  cleanup.integer("kernel_size", m.cleanup.kernel_size);
+  estimation.choice<FeatureType>("feature", m.estimation.feature,
+                                 {{"orb", FeatureType::Orb}, {"akaze", FeatureType::Akaze}});
+  estimation.number("min_confidence", m.estimation.min_confidence);
+  estimation.integer("min_inliers", m.estimation.min_inliers);
+  estimation.number("min_inlier_ratio", m.estimation.min_inlier_ratio);
+  estimation.number("period_s", m.estimation.period_s);
+  merge.read(node);
+  validateAs(m, "merge", file);
+}
+
+void readPipeline(const YAML::Node& node, PipelineParams& p, const std::string& file) {
+  Section s("pipeline", file);
+  s.number("merge_rate", p.merge_rate);
+  s.number("global_iterations_per_s", p.global_iterations_per_s);
+  s.number("local_iterations_per_s", p.local_iterations_per_s);
+  s.choice<PoseMode>("poses", p.poses,
+                     {{"known", PoseMode::Known}, {"estimate", PoseMode::Estimate}});
+  s.number("robot_timeout", p.robot_timeout);
+  s.read(node);
+  try {
+    p.validate();
+  } catch (const ParamError& e) {
+    throw ParamError(e.key(), e.what(), file);
+  }
+}
+
+}  // namespace
+
+void PipelineParams::validate() const {
+  auto positive = [](const char* key, double v) {
+    if (!(v > 0.) || !std::isfinite(v)) throw ParamError(key, "must be finite and > 0");
+  };
+  positive("pipeline.merge_rate", merge_rate);
+  positive("pipeline.robot_timeout", robot_timeout);
+  if (!(global_iterations_per_s >= 0.) || !std::isfinite(global_iterations_per_s))
+    throw ParamError("pipeline.global_iterations_per_s", "must be finite and >= 0");
+  if (!(local_iterations_per_s >= 0.) || !std::isfinite(local_iterations_per_s))
+    throw ParamError("pipeline.local_iterations_per_s", "must be finite and >= 0");
+}
+
+PipelineConfig pipelineConfigFromYamlString(const std::string& yaml, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw ParamError("", std::string("not valid YAML: ") + e.what(), file);
+  }
+  PipelineConfig config;
+  if (root.IsNull()) return config;
+  if (!root.IsMap()) throw ParamError("", "the configuration must be a YAML mapping", file);
+
+  YAML::Node rest(YAML::NodeType::Map);
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "merge")
+      readMerge(kv.second, config.merge, file);
+    else if (key == "pipeline")
+      readPipeline(kv.second, config.pipeline, file);
+    else
+      rest[key] = kv.second;
+  }
+  std::ostringstream text;
+  text << rest;
+  config.exploration = paramsFromYamlString(rest.size() == 0 ? std::string() : text.str(), file);
+  return config;
+}
+
+PipelineConfig loadPipelineConfig(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ParamError("", "cannot open the configuration file", path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return pipelineConfigFromYamlString(buffer.str(), path);
+}
+
+std::string applyOverride(const std::string& yaml, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == assignment.size())
+    throw ParamError(assignment, "an override must look like key=value (e.g. tmrrt.rp_dist=13)");
+  const std::string key = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  YAML::Node root;
+  try {
+    root = yaml.empty() ? YAML::Node(YAML::NodeType::Map) : YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw ParamError("", std::string("not valid YAML: ") + e.what());
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  // Walk (and create) the nested mappings of the dotted key.
+  std::vector<std::string> parts;
+  std::stringstream ks(key);
+  for (std::string part; std::getline(ks, part, '.');) {
+    if (part.empty()) throw ParamError(key, "empty component in the dotted key");
+    parts.push_back(part);
+  }
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node child = chain.back()[parts[i]];
+    if (!child.IsDefined() || child.IsNull()) {
+      chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      child = chain.back()[parts[i]];
+    }
+    if (!child.IsMap()) throw ParamError(key, "'" + parts[i] + "' is not a section");
+    chain.push_back(child);
+  }
+  chain.back()[parts.back()] = YAML::Load(value);
+  std::ostringstream out;
+  out << root;
+  return out.str();
+}
+
+}  // namespace tmrrt::assigner

@@ -1,0 +1,10 @@
+# tmrrt_explore_lib: simulated exploration episodes (sim/ + the pipeline), fault schedules and the
+# batch results; the tmrrt_explore tool.
+tmrrt_add_library(tmrrt_explore_lib
+  INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include
+  SOURCES src/episode.cpp src/fault_schedule.cpp src/summary.cpp
+  PUBLIC_DEPS tmrrt_pipeline tmrrt_sim
+  PRIVATE_DEPS yaml-cpp)
+
+tmrrt_add_executable(tmrrt_explore SOURCES tools/tmrrt_explore.cpp
+  DEPS tmrrt_explore_lib Threads::Threads ${OMPL_LIBRARIES})

@@ -1,0 +1,53 @@
+// One exploration episode in the simulator: a Simulation (sim/) driven by an ExplorationSystem
+// (assigner/) through the robot interface, with the pipeline cycling at exploration.cycle_rate on
+// the simulated clock. Used by tmrrt_explore, the benchmarks and the end-to-end tests.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "tmrrt/assigner/pipeline_config.h"
+#include "tmrrt/sim/metrics.h"
+#include "tmrrt/sim/scenario.h"
+
+namespace tmrrt::explore {
+
+/// \brief What to run.
+struct EpisodeSpec {
+  std::string map;                 ///< map_server YAML path or a name in maps_dir
+  std::string maps_dir;            ///< where map names are looked up
+  std::size_t robots{3};
+  std::string starts{"close"};     ///< start set of the map: close | far
+  assigner::PipelineConfig config;
+  sim::SimConfig sim;              ///< starts are filled from the map's start set
+  std::uint64_t seed{1};
+  std::string faults;              ///< fault schedule (see fault_schedule.h); "" = none
+  std::string png;                 ///< picture of the end of the episode ("" = none)
+  std::string video;               ///< video of the episode ("" = none)
+  double video_period{2.};         ///< [s] of simulated time per frame
+};
+
+/// \brief What an episode produced (the fields of summary.json's "runs").
+struct EpisodeResult {
+  std::uint64_t seed{0};
+  sim::EpisodeMetrics metrics;
+  bool completed{false};  ///< reached 99 % coverage
+  bool stuck{false};      ///< hit the time cap without 99 % coverage
+  double done_s{-1.};     ///< when the system declared itself done [s]
+  std::size_t goals{0}, aborted{0}, timeouts{0};
+  double wall_s{0.};      ///< wall-clock duration of the episode [s] (measured by the caller)
+  std::vector<std::string> log;  ///< notable events (faults noticed, robots lost/recovered)
+};
+
+/// Run one episode to the system's "done", to 99 % coverage when `stop_at_99` is set, or to the
+/// time cap. `on_cycle` (optional) is called after every pipeline cycle.
+EpisodeResult runEpisode(const EpisodeSpec& spec, bool stop_at_99 = false,
+                         const std::function<void(double)>& on_cycle = nullptr);
+
+/// Split a combined YAML configuration into the exploration part and the optional `sim:` section.
+void splitConfig(const std::string& yaml, const std::string& file, assigner::PipelineConfig& config,
+                 sim::SimConfig& sim);
+
+}  // namespace tmrrt::explore

@@ -1,0 +1,97 @@
+#include "tmrrt/explore/episode.h"
+
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "tmrrt/assigner/exploration_system.h"
+#include "tmrrt/explore/fault_schedule.h"
+#include "tmrrt/sim/simulation.h"
+
+namespace tmrrt::explore {
+
+void splitConfig(const std::string& yaml, const std::string& file, assigner::PipelineConfig& config,
+                 sim::SimConfig& sim) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw assigner::ParamError("", std::string("not valid YAML: ") + e.what(), file);
+  }
+  if (root.IsMap() && root["sim"]) {
+    try {
+      sim = sim::parseConfig(root["sim"]);
+    } catch (const std::invalid_argument& e) {
+      throw assigner::ParamError("sim", e.what(), file);
+    }
+    root.remove("sim");
+    std::ostringstream rest;
+    rest << root;
+    config = assigner::pipelineConfigFromYamlString(root.size() == 0 ? "" : rest.str(), file);
+  } else {
+    config = assigner::pipelineConfigFromYamlString(yaml, file);
+  }
+}
+
+EpisodeResult runEpisode(const EpisodeSpec& spec, bool stop_at_99,
+                         const std::function<void(double)>& on_cycle) {
+  sim::Scenario scenario = sim::makeScenario(spec.map, spec.maps_dir, spec.robots, spec.starts, spec.sim);
+  sim::Simulation sim(scenario.world, scenario.config, spec.seed);
+  if (!spec.video.empty()) sim.recordVideo(spec.video, spec.video_period);
+
+  EpisodeResult result;
+  result.seed = spec.seed;
+  FaultSchedule faults = parseFaultSchedule(spec.faults, sim.robotCount());
+  faults.install(sim, result.log);
+
+  assigner::ExplorationSystem system(sim.interface(), spec.config,
+                                     static_cast<std::uint32_t>(spec.seed * 2654435761u));
+  const double period = 1. / spec.config.exploration.cycle_rate;
+  double next_cycle = 0.;
+  std::size_t lost_seen = 0, recovered_seen = 0;
+  while (!sim.capReached()) {
+    if (sim.time() + 1e-9 >= next_cycle) {
+      next_cycle += period;
+      const assigner::CycleReport report = system.cycle();
+      for (const assigner::Decision& d : report.decisions)
+        if (d.type == assigner::Decision::Type::Cancel && d.reason == assigner::DecisionReason::Timeout)
+          sim.countGoalTimeout(d.robot);
+      const auto& c = system.counters();
+      if (c.robots_lost != lost_seen || c.robots_recovered != recovered_seen) {
+        for (const auto& r : system.robots()) {
+          std::ostringstream line;
+          line.precision(1);
+          line << std::fixed << "t=" << sim.time() << " s: " << r.name << (r.lost ? " lost" : " ok");
+          if (c.robots_lost != lost_seen && r.lost) result.log.push_back(line.str());
+        }
+        if (c.robots_recovered != recovered_seen) {
+          std::ostringstream line;
+          line.precision(1);
+          line << std::fixed << "t=" << sim.time() << " s: a lost robot is back";
+          result.log.push_back(line.str());
+        }
+        lost_seen = c.robots_lost;
+        recovered_seen = c.robots_recovered;
+      }
+      if (on_cycle) on_cycle(sim.time());
+      if (system.done()) {
+        sim.markDone();
+        break;
+      }
+      if (stop_at_99 && sim.t99() >= 0.) break;
+    }
+    sim.step();
+  }
+
+  result.metrics = sim.metrics();
+  result.completed = result.metrics.t99 >= 0.;
+  result.stuck = !result.completed && sim.capReached();
+  result.done_s = system.doneTime();
+  result.goals = system.counters().goals_sent;
+  result.aborted = result.metrics.goals_aborted + result.metrics.goals_rejected;
+  result.timeouts = system.counters().timeouts;
+  if (!spec.png.empty()) sim.render(spec.png);
+  return result;
+}
+
+}  // namespace tmrrt::explore

@@ -1,0 +1,177 @@
+#include "tmrrt/explore/summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <locale>
+#include <sstream>
+
+namespace tmrrt::explore {
+namespace {
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream s;
+  s.imbue(std::locale::classic());
+  s << std::setprecision(10) << v;
+  return s.str();
+}
+
+/// -1 marks "did not happen" in the metrics: JSON null.
+std::string event(double v) { return v < 0. ? "null" : num(v); }
+
+std::string str(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      out += ' ';
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string statsJson(const std::vector<double>& values) {
+  const Stats s = stats(values);
+  return "{\"mean\": " + num(s.n ? s.mean : NAN) + ", \"std\": " + num(s.n ? s.std : NAN) +
+         ", \"median\": " + num(s.n ? s.median : NAN) + ", \"n\": " + std::to_string(s.n) + "}";
+}
+
+template <typename F>
+std::vector<double> column(const std::vector<EpisodeResult>& runs, F f) {
+  std::vector<double> v;
+  for (const auto& r : runs) v.push_back(f(r));
+  return v;
+}
+
+}  // namespace
+
+Stats stats(std::vector<double> values) {
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+               values.end());
+  Stats s;
+  s.n = values.size();
+  if (values.empty()) return s;
+  double sum = 0.;
+  for (double v : values) sum += v;
+  s.mean = sum / static_cast<double>(s.n);
+  double sq = 0.;
+  for (double v : values) sq += (v - s.mean) * (v - s.mean);
+  s.std = s.n > 1 ? std::sqrt(sq / static_cast<double>(s.n - 1)) : 0.;
+  std::sort(values.begin(), values.end());
+  s.median = s.n % 2 ? values[s.n / 2] : 0.5 * (values[s.n / 2 - 1] + values[s.n / 2]);
+  return s;
+}
+
+std::string summaryJson(const BatchInfo& info, const std::vector<EpisodeResult>& runs) {
+  std::ostringstream o;
+  o << "{\n  \"map\": " << str(info.map) << ",\n  \"strategy\": " << str(info.strategy)
+    << ",\n  \"robots\": " << info.robots << ",\n  \"config\": " << str(info.config)
+    << ",\n  \"starts\": " << str(info.starts) << ",\n  \"faults\": " << str(info.faults)
+    << ",\n  \"noise\": " << (info.noise ? "true" : "false")
+    << ",\n  \"time_limit_s\": " << num(info.time_limit) << ",\n  \"runs\": [";
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const EpisodeResult& r = runs[k];
+    const auto& m = r.metrics;
+    o << (k ? "," : "") << "\n    {\"seed\": " << r.seed
+      << ", \"completed\": " << (r.completed ? "true" : "false")
+      << ", \"stuck\": " << (r.stuck ? "true" : "false") << ", \"t90_s\": " << event(m.t90)
+      << ", \"t99_s\": " << event(m.t99) << ", \"done_s\": " << event(r.done_s)
+      << ", \"end_s\": " << num(m.time) << ", \"distance_m\": [";
+    for (std::size_t i = 0; i < m.distance.size(); ++i) o << (i ? ", " : "") << num(m.distance[i]);
+    o << "], \"total_distance_m\": " << num(m.total_distance) << ", \"coverage\": " << num(m.coverage)
+      << ", \"overlap\": " << num(m.overlap) << ", \"goals\": " << r.goals
+      << ", \"aborted\": " << r.aborted << ", \"timeouts\": " << r.timeouts
+      << ", \"lower_bound_s\": " << num(m.lower_bound)
+      << ", \"t99_over_bound\": " << event(m.t99_over_bound) << ", \"wall_s\": " << num(r.wall_s)
+      << ", \"events\": [";
+    for (std::size_t i = 0; i < r.log.size(); ++i) o << (i ? ", " : "") << str(r.log[i]);
+    o << "]}";
+  }
+  double simulated = 0., wall = 0.;
+  std::size_t stuck = 0, completed = 0;
+  for (const auto& r : runs) {
+    simulated += r.metrics.time;
+    wall += r.wall_s;
+    stuck += r.stuck;
+    completed += r.completed;
+  }
+  o << "\n  ],\n  \"summary\": {\n    \"runs\": " << runs.size() << ",\n    \"completed\": " << completed
+    << ",\n    \"stuck\": " << stuck << ",\n    \"speedup\": " << num(wall > 0. ? simulated / wall : NAN);
+  const std::pair<const char*, std::vector<double>> cols[] = {
+      {"t90_s", column(runs, [](const EpisodeResult& r) { return r.metrics.t90 < 0 ? NAN : r.metrics.t90; })},
+      {"t99_s", column(runs, [](const EpisodeResult& r) { return r.metrics.t99 < 0 ? NAN : r.metrics.t99; })},
+      {"done_s", column(runs, [](const EpisodeResult& r) { return r.done_s < 0 ? NAN : r.done_s; })},
+      {"total_distance_m", column(runs, [](const EpisodeResult& r) { return r.metrics.total_distance; })},
+      {"distance_per_robot_m", column(runs, [](const EpisodeResult& r) {
+         return r.metrics.distance.empty() ? NAN
+                                           : r.metrics.total_distance / static_cast<double>(r.metrics.distance.size());
+       })},
+      {"coverage", column(runs, [](const EpisodeResult& r) { return r.metrics.coverage; })},
+      {"overlap", column(runs, [](const EpisodeResult& r) { return r.metrics.overlap; })},
+      {"goals", column(runs, [](const EpisodeResult& r) { return static_cast<double>(r.goals); })},
+      {"aborted", column(runs, [](const EpisodeResult& r) { return static_cast<double>(r.aborted); })},
+      {"timeouts", column(runs, [](const EpisodeResult& r) { return static_cast<double>(r.timeouts); })},
+      {"t99_over_bound", column(runs, [](const EpisodeResult& r) {
+         return r.metrics.t99_over_bound < 0 ? NAN : r.metrics.t99_over_bound;
+       })},
+      {"wall_s", column(runs, [](const EpisodeResult& r) { return r.wall_s; })},
+  };
+  for (const auto& [name, values] : cols) o << ",\n    \"" << name << "\": " << statsJson(values);
+  o << "\n  }\n}\n";
+  return o.str();
+}
+
+std::string coverageCsv(const std::vector<EpisodeResult>& runs) {
+  std::ostringstream o;
+  o.imbue(std::locale::classic());
+  o << "seed,t_s,coverage\n";
+  for (const auto& r : runs)
+    for (const auto& [t, c] : r.metrics.coverage_curve) o << r.seed << "," << t << "," << c << "\n";
+  return o.str();
+}
+
+void printTable(std::ostream& out, const BatchInfo& info, const std::vector<EpisodeResult>& runs) {
+  auto line = [&](const char* name, const std::vector<double>& v, const char* unit) {
+    const Stats s = stats(v);
+    out << "  " << std::left << std::setw(22) << name << std::right;
+    if (s.n == 0) {
+      out << "       n/a\n";
+      return;
+    }
+    out << std::fixed << std::setprecision(2) << std::setw(10) << s.mean << " +- " << std::setw(8)
+        << s.std << "  median " << std::setw(9) << s.median << " " << unit << "  (n=" << s.n << ")\n";
+  };
+  std::size_t stuck = 0, completed = 0;
+  double simulated = 0., wall = 0.;
+  for (const auto& r : runs) {
+    stuck += r.stuck;
+    completed += r.completed;
+    simulated += r.metrics.time;
+    wall += r.wall_s;
+  }
+  out << "\n" << info.strategy << " on " << info.map << ", " << info.robots << " robots, " << runs.size()
+      << " runs: " << completed << " reached 99 %, " << stuck << " stuck";
+  if (wall > 0.) out << ", " << std::fixed << std::setprecision(0) << simulated / wall << "x real time";
+  out << "\n";
+  line("T_90", column(runs, [](const EpisodeResult& r) { return r.metrics.t90 < 0 ? NAN : r.metrics.t90; }), "s");
+  line("T_99", column(runs, [](const EpisodeResult& r) { return r.metrics.t99 < 0 ? NAN : r.metrics.t99; }), "s");
+  line("done", column(runs, [](const EpisodeResult& r) { return r.done_s < 0 ? NAN : r.done_s; }), "s");
+  line("T_99 / lower bound", column(runs, [](const EpisodeResult& r) {
+         return r.metrics.t99_over_bound < 0 ? NAN : r.metrics.t99_over_bound;
+       }), "");
+  line("distance per robot", column(runs, [](const EpisodeResult& r) {
+         return r.metrics.distance.empty() ? NAN
+                                           : r.metrics.total_distance / static_cast<double>(r.metrics.distance.size());
+       }), "m");
+  line("total distance", column(runs, [](const EpisodeResult& r) { return r.metrics.total_distance; }), "m");
+  line("coverage", column(runs, [](const EpisodeResult& r) { return r.metrics.coverage; }), "");
+  line("overlap", column(runs, [](const EpisodeResult& r) { return r.metrics.overlap; }), "");
+  line("goals sent", column(runs, [](const EpisodeResult& r) { return static_cast<double>(r.goals); }), "");
+  line("goals aborted", column(runs, [](const EpisodeResult& r) { return static_cast<double>(r.aborted); }), "");
+  line("goal timeouts", column(runs, [](const EpisodeResult& r) { return static_cast<double>(r.timeouts); }), "");
+}
+
+}  // namespace tmrrt::explore
