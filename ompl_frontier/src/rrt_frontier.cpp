@@ -141,9 +141,10 @@ void RRTFrontier::refreshMap() {
   if (map_pending_.exchange(false, std::memory_order_acq_rel)) {
     std::lock_guard<std::mutex> lock(map_mutex_);
     if (pending_map_) {
+      // The same map object handed in again changes nothing unless its revision moved.
+      changed = changed || pending_map_.get() != map_.get();
       map_ = std::move(pending_map_);
       pending_map_.reset();
-      changed = true;
     }
   }
   if (changed || map_->revision() != map_revision_) {

@@ -1,0 +1,41 @@
+#include "tmrrt/explore/summary.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace tmrrt::explore {
+namespace {
+
+TEST(Summary, StatsIgnoreMissingValues) {
+  const Stats s = stats({1., 2., NAN, 3., 10.});
+  EXPECT_EQ(s.n, 4u);
+  EXPECT_DOUBLE_EQ(s.mean, 4.);
+  EXPECT_DOUBLE_EQ(s.median, 2.5);
+  EXPECT_NEAR(s.std, std::sqrt((9. + 4. + 1. + 36.) / 3.), 1e-12);
+  EXPECT_EQ(stats({}).n, 0u);
+}
+
+TEST(Summary, JsonHasTheFieldsOfTheIssue) {
+  EpisodeResult r;
+  r.seed = 3;
+  r.metrics.t90 = 50.;
+  r.metrics.t99 = -1.;  // not reached: null
+  r.metrics.distance = {1., 2., 3.};
+  r.metrics.total_distance = 6.;
+  r.stuck = true;
+  BatchInfo info;
+  info.map = "maps/map_a.yaml";
+  info.strategy = "tmrrt";
+  info.robots = 3;
+  const std::string json = summaryJson(info, {r});
+  for (const char* key : {"\"map\"", "\"strategy\"", "\"robots\"", "\"config\"", "\"runs\"", "\"seed\": 3",
+                          "\"completed\": false", "\"stuck\": true", "\"t90_s\": 50", "\"t99_s\": null",
+                          "\"done_s\"", "\"distance_m\": [1, 2, 3]", "\"total_distance_m\": 6",
+                          "\"coverage\"", "\"overlap\"", "\"goals\"", "\"aborted\"", "\"timeouts\"",
+                          "\"lower_bound_s\"", "\"wall_s\"", "\"summary\"", "\"speedup\"", "\"median\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+}
+
+}  // namespace
+}  // namespace tmrrt::explore
