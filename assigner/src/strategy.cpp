@@ -102,6 +102,10 @@ std::vector<Decision> AssignmentStrategy::monitor(const AssignmentInput&) {
   return {};
 }
 
+std::size_t AssignmentStrategy::openFrontiers(const AssignmentInput& input) const {
+  return input.frontiers.size();
+}
+
 std::vector<Decision> AssignmentStrategy::step(AssignmentInput& input) {
   if (!input.rng) throw std::invalid_argument("AssignmentStrategy::step: input.rng is null");
   std::vector<Decision> all = monitor(input);

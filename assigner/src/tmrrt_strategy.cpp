@@ -95,6 +95,19 @@ bool TmrrtStrategy::passesMemory(const AssignmentInput& input, std::size_t robot
   return true;
 }
 
+std::size_t TmrrtStrategy::openFrontiers(const AssignmentInput& input) const {
+  std::size_t n = 0;
+  for (const Frontier& f : input.frontiers) {
+    for (std::size_t i = 0; i < input.robots.size(); ++i) {
+      if (passesMemory(input, i, f.position)) {
+        ++n;
+        break;
+      }
+    }
+  }
+  return n;
+}
+
 std::vector<Decision> TmrrtStrategy::assign(const AssignmentInput& input) {
   validateInput(input);
   const std::size_t n = input.robots.size();

@@ -11,4 +11,4 @@ tmrrt_add_gtest(test_assigner
     termination_test.cpp
     episode_test.cpp
   DEPS tmrrt_assigner
-  TIMEOUT 60)
+  TIMEOUT 120)

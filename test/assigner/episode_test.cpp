@@ -7,7 +7,6 @@
 
 #include "test_util.h"
 #include "tmrrt/assigner/frontier_filter.h"
-#include "tmrrt/assigner/greedy_strategy.h"
 #include "tmrrt/assigner/strategy_registry.h"
 #include "tmrrt/assigner/termination.h"
 
@@ -63,10 +62,10 @@ EpisodeResult runEpisode(const std::string& strategy, unsigned seed) {
         }
       }
     }
-    // detect: up to 30 random frontier cells (a stand-in for the RRT detectors)
+    // detect at 5 Hz: up to 30 random frontier cells (a stand-in for the RRT detectors)
     std::vector<V> points;
     std::vector<V> candidates;
-    for (int y = 0; y < known->height(); ++y) {
+    for (int y = 0; cycle % 4 == 0 && y < known->height(); ++y) {
       for (int x = 0; x < known->width(); ++x) {
         if (known->cellUnchecked(x, y) != Cell::Unknown) continue;
         if (known->get(x + 1, y) == Cell::Free || known->get(x - 1, y) == Cell::Free ||
@@ -104,9 +103,7 @@ EpisodeResult runEpisode(const std::string& strategy, unsigned seed) {
       r.pose.x += step.x();
       r.pose.y += step.y();
     }
-    const std::size_t remaining = strategy == "greedy"
-                                      ? static_cast<GreedyStrategy&>(*s).frontierCount()
-                                      : in.frontiers.size();
+    const std::size_t remaining = s->openFrontiers(in);
     if (term.update(in.now, remaining)) {
       res.done = true;
       res.time = in.now;

@@ -129,6 +129,16 @@ TEST(TmrrtStrategy, MemoryChecksRefuseInvalidOwnAndOtherGoals) {
   EXPECT_TRUE(f.s.passesMemory(f.in, other, V(3.4, 0.)));
 }
 
+TEST(TmrrtStrategy, OpenFrontiersLeaveOutThoseEveryRobotRefuses) {
+  Fixture f;
+  f.in.robots = {idleRobot(0., 0.), idleRobot(0., 1.)};
+  f.in.frontiers = {frontier(3., 0., 5.), frontier(-3., 0., 5.), frontier(0., 8., 5.)};
+  f.in.invalid = {V(0., 8.)};
+  EXPECT_EQ(f.s.openFrontiers(f.in), 2u);
+  ASSERT_EQ(f.s.step(f.in).size(), 2u);  // both remaining frontiers go into the histories
+  EXPECT_EQ(f.s.openFrontiers(f.in), 0u);
+}
+
 TEST(TmrrtStrategy, RankedFallbackSkipsRefusedCandidates) {
   Fixture f;
   f.in.robots = {idleRobot(0., 0.)};

@@ -33,6 +33,8 @@ class GreedyStrategy : public AssignmentStrategy {
   void configure(const ExplorationParams& params) override;
   void reset() override;
   std::vector<Decision> assign(const AssignmentInput& input) override;
+  /// frontierCount(): greedy's own frontiers (it ignores input.frontiers).
+  std::size_t openFrontiers(const AssignmentInput&) const override { return frontierCount(); }
 
   /// The frontiers robot i found at its last planning, blacklisted ones removed.
   std::size_t frontierCount(std::size_t i) const;

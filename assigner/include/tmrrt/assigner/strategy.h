@@ -120,6 +120,11 @@ class AssignmentStrategy {
   /// New goals for this cycle.
   virtual std::vector<Decision> assign(const AssignmentInput& input) = 0;
 
+  /// How many frontiers this strategy could still assign (for Termination). Default:
+  /// input.frontiers.size(); tmrrt leaves out those its memory checks refuse for every robot,
+  /// greedy reports its own frontier search.
+  virtual std::size_t openFrontiers(const AssignmentInput& input) const;
+
   /// monitor -> applyDecisions -> assign -> applyDecisions on `input`; returns all decisions in
   /// order. Throws std::invalid_argument if input.rng is null.
   std::vector<Decision> step(AssignmentInput& input);

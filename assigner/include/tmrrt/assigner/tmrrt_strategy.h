@@ -38,6 +38,10 @@ class TmrrtStrategy : public AssignmentStrategy {
   void reset() override;
   std::vector<Decision> monitor(const AssignmentInput& input) override;
   std::vector<Decision> assign(const AssignmentInput& input) override;
+  /// Frontiers that pass the memory checks for at least one robot. A frontier in some robot's
+  /// history is refused to everyone for the rest of the episode, so it must not hold off
+  /// termination.
+  std::size_t openFrontiers(const AssignmentInput& input) const override;
 
   /// R of every frontier of `input` for robot `robot`, given the current goal of every robot
   /// (`goals[robot]` is ignored). -inf where C is infinite (unreachable in path mode).
