@@ -32,13 +32,14 @@ struct MapSpec {
   std::vector<Rect> free;
   std::vector<Rect> furniture;
   std::vector<Start> close, far;
+  double res{0.05};  // [m/cell]
 };
 
-constexpr double kRes = 0.05;   // [m/cell]
 constexpr double kWall = 0.10;  // wall thickness [m]
 constexpr double kPi = 3.14159265358979323846;
 
 Map2D draw(const MapSpec& s) {
+  const double kRes = s.res;
   GridInfo info;
   info.width = static_cast<int>(std::lround(s.width / kRes));
   info.height = static_cast<int>(std::lround(s.height / kRes));
@@ -146,11 +147,62 @@ MapSpec mapC() {
   return s;
 }
 
+/// office_<side>: a square side x side m office for the scale tests (issue "Faults, bad input and
+/// scale"): horizontal corridors (2 m) every 10 m with 4.8 x 3.7 m rooms on both sides behind 1 m
+/// doors, vertical corridors every 20 m joining them, at `res` m/cell. Starts: two rows of robots
+/// 1 m apart in the first corridor around the middle ("close") or spread over the corridors ("far").
+MapSpec office(double side, double res) {
+  MapSpec s{"office_" + std::to_string(static_cast<int>(side)), side, side, {}, {}, {}, {}, res};
+  std::vector<double> verticals;
+  for (double xc = 10.; xc + 1.5 <= side; xc += 20.) verticals.push_back(xc);
+  for (double xc : verticals) s.free.push_back({xc - 1., 0.5, xc + 1., side - 0.5});
+  // Segments of corridor wall between the vertical corridors, tiled with rooms ~5 m wide.
+  std::vector<std::pair<double, double>> segments;
+  double left = 0.5;
+  for (double xc : verticals) {
+    segments.push_back({left, xc - 1.2});
+    left = xc + 1.2;
+  }
+  segments.push_back({left, side - 0.5});
+  std::vector<double> corridors;
+  for (double yc = 5.; yc + 1. <= side - 0.5; yc += 10.) corridors.push_back(yc);
+  for (double yc : corridors) {
+    s.free.push_back({0.5, yc - 1., side - 0.5, yc + 1.});
+    for (const auto& [a, b] : segments) {
+      const int rooms = static_cast<int>((b - a) / 4.);
+      if (rooms < 1) continue;
+      const double w = (b - a) / rooms;
+      for (int r = 0; r < rooms; ++r) {
+        const double x = a + r * w, mid = x + w / 2.;
+        if (yc + 4.9 <= side - 0.4) {
+          s.free.push_back({x + 0.1, yc + 1.2, x + w - 0.1, yc + 4.9});
+          s.free.push_back({mid - 0.5, yc + 1.0, mid + 0.5, yc + 1.2});
+        }
+        if (yc - 4.9 >= 0.4) {
+          s.free.push_back({x + 0.1, yc - 4.9, x + w - 0.1, yc - 1.2});
+          s.free.push_back({mid - 0.5, yc - 1.2, mid + 0.5, yc - 1.0});
+        }
+      }
+    }
+  }
+  const double y0 = corridors.front();
+  for (int k = 0; k < 20; ++k) {
+    const double x = side / 2. + ((k / 2) - 4.5) * 1.0;
+    if (x > 1.0 && x < side - 1.0) s.close.push_back({x, y0 + ((k % 2) ? 0.5 : -0.5), 0.});
+  }
+  for (std::size_t k = 0; k < 20; ++k) {
+    const double yc = corridors[k % corridors.size()];
+    const double x = 1.5 + std::fmod(static_cast<double>(k / corridors.size()) * 7.3 + 3., side - 3.);
+    s.far.push_back({x, yc, 0.});
+  }
+  return s;
+}
+
 void writeStarts(const MapSpec& s, const std::string& path) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
   f << "# Default start poses [x, y, yaw] in the world frame of " << s.name << " (written by make_maps).\n";
-  f << "# close: at the junction, 2.05 m apart as in the paper; far: spread over the map.\n";
+  f << "# close: next to each other where exploration starts; far: spread over the map.\n";
   for (const auto* set : {&s.close, &s.far}) {
     f << (set == &s.close ? "close:" : "far:") << "\n";
     for (const auto& p : *set) {
@@ -166,12 +218,13 @@ void writeStarts(const MapSpec& s, const std::string& path) {
 int main(int argc, char** argv) {
   const std::string out = argc > 1 ? argv[1] : std::string(TMRRT_SOURCE_DIR) + "/maps";
   try {
-    for (const auto& spec : {mapA(), mapB(), mapC()}) {
+    for (const auto& spec : {mapA(), mapB(), mapC(), office(10., 0.05), office(20., 0.05),
+                             office(40., 0.05), office(100., 0.1)}) {
       const Map2D m = draw(spec);
       tmrrt::map2d::saveMap(m, out + "/" + spec.name);
       writeStarts(spec, out + "/" + spec.name + ".starts.yaml");
       std::cout << spec.name << ": " << m.width() << " x " << m.height() << " cells, free "
-                << m.count(Cell::Free) * kRes * kRes << " m^2\n";
+                << m.count(Cell::Free) * spec.res * spec.res << " m^2\n";
     }
   } catch (const std::exception& e) {
     std::cerr << "make_maps: " << e.what() << "\n";
