@@ -19,14 +19,13 @@ Twist limitTwist(const Twist& cmd, const Twist& current, const RobotParams& limi
 Pose2D integrateUnicycle(const Pose2D& p, const Twist& t, double dt) {
   Pose2D q = p;
   const double dth = t.w * dt;
-  if (std::abs(dth) < 1e-9) {
-    q.x += t.v * dt * std::cos(p.yaw + 0.5 * dth);
-    q.y += t.v * dt * std::sin(p.yaw + 0.5 * dth);
-  } else {
-    const double r = t.v / t.w;
-    q.x += r * (std::sin(p.yaw + dth) - std::sin(p.yaw));
-    q.y -= r * (std::cos(p.yaw + dth) - std::cos(p.yaw));
-  }
+  // Chord of the arc: length v dt sin(dth/2) / (dth/2), along the mean heading. The same as
+  // r (sin(yaw + dth) - sin(yaw)) with r = v / w, without its cancellation when w is tiny.
+  const double half = 0.5 * dth;
+  const double sinc = std::abs(half) < 1e-9 ? 1. : std::sin(half) / half;
+  const double chord = t.v * dt * sinc;
+  q.x += chord * std::cos(p.yaw + half);
+  q.y += chord * std::sin(p.yaw + half);
   q.yaw = wrapAngle(p.yaw + dth);
   return q;
 }

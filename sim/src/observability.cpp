@@ -14,7 +14,9 @@
 namespace tmrrt::sim {
 namespace {
 
-constexpr std::uint32_t kCacheVersion = 1;
+// 1: dense rays (half a cell at full range). 2: the LiDAR's own beams at several yaw offsets,
+// range_min, beam count in the key.
+constexpr std::uint32_t kCacheVersion = 2;
 
 std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -22,15 +24,16 @@ std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
   return h;
 }
 
-std::uint64_t cacheKey(const World& world, const std::vector<Pose2D>& starts, double radius, double range,
+std::uint64_t cacheKey(const World& world, const std::vector<Pose2D>& starts, double radius, const LidarParams& lidar,
                        double stride) {
+  const double range = lidar.range_max, range_min = lidar.range_min;
   std::uint64_t h = 1469598103934665603ull;
   h = fnv(h, &kCacheVersion, sizeof kCacheVersion);
   const auto& r = world.truth().raster();
   h = fnv(h, r.data(), r.size());
   const auto& i = world.info();
-  for (double v : {i.resolution, i.origin_x, i.origin_y, radius, range, stride}) h = fnv(h, &v, sizeof v);
-  const int wh[2] = {i.width, i.height};
+  for (double v : {i.resolution, i.origin_x, i.origin_y, radius, range, range_min, stride}) h = fnv(h, &v, sizeof v);
+  const int wh[3] = {i.width, i.height, lidar.beams};
   h = fnv(h, wh, sizeof wh);
   for (const auto& s : starts)
     for (double v : {s.x, s.y}) h = fnv(h, &v, sizeof v);
@@ -76,8 +79,21 @@ void finalise(Observability& o) {
 
 }  // namespace
 
+int observabilityYawOffsets(const LidarParams& lidar, double resolution) {
+  const double spacing = 2. * M_PI / lidar.beams * lidar.range_max;  // [m] between beams at full range
+  return std::max(1, static_cast<int>(std::ceil(spacing / (0.5 * resolution) - 1e-9)));
+}
+
 Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, double radius,
-                                   double range, double stride, const std::string& cache_dir) {
+                                   double sensor_range, double stride, const std::string& cache_dir) {
+  LidarParams lidar;
+  lidar.range_max = sensor_range;
+  return computeObservability(world, starts, radius, lidar, stride, cache_dir);
+}
+
+Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, double radius,
+                                   const LidarParams& lidar, double stride, const std::string& cache_dir) {
+  const double range = lidar.range_max;
   const int w = world.width(), h = world.height();
   const auto n = static_cast<std::size_t>(w) * h;
   const double res = world.resolution();
@@ -93,7 +109,7 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
   std::string cache_file;
   if (!cache_dir.empty()) {
     std::ostringstream name;
-    name << cache_dir << "/observable_" << world.name() << "_" << std::hex << cacheKey(world, starts, radius, range, stride)
+    name << cache_dir << "/observable_" << world.name() << "_" << std::hex << cacheKey(world, starts, radius, lidar, stride)
          << ".bin";
     cache_file = name.str();
     if (readCache(cache_file, n, o)) {
@@ -139,9 +155,10 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
         }
       }
   }
-  // Visibility from sampled poses.
+  // Visibility from sampled poses: the LiDAR's beams at `offsets` yaw offsets each.
   const int s = std::max(1, static_cast<int>(std::lround(stride / res)));
-  const int rays = static_cast<int>(std::ceil(2. * M_PI * range / (0.5 * res)));
+  const int rays = lidar.beams * observabilityYawOffsets(lidar, res);
+  const double min_t = lidar.range_min / res;
   std::vector<double> ca(static_cast<std::size_t>(rays)), sa(static_cast<std::size_t>(rays));
   for (int k = 0; k < rays; ++k) {
     ca[static_cast<std::size_t>(k)] = std::cos(2. * M_PI * k / rays);
@@ -150,6 +167,7 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
   o.observable.assign(n, 0);
   o.reach_distance.assign(n, std::numeric_limits<float>::infinity());
   const double max_t = range / res;
+  std::vector<int> seen;
   for (int i : reachable) {
     const int cx = i % w, cy = i / w;
     bool is_start = false;
@@ -157,14 +175,23 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
     if (!is_start && (cx % s != 0 || cy % s != 0)) continue;
     const float d0 = dist[static_cast<std::size_t>(i)];
     for (int k = 0; k < rays; ++k) {
+      // The cells before the beam's obstacle cell; a return closer than range_min marks nothing.
+      seen.clear();
+      double end_t = max_t;
       traverseGrid(cx + 0.5, cy + 0.5, ca[static_cast<std::size_t>(k)], sa[static_cast<std::size_t>(k)], max_t,
-                   [&](int ix, int iy, double) {
-                     if (world.blocked(ix, iy)) return false;
-                     const auto c = static_cast<std::size_t>(iy) * w + ix;
-                     o.observable[c] = 1;
-                     if (d0 < o.reach_distance[c]) o.reach_distance[c] = d0;
+                   [&](int ix, int iy, double t) {
+                     if (world.blocked(ix, iy)) {
+                       end_t = t;
+                       return false;
+                     }
+                     seen.push_back(iy * w + ix);
                      return true;
                    });
+      if (end_t < min_t) continue;
+      for (int c : seen) {
+        o.observable[static_cast<std::size_t>(c)] = 1;
+        if (d0 < o.reach_distance[static_cast<std::size_t>(c)]) o.reach_distance[static_cast<std::size_t>(c)] = d0;
+      }
     }
   }
   if (!cache_file.empty()) writeCache(cache_file, o);

@@ -9,6 +9,14 @@ namespace tmrrt::sim {
 
 using map2d::Cell;
 
+namespace {
+/// The return is taken this far [cells] beyond the measured range when choosing the hit cell: an
+/// exact range ends on the obstacle cell's boundary, and without a tolerance the last bit of
+/// rounding (a start yaw of 1.5708 instead of pi/2 is 4e-6 rad, 3e-4 cells at 3.5 m) would put the
+/// hit in the free cell before the wall and mark it occupied. 0.1 cell = 5 mm at 0.05 m.
+constexpr double kHitDepth = 0.1;
+}  // namespace
+
 OccupancyMapper::OccupancyMapper(const map2d::GridInfo& info, const MappingParams& params)
     : info_(info), params_(params) {
   info_.validate("robot map");
@@ -52,7 +60,7 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
   for (std::size_t i = 0; i < n; ++i) {
     if (!scan.hit[i]) continue;
     const double ca = cy * cos_[i] - sy * sin_[i], sa = sy * cos_[i] + cy * sin_[i];
-    const double r = scan.ranges[i] / res + 1e-6;  // just past the cell boundary: inside the hit cell
+    const double r = scan.ranges[i] / res + kHitDepth;  // past the cell boundary: inside the hit cell
     const int ix = static_cast<int>(std::floor(ox + r * ca));
     const int iy = static_cast<int>(std::floor(oy + r * sa));
     if (ix < 0 || iy < 0 || ix >= w || iy >= h) continue;
@@ -69,8 +77,8 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
     const double ca = cy * cos_[i] - sy * sin_[i], sa = sy * cos_[i] + cy * sin_[i];
     int ex = -1, ey = -1;  // the hit cell of this beam, never marked free
     if (scan.hit[i]) {
-      ex = static_cast<int>(std::floor(ox + (len + 1e-6) * ca));
-      ey = static_cast<int>(std::floor(oy + (len + 1e-6) * sa));
+      ex = static_cast<int>(std::floor(ox + (len + kHitDepth) * ca));
+      ey = static_cast<int>(std::floor(oy + (len + kHitDepth) * sa));
     }
     traverseGrid(ox, oy, ca, sa, len, [&](int ix, int iy, double) {
       if (ix < 0 || iy < 0 || ix >= w || iy >= h) return false;

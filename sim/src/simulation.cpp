@@ -41,7 +41,7 @@ Simulation::Simulation(std::shared_ptr<const World> world, SimConfig config, std
         throw std::invalid_argument("sim config: parameter 'starts[" + std::to_string(i) + "]' overlaps starts[" +
                                     std::to_string(j) + "]");
   }
-  obs_ = computeObservability(*world_, config_.starts, r, config_.lidar.range_max, config_.observable_stride,
+  obs_ = computeObservability(*world_, config_.starts, r, config_.lidar, config_.observable_stride,
                               config_.cache_dir);
   std::vector<map2d::GridInfo> geoms;
   for (std::size_t i = 0; i < config_.starts.size(); ++i) {

@@ -85,6 +85,37 @@ TEST(OccupancyMapper, OneScanMapsTheRoom) {
   EXPECT_TRUE(changes.empty());
 }
 
+TEST(OccupancyMapper, NearlyRightAngleFrameKeepsWallNeighboursFree) {
+  // A start yaw of 1.5708 (pi/2 + 4e-6 rad, as start files print it) leaves the robot's grid
+  // aligned with the world's to 3e-4 cells at 3.5 m: hits must still land in the wall cells, never in
+  // the free cells in front of them.
+  auto world = room4();
+  for (const double yaw : {1.5708, 3.1416, -1.5708, 0.}) {
+    const Pose2D start{2.0, 2.0, yaw};
+    OccupancyMapper mapper(SimRobot::mapGeometry(*world, start, 0.05), MappingParams{});
+    Lidar lidar(LidarParams{});
+    Scan s;
+    lidar.scan(*world, start, {}, nullptr, s);
+    std::vector<CellChange> changes;
+    mapper.integrate({0., 0., 0.}, s, changes);
+    const auto& g = mapper.info();
+    const Pose2D inv = inverse(start);
+    int wrong = 0, walls = 0;
+    for (int y = 0; y < 80; ++y)
+      for (int x = 0; x < 80; ++x) {
+        const Pose2D p = compose(inv, {x * 0.05 + 0.025, y * 0.05 + 0.025, 0.});
+        const int cx = static_cast<int>(std::floor((p.x - g.origin_x) / g.resolution));
+        const int cy = static_cast<int>(std::floor((p.y - g.origin_y) / g.resolution));
+        const Cell c = mapper.state(cy * g.width + cx);
+        const bool truth_free = x >= 1 && x < 79 && y >= 1 && y < 79;
+        wrong += truth_free && c == Cell::Occupied;
+        walls += !truth_free && c == Cell::Occupied;
+      }
+    EXPECT_EQ(wrong, 0) << "yaw " << yaw;
+    EXPECT_GE(walls, 300) << "yaw " << yaw;
+  }
+}
+
 TEST(MapPublisher, WritesOnlyChangesAndNeverTouchesAHeldSnapshot) {
   auto world = room4();
   const Pose2D start{2.0, 2.0, 0.};

@@ -48,6 +48,26 @@ TEST(Simulation, RobotsNeverOverlapWallsOrEachOther) {
   EXPECT_GT(sim.metrics().coverage, 0.5);
 }
 
+TEST(Simulation, ThoroughScanOfARoomReachesFullCoverage) {
+  // 5 x 4 m room with a 0.5 m pillar; the start yaw 1.5708 is pi/2 to 4e-6 rad, as start files
+  // print it. Everything free is observable, and exploring it must mark >= 99.5 % of it free.
+  test::Builder b(104, 84);
+  b.room(2, 2, 102, 82).fill(50, 40, 60, 50, tmrrt::map2d::Cell::Occupied);
+  SimConfig c;
+  c.starts = {{1.0, 1.0, 1.5708}};
+  c.time_cap = 300.;
+  Simulation sim(b.world(), c);
+  EXPECT_EQ(sim.observability().count, 100u * 80u - 100u);
+  NearestFrontierExplorer explorer(sim.interface());
+  while (!sim.capReached() && !explorer.done()) {
+    explorer.update();
+    sim.step();
+  }
+  for (int k = 0; k < 200; ++k) sim.step();  // let the last scans in
+  EXPECT_GE(sim.metrics().coverage, 0.995);
+  EXPECT_GT(sim.t99(), 0.);
+}
+
 TEST(Simulation, HeadOnRobotsWaitInsteadOfPassingThrough) {
   // Corridor 6 x 0.6 m: two robots swap ends; they can never pass, so they must stop.
   test::Builder b(140, 40);

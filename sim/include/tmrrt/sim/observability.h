@@ -9,11 +9,14 @@
 
 namespace tmrrt::sim {
 
-/// \brief Ground-truth free cells visible within sensor range from some pose reachable from the
-/// starts (disc of the robot radius collision-free, 8-connected to a start), and for each such cell
-/// the shortest path length [m] from the nearest start to a pose that sees it.
-/// Poses are sampled every `stride` on the reachable cells (plus the start cells); rays are cast
-/// densely enough (half a cell at full range) to touch every visible cell.
+/// \brief Ground-truth free cells that a beam of the simulated LiDAR can mark free from some pose
+/// reachable from the starts (disc of the robot radius collision-free, 8-connected to a start), and
+/// for each such cell the shortest path length [m] from the nearest start to a pose that sees it.
+/// Poses are sampled every `stride` on the reachable cells (plus the start cells). From each pose the
+/// LiDAR's own beams are cast (its beam count, range_min, range_max) at several yaw offsets, enough
+/// that neighbouring beams are at most half a cell apart at full range (the robot turns, so any
+/// yaw occurs); a beam marks free the cells it crosses before the obstacle cell it ends in, as the
+/// robots' mappers do, and nothing when its return is closer than range_min.
 struct Observability {
   std::vector<std::uint8_t> observable;  ///< per world cell
   std::vector<float> reach_distance;     ///< [m] per world cell (infinity if not observable)
@@ -27,6 +30,13 @@ struct Observability {
 /// Compute (or read from `cache_dir` when a matching file exists; "" = no cache). Throws
 /// std::invalid_argument naming the start ("starts[i]") when a start pose is in collision.
 Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, double robot_radius,
+                                   const LidarParams& lidar, double stride, const std::string& cache_dir);
+/// The same with the default LiDAR (360 beams, range_min 0.12 m) and range_max = `sensor_range` [m].
+Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, double robot_radius,
                                    double sensor_range, double stride, const std::string& cache_dir);
+
+/// Yaw offsets per beam the observable-area pass casts (>= 1): beams at most half a cell apart at
+/// full range.
+int observabilityYawOffsets(const LidarParams& lidar, double resolution);
 
 }  // namespace tmrrt::sim
