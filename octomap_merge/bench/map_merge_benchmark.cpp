@@ -1,0 +1,412 @@
+// map_merge_benchmark: timing of known-pose merging and cleanup on map_c (25 x 54 m at 0.05 m,
+// three robot maps), and the accuracy of unknown-pose estimation over pairs of simulated robot
+// maps with a range of overlaps. Prints one JSON object. Single-threaded OpenCV (one core).
+//
+//   build/bin/map_merge_benchmark [--maps-dir DIR] [--repeats N] [--pairs-per-bucket N]
+//                                 [--seed S] [--feature orb|akaze|both]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "robot_view.h"
+#include "tmrrt/map2d/map_io.h"
+#include "tmrrt/octomap_merge/cleanup.h"
+#include "tmrrt/octomap_merge/map_merger.h"
+#include "tmrrt/octomap_merge/pose_estimation.h"
+#include "tmrrt/octomap_merge/warp.h"
+
+namespace om = tmrrt::octomap_merge;
+namespace m2 = tmrrt::map2d;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+double maxOf(const std::vector<double>& v) {
+  return v.empty() ? NAN : *std::max_element(v.begin(), v.end());
+}
+std::string num(double v, int prec = 3) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(prec);
+  s << v;
+  return s.str();
+}
+bool fileExists(const std::string& p) { return std::ifstream(p).good(); }
+
+/// A synthetic 25 x 54 m corridors-and-rooms map at 0.05 m (used only when maps/map_c is absent).
+m2::Map2D syntheticMapC() {
+  m2::Map2D m(m2::GridInfo{500, 1080, 0.05, 0., 0.});
+  cv::Mat img(1080, 500, CV_8U, cv::Scalar(om::kStateFree));
+  cv::rectangle(img, {0, 0}, {499, 1079}, cv::Scalar(om::kStateOccupied), 3);
+  cv::rectangle(img, {230, 0}, {270, 1079}, cv::Scalar(om::kStateFree), cv::FILLED);
+  for (int y = 0; y < 1080; y += 120) {
+    cv::line(img, {0, y}, {230, y}, cv::Scalar(om::kStateOccupied), 2);
+    cv::line(img, {270, y}, {499, y}, cv::Scalar(om::kStateOccupied), 2);
+  }
+  cv::line(img, {230, 0}, {230, 1079}, cv::Scalar(om::kStateOccupied), 2);
+  cv::line(img, {270, 0}, {270, 1079}, cv::Scalar(om::kStateOccupied), 2);
+  for (int y = 60; y < 1080; y += 120) {
+    cv::line(img, {230, y - 8}, {230, y + 8}, cv::Scalar(om::kStateFree), 3);
+    cv::line(img, {270, y - 8}, {270, y + 8}, cv::Scalar(om::kStateFree), 3);
+  }
+  std::vector<std::int8_t> g;
+  om::stateToOccupancy(img, g);
+  m.assign(g);
+  return m;
+}
+
+/// A robot map of the ground-truth cells whose world y lies in [y0, y1), in the robot's own frame.
+m2::Map2D windowMap(const om::bench::GroundTruth& gt, double y0, double y1, const om::Pose2D& pose) {
+  cv::Mat vis(gt.state.size(), CV_8U, cv::Scalar(0));
+  const int r0 = std::max(0, static_cast<int>((y0 - gt.grid.origin_y) / gt.grid.resolution));
+  const int r1 = std::min(gt.grid.height, static_cast<int>((y1 - gt.grid.origin_y) / gt.grid.resolution));
+  vis.rowRange(r0, r1).setTo(255);
+  vis.setTo(0, gt.state == om::kStateUnknown);
+  return om::bench::robotMap(gt, vis, pose, gt.grid.resolution);
+}
+
+/// Toggle one interior free cell of the map (bumps its revision; a realistic small update).
+void touch(m2::Map2D& m, int k) {
+  const int x = m.width() / 2 + (k % 7), y = m.height() / 2 + (k % 5);
+  for (int dy = 0; dy < m.height() / 2; ++dy)
+    for (int dx = 0; dx < 10; ++dx) {
+      const int cx = x + dx, cy = (y + dy) % m.height();
+      const m2::Cell c = m.get(cx, cy);
+      if (c == m2::Cell::Free) { m.set(cx, cy, m2::Cell::Occupied); return; }
+      if (c == m2::Cell::Occupied && k % 2) { m.set(cx, cy, m2::Cell::Free); return; }
+    }
+}
+
+struct MergeFigures {
+  double first_merge_ms{0}, merge_ms{0}, merge_cleanup_ms{0}, incremental_ms{0}, cleanup_ms{0},
+      cleanup_map_ms{0};
+  double agreement{0};
+  std::size_t cleanup_removed{0};
+  int cells{0};
+};
+
+MergeFigures mergeTiming(const om::bench::GroundTruth& gt, int repeats) {
+  MergeFigures f;
+  // Three robots covering the map in overlapping bands, each in its own frame (known poses).
+  const double h = gt.grid.height * gt.grid.resolution, oy = gt.grid.origin_y;
+  const std::vector<om::Pose2D> poses = {{1.0, 2.0, 0.0}, {24.0, 20.0, M_PI / 2}, {3.0, 50.0, -0.6}};
+  const double bands[3][2] = {{oy, oy + 0.4 * h}, {oy + 0.3 * h, oy + 0.7 * h}, {oy + 0.6 * h, oy + h}};
+  std::vector<std::shared_ptr<m2::Map2D>> maps;
+  for (int i = 0; i < 3; ++i)
+    maps.push_back(std::make_shared<m2::Map2D>(windowMap(gt, bands[i][0], bands[i][1], poses[i])));
+  om::MergeParams p;
+  p.world_bounds = gt.grid;
+  p.cleanup.enabled = false;
+  om::MapMerger merger(p);
+  om::MergeParams pc = p;
+  pc.cleanup.enabled = true;
+  om::MapMerger merger_c(pc);
+  for (int i = 0; i < 3; ++i) {
+    merger.setRobot(i, maps[i], poses[i]);
+    merger_c.setRobot(i, maps[i], poses[i]);
+  }
+  auto t0 = Clock::now();
+  merger.merge(0.);
+  f.first_merge_ms = ms(t0, Clock::now());
+  merger_c.merge(0.);
+  f.cells = gt.grid.width * gt.grid.height;
+  // Agreement of the merged map with the ground truth on the ground truth's known cells.
+  const cv::Mat ms_state = om::toStateImage(merger.map());
+  const cv::Mat known = gt.state != om::kStateUnknown;
+  f.agreement = static_cast<double>(cv::countNonZero((ms_state == gt.state) & known)) /
+                cv::countNonZero(known);
+
+  std::vector<double> all, all_c, one, clean, clean_map;
+  for (int k = 0; k < repeats; ++k) {
+    for (auto& m : maps) touch(*m, k);
+    t0 = Clock::now();
+    merger.merge(1. + k);
+    all.push_back(ms(t0, Clock::now()));
+    t0 = Clock::now();
+    merger_c.merge(1. + k);
+    all_c.push_back(ms(t0, Clock::now()));
+    touch(*maps[1], k + 100);
+    t0 = Clock::now();
+    const auto& r = merger.merge(1.5 + k);
+    one.push_back(ms(t0, Clock::now()));
+    if (r.rewarped != 1) std::cerr << "warning: incremental merge re-warped " << r.rewarped << "\n";
+  }
+  // Cleanup as the merger runs it: morphology on the merged states, then assign into the cleaned
+  // map (which already holds the previous cleaned result, so few cells touch the OcTree).
+  m2::Map2D cleaned = om::cleanupMap(merger.map());
+  std::vector<std::int8_t> buf;
+  for (int k = 0; k < repeats; ++k) {
+    t0 = Clock::now();
+    cv::Mat st = om::toStateImage(merger.map());
+    f.cleanup_removed = om::cleanupStateImage(st, om::CleanupParams{});
+    om::stateToOccupancy(st, buf);
+    cleaned.assign(buf);
+    clean.push_back(ms(t0, Clock::now()));
+  }
+  for (int k = 0; k < std::max(3, repeats / 4); ++k) {
+    t0 = Clock::now();
+    const m2::Map2D c = om::cleanupMap(merger.map());
+    clean_map.push_back(ms(t0, Clock::now()));
+  }
+  f.merge_ms = median(all);
+  f.merge_cleanup_ms = median(all_c);
+  f.incremental_ms = median(one);
+  f.cleanup_ms = median(clean);
+  f.cleanup_map_ms = median(clean_map);
+  return f;
+}
+
+// --- pose estimation over simulated pairs ----------------------------------------------------------
+struct Pair {
+  std::string map;
+  double overlap{0};
+  m2::Map2D a, b;
+  om::Pose2D a_from_b;
+  Eigen::Vector2d b_centre;  ///< centroid of b's known cells in b's frame [m]
+};
+
+const std::vector<double> kBucketEdges = {0.1, 0.2, 0.3, 0.4, 0.5, 0.65, 0.8};
+
+int bucketOf(double overlap) {
+  for (std::size_t i = 0; i + 1 < kBucketEdges.size(); ++i)
+    if (overlap >= kBucketEdges[i] && overlap < kBucketEdges[i + 1]) return static_cast<int>(i);
+  return -1;
+}
+
+Eigen::Vector2d knownCentroid(const m2::Map2D& m) {
+  Eigen::Vector2d s = Eigen::Vector2d::Zero();
+  long n = 0;
+  for (int y = 0; y < m.height(); ++y)
+    for (int x = 0; x < m.width(); ++x)
+      if (m.cellUnchecked(x, y) != m2::Cell::Unknown) { s += m.cellToWorld(x, y); ++n; }
+  return n ? Eigen::Vector2d(s / n) : s;
+}
+
+std::vector<Pair> makePairs(const om::bench::GroundTruth& gt, int per_bucket, std::mt19937& rng) {
+  const int nb = static_cast<int>(kBucketEdges.size()) - 1;
+  std::vector<int> count(nb, 0);
+  std::vector<Pair> pairs;
+  std::uniform_real_distribution<double> u01(0., 1.), uyaw(-M_PI, M_PI), ut(-20., 20.);
+  std::normal_distribution<double> off(0., 3.0);
+  const double clearance = 0.35, range = 4.0, step = 0.5;
+  const int steps = 40, beams = 360;
+  for (int attempt = 0; attempt < 60 * per_bucket * nb; ++attempt) {
+    if (*std::min_element(count.begin(), count.end()) >= per_bucket) break;
+    const Eigen::Vector2d sa = om::bench::randomFreePoint(gt, clearance, rng);
+    const auto wa = om::bench::randomWalk(gt, sa, steps, step, clearance, rng);
+    // B starts near a random point of A's walk; its distance controls the overlap.
+    Eigen::Vector2d sb = wa[std::uniform_int_distribution<std::size_t>(0, wa.size() - 1)(rng)];
+    const double spread = u01(rng) * 8.;
+    bool found = false;
+    for (int t = 0; t < 50 && !found; ++t) {
+      const Eigen::Vector2d c = sb + spread * Eigen::Vector2d(off(rng), off(rng)) / 3.;
+      const om::bench::GroundTruth& g = gt;
+      const int cx = static_cast<int>(std::floor((c.x() - g.grid.origin_x) / g.grid.resolution));
+      const int cy = static_cast<int>(std::floor((c.y() - g.grid.origin_y) / g.grid.resolution));
+      if (cx >= 0 && cy >= 0 && cx < g.grid.width && cy < g.grid.height &&
+          g.clearance.at<float>(cy, cx) >= clearance) {
+        sb = c;
+        found = true;
+      }
+    }
+    if (!found) continue;
+    const auto wb = om::bench::randomWalk(gt, sb, steps, step, clearance, rng);
+    // Scans every 0.1 m along the walks, as a robot at 0.26 m/s with a 5 Hz LiDAR would take.
+    const cv::Mat va = om::bench::visibleMask(gt, om::bench::densify(wa, 0.1), range, beams);
+    const cv::Mat vb = om::bench::visibleMask(gt, om::bench::densify(wb, 0.1), range, beams);
+    const double na = cv::countNonZero(va), nbv = cv::countNonZero(vb);
+    if (na < 500 || nbv < 500) continue;
+    const double overlap = cv::countNonZero(va & vb) / std::min(na, nbv);
+    const int b = bucketOf(overlap);
+    if (b < 0 || count[b] >= per_bucket) continue;
+    ++count[b];
+    const om::Pose2D gt_from_a{ut(rng), ut(rng), uyaw(rng)};
+    const om::Pose2D gt_from_b{ut(rng), ut(rng), uyaw(rng)};
+    Pair p;
+    p.map = gt.name;
+    p.overlap = overlap;
+    p.a = om::bench::robotMap(gt, va, gt_from_a, gt.grid.resolution);
+    p.b = om::bench::robotMap(gt, vb, gt_from_b, gt.grid.resolution);
+    p.a_from_b = gt_from_a.inverse() * gt_from_b;
+    p.b_centre = knownCentroid(p.b);
+    pairs.push_back(std::move(p));
+  }
+  return pairs;
+}
+
+struct EstimateFigures {
+  int pairs{0}, accepted{0}, success{0}, wrong{0}, pairs30{0}, success30{0};
+  std::vector<double> err_m, err_deg, time_ms;
+  std::vector<int> b_pairs, b_acc, b_succ, b_wrong;
+};
+
+EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationParams& ep, bool verbose) {
+  EstimateFigures f;
+  const int nb = static_cast<int>(kBucketEdges.size()) - 1;
+  f.b_pairs.assign(nb, 0);
+  f.b_acc = f.b_succ = f.b_wrong = f.b_pairs;
+  for (const Pair& p : pairs) {
+    const auto t0 = Clock::now();
+    const om::TransformEstimate e = om::estimateTransform(p.a, p.b, ep);
+    f.time_ms.push_back(ms(t0, Clock::now()));
+    const int b = bucketOf(p.overlap);
+    ++f.pairs;
+    ++f.b_pairs[b];
+    const bool big = p.overlap >= 0.3;
+    f.pairs30 += big;
+    const double em = (e.reference_from_moving.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm();
+    const double ed =
+        std::abs(om::Pose2D::wrapAngle(e.reference_from_moving.yaw - p.a_from_b.yaw)) * 180. / M_PI;
+    if (verbose)
+      std::cerr << p.map << " overlap " << num(p.overlap, 2) << " acc " << e.accepted << " err "
+                << num(em, 3) << " m " << num(ed, 2) << " deg inl " << e.quality.inliers << "/"
+                << e.quality.matches << " conf " << num(e.quality.confidence, 2) << " agr "
+                << num(e.quality.agreement, 3) << " ov " << e.quality.overlap_cells << " hits " << e.quality.wall_hits << " sec " << e.quality.second_inliers << " "
+                << e.reason << "\n";
+    if (!e.accepted) continue;
+    ++f.accepted;
+    ++f.b_acc[b];
+    f.err_m.push_back(em);
+    f.err_deg.push_back(ed);
+    if (em <= 0.2 && ed <= 2.0) {
+      ++f.success;
+      ++f.b_succ[b];
+      f.success30 += big;
+    } else {
+      ++f.wrong;
+      ++f.b_wrong[b];
+    }
+  }
+  return f;
+}
+
+std::string estimateJson(const EstimateFigures& f, const std::string& indent) {
+  std::ostringstream o;
+  o << indent << "\"pairs\": " << f.pairs << ",\n"
+    << indent << "\"pairs_overlap_ge_30\": " << f.pairs30 << ",\n"
+    << indent << "\"estimate_success_rate\": "
+    << num(f.pairs30 ? static_cast<double>(f.success30) / f.pairs30 : NAN, 3) << ",\n"
+    << indent << "\"estimate_success_rate_all\": "
+    << num(f.pairs ? static_cast<double>(f.success) / f.pairs : NAN, 3) << ",\n"
+    << indent << "\"accepted\": " << f.accepted << ",\n"
+    << indent << "\"accepted_but_wrong\": " << f.wrong << ",\n"
+    << indent << "\"estimate_error_m\": " << num(median(f.err_m), 3) << ",\n"
+    << indent << "\"estimate_error_m_max\": " << num(maxOf(f.err_m), 3) << ",\n"
+    << indent << "\"estimate_error_deg\": " << num(median(f.err_deg), 3) << ",\n"
+    << indent << "\"estimate_error_deg_max\": " << num(maxOf(f.err_deg), 3) << ",\n"
+    << indent << "\"estimate_ms\": " << num(median(f.time_ms), 2) << ",\n"
+    << indent << "\"overlap_buckets\": [";
+  for (std::size_t b = 0; b + 1 < kBucketEdges.size(); ++b)
+    o << (b ? ", " : "") << "{\"overlap\": [" << num(kBucketEdges[b], 2) << ", "
+      << num(kBucketEdges[b + 1], 2) << "], \"pairs\": " << f.b_pairs[b]
+      << ", \"accepted\": " << f.b_acc[b] << ", \"success\": " << f.b_succ[b]
+      << ", \"wrong\": " << f.b_wrong[b] << "}";
+  o << "]";
+  return o.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string maps_dir = std::string(TMRRT_SOURCE_DIR) + "/maps";
+  int repeats = 21, per_bucket = 6;
+  unsigned seed = 7;
+  std::string feature = "both";
+  bool verbose = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) { std::cerr << a << " needs a value\n"; std::exit(2); }
+      return argv[++i];
+    };
+    if (a == "--maps-dir") maps_dir = next();
+    else if (a == "--repeats") repeats = std::stoi(next());
+    else if (a == "--pairs-per-bucket") per_bucket = std::stoi(next());
+    else if (a == "--seed") seed = static_cast<unsigned>(std::stoul(next()));
+    else if (a == "--feature") feature = next();
+    else if (a == "--verbose") verbose = true;
+    else { std::cerr << "unknown option " << a << "\n"; return 2; }
+  }
+  if (repeats < 1 || per_bucket < 1 || (feature != "orb" && feature != "akaze" && feature != "both")) {
+    std::cerr << "bad --repeats / --pairs-per-bucket / --feature\n";
+    return 2;
+  }
+  cv::setNumThreads(1);
+  try {
+    const bool have_c = fileExists(maps_dir + "/map_c.yaml");
+    const m2::Map2D map_c = have_c ? m2::loadMap(maps_dir + "/map_c.yaml") : syntheticMapC();
+    const om::bench::GroundTruth gt_c = om::bench::makeGroundTruth("map_c", map_c);
+    const MergeFigures mf = mergeTiming(gt_c, repeats);
+
+    std::vector<om::bench::GroundTruth> gts;
+    for (const std::string name : {"willow-full", "map_b", "map_c"}) {
+      const std::string path = maps_dir + "/" + name + ".yaml";
+      if (name == std::string("map_c")) gts.push_back(gt_c);
+      else if (fileExists(path)) gts.push_back(om::bench::makeGroundTruth(name, m2::loadMap(path)));
+    }
+    std::mt19937 rng(seed);
+    std::vector<Pair> pairs;
+    std::string names;
+    for (const auto& gt : gts) {
+      auto p = makePairs(gt, per_bucket, rng);
+      names += (names.empty() ? "\"" : ", \"") + gt.name + "\"";
+      for (auto& x : p) pairs.push_back(std::move(x));
+    }
+
+    std::cout << "{\n"
+              << "  \"merge_map\": \"" << (have_c ? "maps/map_c.yaml" : "synthetic 25x54 m") << "\",\n"
+              << "  \"merge_cells\": " << mf.cells << ",\n"
+              << "  \"robots\": 3,\n"
+              << "  \"opencv_threads\": " << cv::getNumThreads() << ",\n"
+              << "  \"repeats\": " << repeats << ",\n"
+              << "  \"first_merge_ms\": " << num(mf.first_merge_ms, 2) << ",\n"
+              << "  \"merge_ms\": " << num(mf.merge_ms, 2) << ",\n"
+              << "  \"incremental_merge_ms\": " << num(mf.incremental_ms, 2) << ",\n"
+              << "  \"cleanup_ms\": " << num(mf.cleanup_ms, 2) << ",\n"
+              << "  \"merge_plus_cleanup_ms\": " << num(mf.merge_cleanup_ms, 2) << ",\n"
+              << "  \"cleanup_map_copy_ms\": " << num(mf.cleanup_map_ms, 2) << ",\n"
+              << "  \"cleanup_removed_cells\": " << mf.cleanup_removed << ",\n"
+              << "  \"merged_vs_ground_truth_agreement\": " << num(mf.agreement, 4) << ",\n"
+              << "  \"estimate_maps\": [" << names << "],\n"
+              << "  \"overlap_definition\": \"|A and B seen cells| / min(|A|, |B|)\",\n"
+              << "  \"success_criterion\": \"accepted and error <= 0.2 m (at the moving map's centroid) and <= 2 deg\",\n";
+    const bool orb = feature != "akaze", akaze = feature != "orb";
+    om::EstimationParams ep;
+    if (orb) {
+      const EstimateFigures f = evaluate(pairs, ep, verbose);
+      std::cout << "  \"feature\": \"orb\",\n" << estimateJson(f, "  ") << (akaze ? ",\n" : "\n");
+    }
+    if (akaze) {
+      ep.feature = om::FeatureType::Akaze;
+      const EstimateFigures f = evaluate(pairs, ep, verbose);
+      std::cout << "  \"akaze\": {\n" << estimateJson(f, "    ") << "\n  }\n";
+    }
+    std::cout << "}\n";
+  } catch (const std::exception& e) {
+    std::cerr << "map_merge_benchmark: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,141 @@
+// Merging N robot maps into one world map, with known and/or estimated initial poses.
+//
+// Frames: robot i's map frame is the frame its Map2D coordinates are in (its SLAM frame). The
+// merged frame ("world") is the frame of the known initial poses: `init_pose` of robot i is the
+// pose of its map frame in the world, p_world = R(yaw) p_map + (x, y) [m]. When no robot has a
+// known pose, the first robot (lowest index) with a non-empty map becomes the reference: the world
+// is its map frame. The merged grid is fixed or grows anchored (MergeParams); either way a world
+// point never changes its merged cell. See doc/octomap_merge.md.
+//
+// Incremental: each robot's warped layer is cached; merge() re-warps only robots whose map
+// (pointer, revision() or geometry), log-odds layer pointer or transform changed, recomposes the
+// layers (a per-cell max or sum over each layer's bounding box) and writes the result through
+// Map2D::assign, so only changed cells touch the OcTree.
+//
+// Not thread-safe: the caller must not write the robots' maps while merge() runs.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "tmrrt/map2d/map2d.h"
+#include "tmrrt/octomap_merge/params.h"
+#include "tmrrt/octomap_merge/pose2d.h"
+#include "tmrrt/octomap_merge/pose_estimation.h"
+
+namespace tmrrt::octomap_merge {
+
+/// \brief One robot's input: its map, optionally its known initial pose and a log-odds layer.
+struct RobotInput {
+  std::shared_ptr<const map2d::Map2D> map;  ///< null = no map yet (the robot is left out)
+  std::optional<Pose2D> init_pose;          ///< world <- map frame; nullopt = estimate it
+  /// Optional per-cell log-odds (CV_32F, map.height() rows x map.width() cols, row 0 = map row 0;
+  /// 0 = no information). Used by FusionMode::LogOdds; without it the map's cell states give
+  /// MergeParams::map_{occupied,free}_logodds. Has no revision: pass a new pointer or call
+  /// MapMerger::markChanged() when it changes in place.
+  std::shared_ptr<const cv::Mat> log_odds;
+};
+
+/// Where a robot's transform to the world comes from.
+enum class PoseSource {
+  Known,      ///< init_pose given
+  Reference,  ///< no robot has a known pose; this robot's map frame is the world (identity)
+  Estimated,  ///< accepted feature-based estimate
+  Pending     ///< unknown and not (yet) estimated: the robot is left out of the merge
+};
+const char* toString(PoseSource s);
+
+/// \brief What the merger did with one robot in the last merge().
+struct RobotStatus {
+  std::size_t robot{0};
+  PoseSource source{PoseSource::Pending};
+  bool merged{false};                   ///< its map is part of the merged map
+  std::string reason;                   ///< why it is left out (empty when merged)
+  std::optional<Pose2D> world_from_map; ///< known, reference or accepted transform
+  bool rewarped{false};                 ///< its layer was re-warped in this merge
+  bool extends_outside{false};          ///< fixed world: part of its map lies outside (clipped)
+  // Estimation (robots without a known pose).
+  int attempts{0};                      ///< estimation attempts so far
+  double last_attempt_time{0.};         ///< [s] merge time of the last attempt
+  TransformEstimate last_attempt;       ///< the last attempt, accepted or not
+  std::optional<EstimateQuality> accepted;  ///< quality of the accepted (kept) estimate
+  double best_confidence{0.};           ///< best confidence of any attempt so far
+};
+
+/// \brief The outcome of merge(). The map pointers are owned by the merger and stay valid (and
+/// are updated in place) until the next merge() or the merger's destruction.
+struct MergeResult {
+  const map2d::Map2D* map{nullptr};      ///< the merged map, in the world frame
+  const map2d::Map2D* cleaned{nullptr};  ///< cleaned merged map; nullptr when cleanup is off
+  std::vector<RobotStatus> robots;       ///< one per robot slot, index = robot
+  std::vector<std::size_t> left_out;     ///< robots not in the merged map (see their reason)
+  std::size_t rewarped{0};               ///< layers re-warped in this merge
+  std::size_t changed_cells{0};          ///< merged cells that changed
+  std::size_t cleanup_removed{0};        ///< free cells the cleanup turned unknown
+  bool grid_changed{false};              ///< the merged grid grew (the maps were rebuilt)
+  double time{0.};                       ///< [s] the time passed to merge()
+};
+
+/// \brief Merges robot maps (known or estimated poses) into one OctoMap-backed world map.
+class MapMerger {
+ public:
+  /// Validates the parameters (std::invalid_argument naming the parameter).
+  explicit MapMerger(MergeParams params = {});
+  ~MapMerger();
+  MapMerger(const MapMerger&) = delete;
+  MapMerger& operator=(const MapMerger&) = delete;
+
+  /// Set or replace robot i's input (slots grow as needed; unset slots are left out and reported).
+  /// Throws std::invalid_argument naming the robot and the field on a non-finite pose or a
+  /// log-odds layer that is not CV_32F of the map's size.
+  void setRobot(std::size_t i, RobotInput input);
+  void setRobot(std::size_t i, std::shared_ptr<const map2d::Map2D> map,
+                std::optional<Pose2D> init_pose,
+                std::shared_ptr<const cv::Mat> log_odds = nullptr);
+  /// Force a re-warp of robot i at the next merge (e.g. its log-odds layer changed in place).
+  void markChanged(std::size_t i);
+  std::size_t robotCount() const;
+
+  /// Merge at time `time_s` [s] (drives the estimation period; never read from a clock).
+  const MergeResult& merge(double time_s);
+  const MergeResult& result() const { return result_; }
+  const map2d::Map2D& map() const { return merged_; }
+  const map2d::Map2D* cleanedMap() const { return params_.cleanup.enabled ? &cleaned_ : nullptr; }
+  const MergeParams& params() const { return params_; }
+
+  // --- frames (answer nullopt while robot i's transform is unknown) ----------------------------
+  std::optional<Pose2D> worldFromMap(std::size_t i) const;
+  std::optional<Eigen::Vector2d> mapToWorld(std::size_t i, const Eigen::Vector2d& p_map) const;
+  std::optional<Eigen::Vector2d> worldToMap(std::size_t i, const Eigen::Vector2d& p_world) const;
+  std::optional<Pose2D> mapToWorld(std::size_t i, const Pose2D& pose_map) const;
+  std::optional<Pose2D> worldToMap(std::size_t i, const Pose2D& pose_world) const;
+
+ private:
+  struct Slot;
+  void updatePoses();
+  void estimatePending(double time_s);
+  bool updateGrid();
+  bool refreshLayer(Slot& s, bool force);
+  void compose(cv::Mat& state, std::optional<std::size_t> exclude) const;
+  void publish(bool grid_changed);
+
+  MergeParams params_;
+  std::vector<Slot> slots_;
+  map2d::GridInfo grid_;
+  std::uint64_t grid_version_{0};
+  std::uint64_t anchored_version_{0};  ///< bumps whenever a merged layer changes
+  bool reference_frame_{false};        ///< the world is a reference robot's map frame
+  cv::Mat state_;                      ///< composed merged states
+  std::vector<std::int8_t> buffer_;
+  map2d::Map2D merged_;
+  map2d::Map2D cleaned_;
+  MergeResult result_;
+};
+
+}  // namespace tmrrt::octomap_merge

@@ -1,0 +1,58 @@
+// Unknown-pose estimation: where does one map lie in another's frame? Features (ORB or AKAZE) are
+// detected on a rendering of the walls, matched with Lowe's ratio test, and a similarity is fitted
+// with RANSAC (cv::estimateAffinePartial2D). A similarity whose scale is far from 1 is rejected;
+// otherwise the RANSAC inliers are refitted rigidly (rotation + translation, closed-form 2D least squares, no
+// scale). The fit is then checked on the maps themselves: the moving map is warped into the
+// reference grid and its walls must land on walls, not free space (`agreement`).
+#pragma once
+
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "tmrrt/map2d/map2d.h"
+#include "tmrrt/octomap_merge/params.h"
+#include "tmrrt/octomap_merge/pose2d.h"
+
+namespace tmrrt::octomap_merge {
+
+/// \brief The figures behind an estimate's acceptance.
+struct EstimateQuality {
+  int keypoints_reference{0};
+  int keypoints_moving{0};
+  int matches{0};           ///< after the ratio test
+  int inliers{0};           ///< RANSAC inliers
+  double inlier_ratio{0.};  ///< inliers / matches
+  double confidence{0.};    ///< inliers / (8 + 0.3 * matches)
+  double scale{0.};         ///< scale of the RANSAC similarity (1 for a consistent fit)
+  int second_inliers{0};    ///< inliers of the best other transform among the non-inliers
+  int overlap_cells{0};     ///< cells known in both maps after the fit
+  int wall_hits{0};         ///< moving walls within one cell of a reference wall (and vice versa)
+  int wall_conflicts{0};    ///< walls of one map on free space (not near a wall) of the other
+  double agreement{0.};     ///< wall_hits / (wall_hits + wall_conflicts)
+};
+
+/// \brief Result of one estimation: the transform reference <- moving and why it was (not) accepted.
+struct TransformEstimate {
+  bool accepted{false};
+  Pose2D reference_from_moving;  ///< meaningful when a fit was found (quality.inliers > 0)
+  EstimateQuality quality;
+  std::string reason;            ///< empty when accepted, else the failed criterion
+};
+
+/// Estimate the transform from `moving`'s frame to `reference`'s frame. Both are state images
+/// (warp.h) with their grids; the moving map is resampled to the reference resolution. Throws
+/// std::invalid_argument on bad params or an image that does not match its grid.
+TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridInfo& reference_grid,
+                                    const cv::Mat& moving, const map2d::GridInfo& moving_grid,
+                                    const EstimationParams& params);
+TransformEstimate estimateTransform(const map2d::Map2D& reference, const map2d::Map2D& moving,
+                                    const EstimationParams& params = {});
+
+/// Evaluate a given transform reference <- moving with the map check of the estimator (fills the
+/// overlap / wall fields of `quality`).
+void checkAgreement(const cv::Mat& reference, const map2d::GridInfo& reference_grid,
+                    const cv::Mat& moving, const map2d::GridInfo& moving_grid,
+                    const Pose2D& reference_from_moving, EstimateQuality& quality);
+
+}  // namespace tmrrt::octomap_merge

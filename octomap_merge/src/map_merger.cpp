@@ -1,0 +1,451 @@
+#include "tmrrt/octomap_merge/map_merger.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+#include "tmrrt/octomap_merge/cleanup.h"
+#include "tmrrt/octomap_merge/warp.h"
+
+namespace tmrrt::octomap_merge {
+
+const char* toString(PoseSource s) {
+  switch (s) {
+    case PoseSource::Known: return "known";
+    case PoseSource::Reference: return "reference";
+    case PoseSource::Estimated: return "estimated";
+    case PoseSource::Pending: return "pending";
+  }
+  return "?";
+}
+
+/// Per-robot input, pose state and cached warped layer.
+struct MapMerger::Slot {
+  bool set{false};
+  RobotInput input;
+  bool force{false};
+  // Estimated pose (kept across merges).
+  std::optional<Pose2D> estimate;
+  std::optional<EstimateQuality> accepted;
+  int attempts{0};
+  double last_attempt_time{-std::numeric_limits<double>::infinity()};
+  TransformEstimate last_attempt;
+  double best_confidence{0.};
+  std::uint64_t attempt_map_rev{0};
+  std::uint64_t attempt_anchor_version{0};
+  const map2d::Map2D* attempt_map_ptr{nullptr};
+  // Resolved this merge.
+  std::optional<Pose2D> pose;
+  PoseSource source{PoseSource::Pending};
+  // Cache.
+  bool cached{false};
+  const map2d::Map2D* cached_map{nullptr};
+  std::uint64_t cached_rev{0};
+  map2d::GridInfo cached_info;
+  const cv::Mat* cached_lo{nullptr};
+  Pose2D cached_pose;
+  std::uint64_t cached_grid_version{0};
+  cv::Rect roi;
+  cv::Mat state;     ///< CV_8U states over roi
+  cv::Mat log_odds;  ///< CV_32F over roi (FusionMode::LogOdds only)
+  bool rewarped{false};
+  bool in_merge{false};
+
+  bool hasKnownCells() const {
+    return input.map && !input.map->empty() &&
+           input.map->count(map2d::Cell::Unknown) < input.map->raster().size();
+  }
+};
+
+namespace {
+
+bool sameInfo(const map2d::GridInfo& a, const map2d::GridInfo& b) {
+  return a.width == b.width && a.height == b.height && a.resolution == b.resolution &&
+         a.origin_x == b.origin_x && a.origin_y == b.origin_y;
+}
+bool samePose(const Pose2D& a, const Pose2D& b) {
+  return a.x == b.x && a.y == b.y && a.yaw == b.yaw;
+}
+
+void checkLogOdds(std::size_t i, const RobotInput& in) {
+  if (!in.log_odds) return;
+  const std::string who = "robot " + std::to_string(i) + ": log_odds ";
+  if (in.log_odds->type() != CV_32F) throw std::invalid_argument(who + "must be CV_32F");
+  if (!in.map) throw std::invalid_argument(who + "given without a map");
+  if (in.log_odds->rows != in.map->height() || in.log_odds->cols != in.map->width())
+    throw std::invalid_argument(who + "is " + std::to_string(in.log_odds->cols) + " x " +
+                                std::to_string(in.log_odds->rows) + ", the map " +
+                                std::to_string(in.map->width()) + " x " +
+                                std::to_string(in.map->height()));
+}
+
+}  // namespace
+
+MapMerger::MapMerger(MergeParams params) : params_(std::move(params)) {
+  params_.validate();
+  if (params_.world_bounds) {
+    grid_ = *params_.world_bounds;
+  } else {
+    grid_ = map2d::GridInfo{0, 0, params_.resolution, params_.anchor_x, params_.anchor_y};
+  }
+  merged_ = map2d::Map2D(grid_);
+  cleaned_ = map2d::Map2D(grid_);
+  state_ = cv::Mat(grid_.height, grid_.width, CV_8U, cv::Scalar(kStateUnknown));
+  result_.map = &merged_;
+  result_.cleaned = params_.cleanup.enabled ? &cleaned_ : nullptr;
+}
+
+MapMerger::~MapMerger() = default;
+
+std::size_t MapMerger::robotCount() const { return slots_.size(); }
+
+void MapMerger::setRobot(std::size_t i, RobotInput input) {
+  if (input.init_pose && !input.init_pose->isFinite())
+    throw std::invalid_argument("robot " + std::to_string(i) + ": init_pose must be finite");
+  checkLogOdds(i, input);
+  if (i >= slots_.size()) slots_.resize(i + 1);
+  Slot& s = slots_[i];
+  const bool pose_changed = s.input.init_pose.has_value() != input.init_pose.has_value() ||
+                            (input.init_pose && !samePose(*s.input.init_pose, *input.init_pose));
+  if (s.input.map != input.map || pose_changed) {
+    // A different map or frame: an earlier estimate no longer applies.
+    s.estimate.reset();
+    s.accepted.reset();
+    s.attempts = 0;
+    s.best_confidence = 0.;
+    s.last_attempt_time = -std::numeric_limits<double>::infinity();
+    s.last_attempt = {};
+  }
+  if (s.input.log_odds != input.log_odds) s.force = true;
+  s.input = std::move(input);
+  s.set = true;
+}
+
+void MapMerger::setRobot(std::size_t i, std::shared_ptr<const map2d::Map2D> map,
+                         std::optional<Pose2D> init_pose, std::shared_ptr<const cv::Mat> log_odds) {
+  setRobot(i, RobotInput{std::move(map), init_pose, std::move(log_odds)});
+}
+
+void MapMerger::markChanged(std::size_t i) {
+  if (i >= slots_.size())
+    throw std::out_of_range("MapMerger::markChanged: robot " + std::to_string(i) + " is not set");
+  slots_[i].force = true;
+}
+
+void MapMerger::updatePoses() {
+  bool any_known = false;
+  for (const Slot& s : slots_) any_known |= s.set && s.input.init_pose.has_value();
+  if (any_known && reference_frame_) {
+    // The world switches from a reference robot's frame to the known poses' frame: estimates made
+    // in the old frame are void.
+    for (Slot& s : slots_) {
+      s.estimate.reset();
+      s.accepted.reset();
+    }
+  }
+  reference_frame_ = false;
+  std::optional<std::size_t> reference;
+  if (!any_known) {
+    for (std::size_t i = 0; i < slots_.size() && !reference; ++i)
+      if (slots_[i].set && slots_[i].hasKnownCells()) reference = i;
+    reference_frame_ = reference.has_value();
+  }
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    Slot& s = slots_[i];
+    s.pose.reset();
+    s.source = PoseSource::Pending;
+    if (!s.set) continue;
+    if (s.input.init_pose) {
+      s.pose = *s.input.init_pose;
+      s.source = PoseSource::Known;
+    } else if (reference && *reference == i) {
+      if (s.estimate) {  // it was estimated against an earlier reference: drop that
+        s.estimate.reset();
+        s.accepted.reset();
+      }
+      s.pose = Pose2D{};
+      s.source = PoseSource::Reference;
+    } else if (s.estimate) {
+      s.pose = *s.estimate;
+      s.source = PoseSource::Estimated;
+    }
+  }
+}
+
+bool MapMerger::updateGrid() {
+  if (params_.world_bounds) return false;
+  const double res = grid_.resolution;
+  const long step = std::max<long>(1, std::lround(params_.grow_step_m / res));
+  // Required box in lattice cells (relative to the anchor).
+  long x0 = std::numeric_limits<long>::max(), y0 = x0, x1 = std::numeric_limits<long>::min(), y1 = x1;
+  for (const Slot& s : slots_) {
+    if (!s.pose || !s.input.map || s.input.map->empty()) continue;
+    const auto& in = s.input.map->info();
+    const double w = in.width * in.resolution, h = in.height * in.resolution;
+    const Eigen::Vector2d o(in.origin_x, in.origin_y);
+    for (const Eigen::Vector2d& c : {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0),
+                                     Eigen::Vector2d(0, h), Eigen::Vector2d(w, h)}) {
+      const Eigen::Vector2d p = s.pose->apply(o + c);
+      const double cx = (p.x() - params_.anchor_x) / res, cy = (p.y() - params_.anchor_y) / res;
+      x0 = std::min(x0, static_cast<long>(std::floor(cx)));
+      y0 = std::min(y0, static_cast<long>(std::floor(cy)));
+      x1 = std::max(x1, static_cast<long>(std::ceil(cx)));
+      y1 = std::max(y1, static_cast<long>(std::ceil(cy)));
+    }
+  }
+  if (x0 > x1) return false;  // nothing placed yet
+  const long gx0 = std::lround((grid_.origin_x - params_.anchor_x) / res);
+  const long gy0 = std::lround((grid_.origin_y - params_.anchor_y) / res);
+  if (grid_.width > 0 && x0 >= gx0 && y0 >= gy0 && x1 <= gx0 + grid_.width &&
+      y1 <= gy0 + grid_.height)
+    return false;
+  auto floorStep = [step](long v) { return (v >= 0 ? v / step : -((-v + step - 1) / step)) * step; };
+  auto ceilStep = [&](long v) { return -floorStep(-v); };
+  long nx0 = floorStep(x0), ny0 = floorStep(y0), nx1 = ceilStep(x1), ny1 = ceilStep(y1);
+  if (grid_.width > 0) {
+    nx0 = std::min(nx0, gx0);
+    ny0 = std::min(ny0, gy0);
+    nx1 = std::max(nx1, gx0 + grid_.width);
+    ny1 = std::max(ny1, gy0 + grid_.height);
+  }
+  map2d::GridInfo g{static_cast<int>(std::min<long>(nx1 - nx0, map2d::kMaxGridSide + 1L)),
+                    static_cast<int>(std::min<long>(ny1 - ny0, map2d::kMaxGridSide + 1L)), res,
+                    params_.anchor_x + nx0 * res, params_.anchor_y + ny0 * res};
+  g.validate("merged grid (robot maps placed too far apart?)");
+  grid_ = g;
+  ++grid_version_;
+  merged_ = map2d::Map2D(grid_);
+  cleaned_ = map2d::Map2D(grid_);
+  state_ = cv::Mat(grid_.height, grid_.width, CV_8U, cv::Scalar(kStateUnknown));
+  return true;
+}
+
+bool MapMerger::refreshLayer(Slot& s, bool force) {
+  const map2d::Map2D& m = *s.input.map;
+  const bool valid = s.cached && !force && !s.force && s.cached_map == &m &&
+                     s.cached_rev == m.revision() && sameInfo(s.cached_info, m.info()) &&
+                     s.cached_lo == s.input.log_odds.get() && samePose(s.cached_pose, *s.pose) &&
+                     s.cached_grid_version == grid_version_;
+  if (valid) return false;
+  checkLogOdds(static_cast<std::size_t>(&s - slots_.data()), s.input);
+  s.roi = coveredRect(m.info(), *s.pose, grid_);
+  if (!s.roi.empty() && !m.empty()) {
+    const cv::Mat src = toStateImage(m);
+    s.state = warpToGrid(src, m.info(), *s.pose, grid_, s.roi);
+    if (params_.fusion == FusionMode::LogOdds) {
+      cv::Mat lo;
+      if (s.input.log_odds) {
+        lo = *s.input.log_odds;
+      } else {
+        lo = cv::Mat(src.size(), CV_32F, cv::Scalar(0.f));
+        lo.setTo(cv::Scalar(params_.map_free_logodds), src == kStateFree);
+        lo.setTo(cv::Scalar(params_.map_occupied_logodds), src == kStateOccupied);
+      }
+      s.log_odds = warpToGrid(lo, m.info(), *s.pose, grid_, s.roi);
+    }
+  } else {
+    s.roi = cv::Rect();
+    s.state.release();
+    s.log_odds.release();
+  }
+  s.cached = true;
+  s.force = false;
+  s.cached_map = &m;
+  s.cached_rev = m.revision();
+  s.cached_info = m.info();
+  s.cached_lo = s.input.log_odds.get();
+  s.cached_pose = *s.pose;
+  s.cached_grid_version = grid_version_;
+  return true;
+}
+
+void MapMerger::compose(cv::Mat& state, std::optional<std::size_t> exclude) const {
+  state.create(grid_.height, grid_.width, CV_8U);
+  state.setTo(cv::Scalar(kStateUnknown));
+  if (params_.fusion == FusionMode::Max) {
+    for (std::size_t i = 0; i < slots_.size(); ++i) {
+      const Slot& s = slots_[i];
+      if (!s.in_merge || s.roi.empty() || (exclude && *exclude == i)) continue;
+      cv::Mat dst = state(s.roi);
+      cv::max(dst, s.state, dst);
+    }
+    return;
+  }
+  cv::Mat sum(grid_.height, grid_.width, CV_32F, cv::Scalar(0.f));
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    const Slot& s = slots_[i];
+    if (!s.in_merge || s.roi.empty() || (exclude && *exclude == i)) continue;
+    cv::Mat dst = sum(s.roi);
+    dst += s.log_odds;
+  }
+  state.setTo(cv::Scalar(kStateFree), sum < params_.free_logodds);
+  state.setTo(cv::Scalar(kStateOccupied), sum > params_.occupied_logodds);
+}
+
+void MapMerger::estimatePending(double time_s) {
+  const EstimationParams& ep = params_.estimation;
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    Slot& s = slots_[i];
+    if (!s.set || s.input.init_pose || s.source == PoseSource::Reference) continue;
+    if (!s.hasKnownCells()) continue;
+    const bool first = s.attempts == 0;
+    const bool due = time_s - s.last_attempt_time >= ep.period_s;
+    const bool changed = s.attempt_map_ptr != s.input.map.get() ||
+                         s.attempt_map_rev != s.input.map->revision() ||
+                         s.attempt_anchor_version != anchored_version_;
+    if (!first && !(due && changed)) continue;
+    // The reference: every other robot already in the merge.
+    bool any_other = false;
+    for (std::size_t j = 0; j < slots_.size(); ++j)
+      any_other |= j != i && slots_[j].in_merge && !slots_[j].roi.empty();
+    if (!any_other) continue;  // nothing to match against yet (not an attempt)
+    cv::Mat others;
+    compose(others, i);
+    const map2d::Map2D& m = *s.input.map;
+    TransformEstimate est = estimateTransform(others, grid_, toStateImage(m), m.info(), ep);
+    ++s.attempts;
+    s.last_attempt_time = time_s;
+    s.attempt_map_ptr = s.input.map.get();
+    s.attempt_map_rev = m.revision();
+    s.attempt_anchor_version = anchored_version_;
+    s.best_confidence = std::max(s.best_confidence, est.quality.confidence);
+    s.last_attempt = est;
+    // Keep the last accepted transform unless the new one is at least as well supported.
+    if (est.accepted && (!s.accepted || est.quality.confidence >= s.accepted->confidence)) {
+      s.estimate = est.reference_from_moving;
+      s.accepted = est.quality;
+      s.pose = s.estimate;
+      s.source = PoseSource::Estimated;
+      // Place it now so that the robots after it can match against it in this same merge.
+      s.in_merge = true;
+      const bool grew = updateGrid();
+      for (Slot& o : slots_) {
+        if (o.in_merge && refreshLayer(o, grew)) o.rewarped = true;
+      }
+      ++anchored_version_;
+    }
+  }
+}
+
+const MergeResult& MapMerger::merge(double time_s) {
+  if (!std::isfinite(time_s)) throw std::invalid_argument("MapMerger::merge: time_s must be finite");
+  updatePoses();
+  const std::uint64_t grid_before = grid_version_;
+  updateGrid();
+  std::size_t rewarped = 0;
+  bool layers_changed = false;
+  // Place every robot with a transform.
+  for (Slot& s : slots_) {
+    s.rewarped = false;
+    const bool was_in = s.in_merge;
+    s.in_merge = s.set && s.pose.has_value() && s.input.map != nullptr;
+    if (s.in_merge && refreshLayer(s, false)) {
+      s.rewarped = true;
+      ++rewarped;
+    }
+    if (s.rewarped || was_in != s.in_merge) layers_changed = true;
+  }
+  if (layers_changed) ++anchored_version_;
+  // Estimate the robots that have no transform yet (and re-estimate the estimated ones).
+  const std::uint64_t anchored_before = anchored_version_;
+  estimatePending(time_s);
+  if (anchored_version_ != anchored_before) layers_changed = true;
+  for (Slot& s : slots_) {
+    if (s.in_merge && s.cached_grid_version != grid_version_) {  // the grid grew meanwhile
+      refreshLayer(s, true);
+      s.rewarped = true;
+    }
+  }
+  rewarped = 0;
+  for (const Slot& s : slots_) rewarped += s.rewarped;
+  const bool grid_changed = grid_version_ != grid_before;
+
+  result_.changed_cells = 0;
+  if (layers_changed || grid_changed) {
+    compose(state_, std::nullopt);
+    stateToOccupancy(state_, buffer_);
+    result_.changed_cells = merged_.assign(buffer_);
+    if (params_.cleanup.enabled) {
+      cv::Mat cleaned = state_.clone();
+      result_.cleanup_removed = cleanupStateImage(cleaned, params_.cleanup);
+      stateToOccupancy(cleaned, buffer_);
+      cleaned_.assign(buffer_);
+    }
+  }
+  result_.rewarped = rewarped;
+  result_.grid_changed = grid_changed;
+  result_.time = time_s;
+  publish(grid_changed);
+  return result_;
+}
+
+void MapMerger::publish(bool /*grid_changed*/) {
+  result_.map = &merged_;
+  result_.cleaned = params_.cleanup.enabled ? &cleaned_ : nullptr;
+  result_.robots.assign(slots_.size(), RobotStatus{});
+  result_.left_out.clear();
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    const Slot& s = slots_[i];
+    RobotStatus& st = result_.robots[i];
+    st.robot = i;
+    st.source = s.source;
+    st.world_from_map = s.pose;
+    st.rewarped = s.rewarped;
+    st.attempts = s.attempts;
+    st.last_attempt_time = s.attempts > 0 ? s.last_attempt_time : 0.;
+    st.last_attempt = s.last_attempt;
+    st.accepted = s.accepted;
+    st.best_confidence = s.best_confidence;
+    st.merged = s.in_merge;
+    if (s.in_merge && s.input.map)
+      st.extends_outside = extendsOutside(s.input.map->info(), *s.pose, grid_);
+    if (!s.set) {
+      st.reason = "no input set for this robot";
+    } else if (!s.input.map) {
+      st.reason = "no map yet";
+    } else if (!s.pose) {
+      if (!s.hasKnownCells())
+        st.reason = "pose unknown and the map has no known cell to match";
+      else if (s.attempts == 0)
+        st.reason = "pose unknown: no other map in the merge to match against yet";
+      else
+        st.reason = "pose unknown: no accepted estimate yet (best confidence " +
+                    std::to_string(s.best_confidence) + ", last: " + s.last_attempt.reason + ")";
+    }
+    if (!st.merged) result_.left_out.push_back(i);
+  }
+}
+
+std::optional<Pose2D> MapMerger::worldFromMap(std::size_t i) const {
+  if (i >= slots_.size()) return std::nullopt;
+  return slots_[i].pose;
+}
+
+std::optional<Eigen::Vector2d> MapMerger::mapToWorld(std::size_t i, const Eigen::Vector2d& p) const {
+  const auto t = worldFromMap(i);
+  if (!t) return std::nullopt;
+  return t->apply(p);
+}
+
+std::optional<Eigen::Vector2d> MapMerger::worldToMap(std::size_t i, const Eigen::Vector2d& p) const {
+  const auto t = worldFromMap(i);
+  if (!t) return std::nullopt;
+  return t->inverse().apply(p);
+}
+
+std::optional<Pose2D> MapMerger::mapToWorld(std::size_t i, const Pose2D& pose) const {
+  const auto t = worldFromMap(i);
+  if (!t) return std::nullopt;
+  return *t * pose;
+}
+
+std::optional<Pose2D> MapMerger::worldToMap(std::size_t i, const Pose2D& pose) const {
+  const auto t = worldFromMap(i);
+  if (!t) return std::nullopt;
+  return t->inverse() * pose;
+}
+
+}  // namespace tmrrt::octomap_merge
