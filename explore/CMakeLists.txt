@@ -8,3 +8,6 @@ tmrrt_add_library(tmrrt_explore_lib
 
 tmrrt_add_executable(tmrrt_explore SOURCES tools/tmrrt_explore.cpp
   DEPS tmrrt_explore_lib Threads::Threads ${OMPL_LIBRARIES})
+
+tmrrt_add_executable(pipeline_scale_benchmark SOURCES bench/pipeline_scale_benchmark.cpp
+  DEPS tmrrt_explore_lib ${OMPL_LIBRARIES})

@@ -70,8 +70,7 @@ void ExplorationSystem::reset() {
   last_detect_ = -1.;
   global_budget_ = 0.;
   have_map_ = false;
-  last_frontier_time_ = -1.;
-  done_ = false;
+  termination_ = Termination(config_.exploration.settle_time);
   done_time_ = -1.;
 }
 
@@ -110,9 +109,7 @@ bool ExplorationSystem::updateMaps(double now) {
     global_.reset();
     for (auto& l : locals_) l.reset();
   }
-  const bool any_merged = result.left_out.size() < result.robots.size();
-  if (any_merged && !have_map_) last_frontier_time_ = now;
-  have_map_ = have_map_ || any_merged;
+  have_map_ = have_map_ || result.left_out.size() < result.robots.size();
   return true;
 }
 
@@ -173,13 +170,6 @@ const std::vector<Frontier>& ExplorationSystem::filter(const std::vector<Eigen::
                                                        double now) {
   if (!have_map_) return frontiers_;
   frontiers_ = filter_.update(points, cleanedMap(), now, invalid_);
-  if (!frontiers_.empty()) {
-    last_frontier_time_ = now;
-  } else if (!done_ && last_frontier_time_ >= 0. &&
-             now - last_frontier_time_ >= config_.exploration.settle_time) {
-    done_ = true;
-    done_time_ = now;
-  }
   return frontiers_;
 }
 
@@ -198,8 +188,9 @@ void ExplorationSystem::refreshRobots(double now) {
     if (!fresh && !lost_[i]) {
       lost_[i] = true;
       ++counters_.robots_lost;
-      s.has_goal = false;  // free its goal for the others; its map stays in the merge
-      // TODO(lead): strategy_->releaseRobot(i) once strategies expose it.
+      // Free its goal for the others; its map stays in the merge.
+      if (s.has_goal) strategy_->releaseRobot(i, s.goal);
+      s.has_goal = false;
     } else if (fresh && lost_[i]) {
       lost_[i] = false;
       ++counters_.robots_recovered;
@@ -223,6 +214,8 @@ std::vector<Decision> ExplorationSystem::assign(double now) {
   input.invalid = invalid_;
   input.rng = &rng_;
   const std::vector<Decision> decisions = strategy_->step(input);
+  // Done when the strategy has had no frontier it could still assign for settle_time.
+  if (termination_.update(now, strategy_->openFrontiers(input)) && done_time_ < 0.) done_time_ = now;
   states_ = std::move(input.robots);
   invalid_ = std::move(input.invalid);
   execute(decisions, now);
@@ -250,7 +243,7 @@ void ExplorationSystem::execute(const std::vector<Decision>& decisions, double n
         break;
       }
       case Decision::Type::Cancel:
-        if (isBusy(robots_.goalStatus(d.robot).status)) robots_.cancelGoal(d.robot);
+        if (isBusy(robots_.goalStatus(d.robot).status)) robots_.cancelGoal(d.robot);  // real cancel
         if (d.reason == DecisionReason::Timeout) ++counters_.timeouts;
         if (d.reason == DecisionReason::NavigatorFailure) ++counters_.navigator_failures;
         break;

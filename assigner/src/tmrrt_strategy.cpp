@@ -159,4 +159,10 @@ std::vector<Decision> TmrrtStrategy::assign(const AssignmentInput& input) {
   return out;
 }
 
+void TmrrtStrategy::releaseRobot(std::size_t robot, const Eigen::Vector2d& goal) {
+  if (robot >= history_.size()) return;
+  auto& h = history_[robot];
+  h.erase(std::remove(h.begin(), h.end(), goal), h.end());
+}
+
 }  // namespace tmrrt::assigner

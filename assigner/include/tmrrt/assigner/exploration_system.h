@@ -27,6 +27,7 @@
 #include "tmrrt/assigner/pipeline_config.h"
 #include "tmrrt/assigner/robot_interface.h"
 #include "tmrrt/assigner/strategy.h"
+#include "tmrrt/assigner/termination.h"
 #include "tmrrt/map2d/map2d.h"
 
 namespace tmrrt::octomap_merge {
@@ -97,9 +98,9 @@ class ExplorationSystem {
   /// Monitor and assign; executes the decisions on the robots.
   std::vector<Decision> assign(double now);
 
-  /// The exploration is done: no valid frontier for exploration.settle_time (and at least one
-  /// merge with a known robot happened).
-  bool done() const { return done_; }
+  /// The exploration is done: the strategy had no frontier it could still assign
+  /// (AssignmentStrategy::openFrontiers) for exploration.settle_time, after the first merged map.
+  bool done() const { return termination_.done(); }
   /// Time the system declared itself done [s]; < 0 while not done.
   double doneTime() const { return done_time_; }
 
@@ -154,8 +155,7 @@ class ExplorationSystem {
   double global_budget_{0.};   ///< fractional iterations carried over
   std::vector<double> local_budget_;
   bool have_map_{false};
-  double last_frontier_time_{-1.};  ///< [s] last cycle with a valid frontier (or first map)
-  bool done_{false};
+  Termination termination_;
   double done_time_{-1.};
 };
 

@@ -125,6 +125,13 @@ class AssignmentStrategy {
   /// greedy reports its own frontier search.
   virtual std::size_t openFrontiers(const AssignmentInput& input) const;
 
+  /// The pipeline lost robot `robot` (no fresh pose, no navigator) while it held `goal` [m, world]:
+  /// forget that goal in the strategy's memory so that the other robots may take it. Default: none.
+  virtual void releaseRobot(std::size_t robot, const Eigen::Vector2d& goal) {
+    (void)robot;
+    (void)goal;
+  }
+
   /// monitor -> applyDecisions -> assign -> applyDecisions on `input`; returns all decisions in
   /// order. Throws std::invalid_argument if input.rng is null.
   std::vector<Decision> step(AssignmentInput& input);

@@ -42,6 +42,9 @@ class TmrrtStrategy : public AssignmentStrategy {
   /// history is refused to everyone for the rest of the episode, so it must not hold off
   /// termination.
   std::size_t openFrontiers(const AssignmentInput& input) const override;
+  /// Remove the lost robot's open goal from its history (the other-memory check would refuse it
+  /// to every other robot for the rest of the episode).
+  void releaseRobot(std::size_t robot, const Eigen::Vector2d& goal) override;
 
   /// R of every frontier of `input` for robot `robot`, given the current goal of every robot
   /// (`goals[robot]` is ignored). -inf where C is infinite (unreachable in path mode).
