@@ -1,10 +1,49 @@
 #include "tmrrt/sim/lidar.h"
 
 #include <cmath>
+#include <limits>
 
 #include "tmrrt/sim/grid_ray.h"
 
 namespace tmrrt::sim {
+
+double castRay(const World& world, double ox, double oy, double dx, double dy, double max_t) {
+  // Sphere tracing on the truth's clearance: from a point in cell c, no blocked cell is closer than
+  // clearance(c) - sqrt(2) cells (both cells' half diagonals), so the ray may jump that far. Within
+  // kNear cells of a wall the exact traversal takes over for kBurst cells, then jumping resumes.
+  constexpr double kNear = 2.;   // [cells] jump only when the safe distance is at least this
+  constexpr int kBurst = 6;      // [cells] exact traversal steps before trying to jump again
+  const double inv_res = 1. / world.resolution();
+  double t = 0.;
+  while (t <= max_t) {
+    const double px = ox + t * dx, py = oy + t * dy;
+    const double safe = world.clearance(static_cast<int>(std::floor(px)), static_cast<int>(std::floor(py))) * inv_res -
+                        M_SQRT2;
+    if (safe >= kNear) {
+      t += safe;
+      continue;
+    }
+    int left = kBurst;
+    double t_end = -1.;  // entry parameter of the blocked cell, or where the burst stopped
+    bool blocked = false;
+    traverseGrid(px, py, dx, dy, max_t - t, [&](int ix, int iy, double tl) {
+      if (world.blocked(ix, iy)) {
+        t_end = tl;
+        blocked = true;
+        return false;
+      }
+      if (left-- == 0) {
+        t_end = tl;
+        return false;
+      }
+      return true;
+    });
+    if (blocked) return t + t_end;
+    if (t_end < 0.) break;  // reached max_t
+    t += t_end;
+  }
+  return std::numeric_limits<double>::infinity();
+}
 
 Lidar::Lidar(const LidarParams& params) : params_(params) {
   for (int i = 0; i < params_.beams; ++i) {
@@ -37,14 +76,11 @@ void Lidar::scan(const World& world, const Pose2D& pose, const std::vector<Disc>
     const double dx = cy * cos_[k] - sy * sin_[k], dy = sy * cos_[k] + cy * sin_[k];
     double range = params_.range_max;
     bool hit = false;
-    traverseGrid(ox, oy, dx, dy, max_t, [&](int ix, int iy, double t) {
-      if (!world.blocked(ix, iy)) return true;
-      if (t * res <= params_.range_max) {
-        range = t * res;
-        hit = true;
-      }
-      return false;
-    });
+    const double t_hit = castRay(world, ox, oy, dx, dy, max_t);
+    if (t_hit <= max_t) {
+      range = t_hit * res;
+      hit = true;
+    }
     for (const auto& d : near) {
       // |p + t u - c|^2 = r^2, smallest t > 0.
       const double px = pose.x - d.x, py = pose.y - d.y;

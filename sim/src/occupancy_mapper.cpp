@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "tmrrt/sim/grid_ray.h"
 
@@ -70,27 +71,65 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
       hits_.push_back(idx);
     }
   }
-  // Pass 2: free cells along each beam, before its end.
+  // Pass 2: free cells along each beam, before its end: the cells the beam crosses (Amanatides-Woo,
+  // as traverseGrid), on row-major indices, without bounds checks when both ends are on the grid
+  // (the cells crossed lie in the box of the end cells, give or take a tie). A cell already at the free clamp is left
+  // alone (a miss cannot change it).
   const auto miss = static_cast<float>(params_.logodds_miss);
+  const auto lmin = static_cast<float>(params_.logodds_min);
+  std::uint32_t* const stamp = stamp_.data();
+  const float* const lo = logodds_.data();
+  const int ix0 = static_cast<int>(std::floor(ox)), iy0 = static_cast<int>(std::floor(oy));
+  const bool origin_in = ix0 >= 0 && iy0 >= 0 && ix0 < w && iy0 < h;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     const double len = scan.ranges[i] / res;
     const double ca = cy * cos_[i] - sy * sin_[i], sa = sy * cos_[i] + cy * sin_[i];
-    int ex = -1, ey = -1;  // the hit cell of this beam, never marked free
+    int stop = -1;  // the hit cell of this beam, never marked free
     if (scan.hit[i]) {
-      ex = static_cast<int>(std::floor(ox + (len + kHitDepth) * ca));
-      ey = static_cast<int>(std::floor(oy + (len + kHitDepth) * sa));
+      const int ex = static_cast<int>(std::floor(ox + (len + kHitDepth) * ca));
+      const int ey = static_cast<int>(std::floor(oy + (len + kHitDepth) * sa));
+      stop = (ex >= 0 && ey >= 0 && ex < w && ey < h) ? ey * w + ex : -2;
     }
-    traverseGrid(ox, oy, ca, sa, len, [&](int ix, int iy, double) {
-      if (ix < 0 || iy < 0 || ix >= w || iy >= h) return false;
-      if (ix == ex && iy == ey) return false;
-      const int idx = iy * w + ix;
-      auto& st = stamp_[static_cast<std::size_t>(idx)];
-      if (st != hit_mark && st != free_mark) {
-        st = free_mark;
-        update(idx, miss, changes);
+    const int fx = static_cast<int>(std::floor(ox + len * ca)), fy = static_cast<int>(std::floor(oy + len * sa));
+    if (!origin_in || fx < 1 || fy < 1 || fx >= w - 1 || fy >= h - 1 || stop == -2) {  // 1-cell slack: ties
+      // Slow path near the grid's edge.
+      const int ex = stop >= 0 ? stop % w : -1, ey = stop >= 0 ? stop / w : -1;
+      traverseGrid(ox, oy, ca, sa, len, [&](int ix, int iy, double) {
+        if (ix < 0 || iy < 0 || ix >= w || iy >= h) return false;
+        if (ix == ex && iy == ey) return false;
+        const int idx = iy * w + ix;
+        auto& st = stamp_[static_cast<std::size_t>(idx)];
+        if (st != hit_mark && st != free_mark) {
+          st = free_mark;
+          update(idx, miss, changes);
+        }
+        return true;
+      });
+      continue;
+    }
+    const int step_x = ca > 0 ? 1 : -1, step_y = sa > 0 ? w : -w;
+    const double tdx = ca != 0. ? std::abs(1. / ca) : kInf;
+    const double tdy = sa != 0. ? std::abs(1. / sa) : kInf;
+    double tx = ca != 0. ? ((ca > 0 ? (ix0 + 1 - ox) : (ox - ix0)) * tdx) : kInf;
+    double ty = sa != 0. ? ((sa > 0 ? (iy0 + 1 - oy) : (oy - iy0)) * tdy) : kInf;
+    int idx = iy0 * w + ix0;
+    double t = 0.;
+    while (t <= len && idx != stop) {
+      if (stamp[idx] < free_mark) {  // neither hit nor updated in this scan
+        stamp[idx] = free_mark;
+        if (lo[idx] > lmin) update(idx, miss, changes);
       }
-      return true;
-    });
+      if (tx < ty) {
+        t = tx;
+        tx += tdx;
+        idx += step_x;
+      } else {
+        t = ty;
+        ty += tdy;
+        idx += step_y;
+      }
+    }
   }
   const auto hitv = static_cast<float>(params_.logodds_hit);
   for (int idx : hits_) update(idx, hitv, changes);

@@ -35,11 +35,6 @@ World::World(map2d::Map2D truth, std::string name) : name_(std::move(name)), tru
       clearance_[static_cast<std::size_t>(y) * (w + 2) + x] = dist.at<float>(y, x) * res;
 }
 
-double World::clearance(int x, int y) const {
-  if (!truth_.inBounds(x, y)) return 0.;
-  return clearance_[static_cast<std::size_t>(y + 1) * (width() + 2) + (x + 1)];
-}
-
 bool World::discCollides(double x, double y, double radius) const {
   const double res = resolution();
   const auto c = truth_.worldToCellUnchecked(x, y);

@@ -22,6 +22,11 @@ struct Disc {
   double x{0.}, y{0.}, radius{0.};  ///< [m] world frame
 };
 
+/// Ray parameter [cells] where a ray from (ox, oy) along the unit (dx, dy), in the truth's cell
+/// units, enters the first blocked cell; infinity when none is entered up to max_t. The same cells
+/// as traverseGrid on World::blocked, found by sphere tracing on World::clearance in open space.
+double castRay(const World& world, double ox, double oy, double dx, double dy, double max_t);
+
 /// \brief Casts `beams` rays over 360 deg up to range_max on the world's blocked cells.
 class Lidar {
  public:

@@ -32,7 +32,10 @@ class World {
   }
   /// Distance [m] from the centre of cell (x, y) to the centre of the nearest blocked cell
   /// (0 for blocked or outside cells).
-  double clearance(int x, int y) const;
+  double clearance(int x, int y) const {
+    if (!truth_.inBounds(x, y)) return 0.;
+    return clearance_[static_cast<std::size_t>(y + 1) * (width() + 2) + (x + 1)];
+  }
   /// Does a disc of `radius` [m] centred at world (x, y) overlap a blocked cell (exact)?
   bool discCollides(double x, double y, double radius) const;
 
