@@ -27,6 +27,7 @@
   <depend>visualization_msgs</depend>
   <depend>std_srvs</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>std_msgs</depend>
   <depend>octomap</depend>
   <depend>ompl</depend>
   <depend>libopencv-dev</depend>
@@ -38,5 +39,8 @@
 
   <export>
     <nodelet plugin="${prefix}/plugins/nodelet_plugins.xml"/>
+    <!-- Strategy plugins of tmrrt::assigner::AssignmentStrategy (this package owns the base class);
+         another package adds a strategy with <tmrrt_exploration plugin="..."/> -->
+    <tmrrt_exploration plugin="${prefix}/plugins/strategy_plugins.xml"/>
   </export>
 </package>

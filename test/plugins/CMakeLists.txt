@@ -44,6 +44,23 @@ if(CATKIN_ENABLE_TESTING)
   tmrrt_ros_test_node(test_robot_monitor GTEST SOURCES robot_monitor_rostest.cpp)
   tmrrt_add_rostest(robot_monitor.test TIMEOUT 60
     DEPENDS test_robot_monitor tmrrt_nodelets tmrrt_fake_move_base)
+
+  # The pipeline nodelets in one manager; the strategy plugins by name.
+  tmrrt_ros_test_node(test_nodelets_load GTEST SOURCES nodelets_load_rostest.cpp)
+  tmrrt_add_rostest(nodelets_load.test TIMEOUT 90
+    DEPENDS test_nodelets_load tmrrt_nodelets tmrrt_strategy_plugins)
+  # Parameters: refusal with the name (non-zero exit), unknown ones warned about.
+  tmrrt_ros_test_node(test_pipeline_params GTEST SOURCES pipeline_params_rostest.cpp)
+  target_compile_definitions(test_pipeline_params PRIVATE TMRRT_NODE_DIR="${TMRRT_ROS_NODE_DIR}")
+  tmrrt_add_rostest(pipeline_params.test TIMEOUT 90
+    DEPENDS test_pipeline_params tmrrt_assigner_node tmrrt_nodelets tmrrt_strategy_plugins)
+  # tmrrt_sim_node + the pipeline: a full map_a exploration, a missing move_base, and
+  # pipeline/merge_rate observable in the /map rate.
+  tmrrt_ros_test_node(test_sim_exploration GTEST SOURCES sim_exploration_rostest.cpp)
+  set(sim_deps test_sim_exploration tmrrt_sim_node tmrrt_nodelets tmrrt_strategy_plugins)
+  tmrrt_add_rostest(sim_exploration_map_a.test TIMEOUT 320 DEPENDS ${sim_deps})
+  tmrrt_add_rostest(missing_move_base.test TIMEOUT 180 DEPENDS ${sim_deps})
+  tmrrt_add_rostest(map_rate.test TIMEOUT 120 DEPENDS ${sim_deps})
 endif()
 
 # ROS traffic between two network namespaces over a veth pair (prints SKIPPED, counted as skipped,
@@ -51,6 +68,13 @@ endif()
 add_test(NAME ros_netns_traffic
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh --build-dir ${CMAKE_BINARY_DIR} --timeout 60)
 set_tests_properties(ros_netns_traffic PROPERTIES TIMEOUT 90 SKIP_REGULAR_EXPRESSION "SKIPPED")
+# The simulator node in one namespace, the pipeline in the other: the exploration's ROS traffic
+# (maps, tf, move_base actions, clock) crosses the veth pair.
+add_test(NAME ros_netns_exploration
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh --build-dir ${CMAKE_BINARY_DIR} --timeout 120
+          --server-cmd "roslaunch tmrrt_exploration sim_exploration.launch pipeline:=false robots:=2 map:=map_a speed:=4"
+          --client-cmd "${CMAKE_CURRENT_SOURCE_DIR}/netns_pipeline_client.sh")
+set_tests_properties(ros_netns_exploration PROPERTIES TIMEOUT 150 SKIP_REGULAR_EXPRESSION "SKIPPED")
 
 # RViz renders under Xvfb and the screenshot's 3D view is not blank.
 add_test(NAME ros_rviz_screenshot

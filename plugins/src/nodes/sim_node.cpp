@@ -1,0 +1,473 @@
+// tmrrt_sim_node: the simulator of sim/ under ROS 1, so the pipeline nodelets explore it exactly as
+// they would explore real robots.
+//
+// Publishes /clock (the simulated time; run everything else with /use_sim_time true) and per robot
+// <r> = robot_1 .. robot_N:
+//   /<r>/map                                   nav_msgs/OccupancyGrid, the robot's own map in <r>/map
+//   /<r>/scan                                  sensor_msgs/LaserScan in <r>/base_link
+//   /<r>/odom                                  nav_msgs/Odometry, <r>/map -> <r>/base_link
+//   tf <r>/map -> <r>/base_link                the pose the robot believes (its localisation)
+//   /<r>/move_base_node/global_costmap/costmap nav_msgs/OccupancyGrid, the navigator's inflated
+//                                              planning grid (0 free .. 99 costly, 100 lethal)
+//   action /<r>/move_base                      move_base_msgs/MoveBaseAction: the navigator's
+//                                              statuses, feedback (base_position) and results
+//   params /<r>/map_merge/init_pose_{x,y,yaw}  the start pose in the world (set before anything
+//                                              is advertised)
+// and ~metrics (std_msgs/String, EpisodeMetrics::toJson once per simulated second).
+// It listens to exploration_status (the Assigner nodelet's YAML status): when the pipeline says
+// done, or at the time limit, it writes ~result_file (tmrrt_explore's summary.json format, one run)
+// and, with ~shutdown_on_done, exits 0.
+//
+// Private parameters: map (name in maps_dir or a map_server YAML; map_b), maps_dir, robots (3),
+// starts (close | far), seed (1), speed (1: real time; k: k times faster; 0: as fast as possible),
+// config (a combined YAML config; only its `sim:` section is used), time_limit [s] (1800),
+// result_file (""), shutdown_on_done (false), strategy and config_name (recorded in the result),
+// no_move_base (robot names without an action server, to test a missing move_base),
+// costmap_rate [Hz] (1), cache_dir (observable-area cache).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <actionlib/server/simple_action_server.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/LaserScan.h>
+#include <std_msgs/String.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <yaml-cpp/yaml.h>
+
+#include "tmrrt/explore/episode.h"
+#include "tmrrt/explore/summary.h"
+#include "tmrrt/plugins/conversions.h"
+#include "tmrrt/plugins/param_reader.h"
+#include "tmrrt/sim/scenario.h"
+#include "tmrrt/sim/simulation.h"
+
+namespace {
+
+using MoveBaseServer = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
+using tmrrt::assigner::GoalStatus;
+using tmrrt::plugins::ParamError;
+
+geometry_msgs::Quaternion yawQuaternion(double yaw) {
+  tf2::Quaternion q;
+  q.setRPY(0., 0., yaw);
+  geometry_msgs::Quaternion m;
+  m.x = q.x();
+  m.y = q.y();
+  m.z = q.z();
+  m.w = q.w();
+  return m;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ParamError("config", "cannot open '" + path + "'");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// \brief The ROS side of one simulated robot.
+struct RobotIo {
+  std::string name, map_frame, base_frame;
+  ros::Publisher map_pub, scan_pub, odom_pub, costmap_pub;
+  std::unique_ptr<MoveBaseServer> server;
+  double last_map_stamp{-2.};
+  std::uint64_t costmap_version{~std::uint64_t{0}};
+  bool in_flight{false};  ///< the server's current goal was handed to the simulated navigator
+};
+
+/// \brief The node (see file comment).
+class SimNode {
+ public:
+  SimNode() : nh_(), pnh_("~") {}
+
+  /// Reads the parameters and builds the simulation; throws ParamError naming the parameter.
+  void init() {
+    tmrrt::plugins::ParamReader reader(tmrrt::plugins::readNamespace(pnh_), pnh_.getNamespace());
+    std::string map = "map_b", maps_dir = std::string(TMRRT_SOURCE_DIR) + "/maps", starts = "close";
+    std::string config_path, cache_dir = std::string(TMRRT_BINARY_DIR) + "/cache";
+    int robots = 3, seed = 1;
+    reader.get("map", map);
+    reader.get("maps_dir", maps_dir);
+    reader.get("robots", robots, [](const int& v) {
+      return v >= 1 && v <= 100 ? std::string() : std::string("must be in [1, 100]");
+    });
+    reader.get("starts", starts, [](const std::string& v) {
+      return v == "close" || v == "far" ? std::string() : std::string("must be close or far");
+    });
+    reader.get("seed", seed, [](const int& v) {
+      return v >= 0 ? std::string() : std::string("must be >= 0");
+    });
+    reader.get("speed", speed_, [](const double& v) {
+      return std::isfinite(v) && v >= 0. ? std::string() : std::string("must be >= 0 (0 = unthrottled)");
+    });
+    reader.get("config", config_path);
+    reader.get("time_limit", time_limit_, [](const double& v) {
+      return std::isfinite(v) && v > 0. ? std::string() : std::string("must be > 0 [s]");
+    });
+    reader.get("result_file", result_file_);
+    reader.get("shutdown_on_done", shutdown_on_done_);
+    reader.get("strategy", strategy_);
+    reader.get("config_name", config_name_);
+    reader.get("costmap_rate", costmap_rate_, [](const double& v) {
+      return std::isfinite(v) && v > 0. ? std::string() : std::string("must be > 0 [Hz]");
+    });
+    reader.get("cache_dir", cache_dir);
+    std::vector<std::string> no_move_base;
+    reader.getNameList("no_move_base", no_move_base);
+    for (const auto& key : tmrrt::plugins::unknownParams(tmrrt::plugins::paramNamesIn(pnh_),
+                                                          reader.consumed()))
+      ROS_WARN("unknown parameter '%s' ignored", reader.qualified(key).c_str());
+
+    tmrrt::sim::SimConfig base;
+    if (!config_path.empty()) {
+      tmrrt::assigner::PipelineConfig unused;
+      tmrrt::explore::splitConfig(readFile(config_path), config_path, unused, base);
+      if (config_name_.empty()) config_name_ = config_path;
+    }
+    base.time_cap = time_limit_;
+    if (base.cache_dir.empty()) base.cache_dir = cache_dir;
+    tmrrt::sim::Scenario scenario = tmrrt::sim::makeScenario(
+        map, maps_dir, static_cast<std::size_t>(robots), starts, base);
+    sim_ = std::make_unique<tmrrt::sim::Simulation>(scenario.world, scenario.config,
+                                                    static_cast<std::uint64_t>(seed));
+    info_.map = map;
+    info_.strategy = strategy_;
+    info_.robots = static_cast<std::size_t>(robots);
+    info_.config = config_name_;
+    info_.starts = starts;
+    info_.noise = scenario.config.localisation_noise.enabled;
+    info_.time_limit = time_limit_;
+    seed_ = static_cast<std::uint64_t>(seed);
+
+    const auto& cfg = sim_->config();
+    lidar_period_ = std::max(1, static_cast<int>(std::lround(1. / (cfg.lidar.rate * cfg.step))));
+    costmap_period_ = std::max(1, static_cast<int>(std::lround(1. / (costmap_rate_ * cfg.step))));
+    metrics_period_ = std::max(1, static_cast<int>(std::lround(1. / cfg.step)));
+
+    // Start poses first, so a pipeline that sees the map topics also finds its known poses.
+    auto& iface = sim_->interface();
+    for (std::size_t i = 0; i < sim_->robotCount(); ++i) {
+      const std::string name = iface.robotName(i);
+      const auto start = *iface.initialPose(i);
+      nh_.setParam("/" + name + "/map_merge/init_pose_x", start.x);
+      nh_.setParam("/" + name + "/map_merge/init_pose_y", start.y);
+      nh_.setParam("/" + name + "/map_merge/init_pose_z", 0.);
+      nh_.setParam("/" + name + "/map_merge/init_pose_yaw", start.yaw);
+    }
+    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    metrics_pub_ = pnh_.advertise<std_msgs::String>("metrics", 1, true);
+    status_sub_ = nh_.subscribe("exploration_status", 10, &SimNode::onStatus, this);
+    for (std::size_t i = 0; i < sim_->robotCount(); ++i) {
+      auto io = std::make_unique<RobotIo>();
+      io->name = iface.robotName(i);
+      io->map_frame = io->name + "/map";
+      io->base_frame = io->name + "/base_link";
+      const std::string ns = "/" + io->name;
+      io->map_pub = nh_.advertise<nav_msgs::OccupancyGrid>(ns + "/map", 1, true);
+      io->scan_pub = nh_.advertise<sensor_msgs::LaserScan>(ns + "/scan", 5);
+      io->odom_pub = nh_.advertise<nav_msgs::Odometry>(ns + "/odom", 5);
+      io->costmap_pub = nh_.advertise<nav_msgs::OccupancyGrid>(
+          ns + "/move_base_node/global_costmap/costmap", 1, true);
+      if (std::find(no_move_base.begin(), no_move_base.end(), io->name) == no_move_base.end()) {
+        io->server = std::make_unique<MoveBaseServer>(nh_, ns + "/move_base", false);
+        io->server->registerGoalCallback([this, i] { onGoal(i); });
+        io->server->registerPreemptCallback([this, i] { onPreempt(i); });
+        io->server->start();
+      } else {
+        ROS_WARN("%s: no move_base action server (parameter no_move_base)", io->name.c_str());
+      }
+      robots_.push_back(std::move(io));
+    }
+    ROS_INFO("simulating %s with %zu robots (%s starts, seed %d) at %s", map.c_str(),
+             sim_->robotCount(), starts.c_str(), seed,
+             speed_ > 0. ? (std::to_string(speed_) + "x real time").c_str() : "full speed");
+  }
+
+  /// Steps the simulation until ROS shuts down (or the episode ends with shutdown_on_done).
+  void run() {
+    sim_->step();  // never publish time 0 (tf and ros::Time treat it as "unset")
+    using Clock = std::chrono::steady_clock;
+    const auto wall0 = Clock::now();
+    const double sim0 = sim_->time();
+    const double step = sim_->config().step;
+    while (ros::ok()) {
+      const bool stepping = !finished_;
+      if (stepping) publishStep();
+      ros::spinOnce();
+      if (stepping) updateServers();
+      if (!finished_ && (pipeline_done_ || sim_->capReached())) finish(wall0);
+      if (finished_ && shutdown_on_done_) break;
+      if (finished_) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        continue;
+      }
+      if (speed_ > 0.) {
+        const auto due = wall0 + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>((sim_->time() + step - sim0) / speed_));
+        std::this_thread::sleep_until(due);
+      }
+      sim_->step();
+    }
+  }
+
+ private:
+  ros::Time stamp() const { return ros::Time(sim_->time()); }
+
+  void publishStep() {
+    const ros::Time t = stamp();
+    rosgraph_msgs::Clock clock;
+    clock.clock = t;
+    clock_pub_.publish(clock);
+    auto& iface = sim_->interface();
+    const std::uint64_t k = sim_->steps();
+    std::vector<geometry_msgs::TransformStamped> tfs;
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      RobotIo& io = *robots_[i];
+      const tmrrt::sim::SimRobot& robot = sim_->robot(i);
+      const auto pose = iface.pose(i);
+      if (pose) {
+        geometry_msgs::TransformStamped tf;
+        tf.header.stamp = t;
+        tf.header.frame_id = io.map_frame;
+        tf.child_frame_id = io.base_frame;
+        tf.transform.translation.x = pose->pose.x;
+        tf.transform.translation.y = pose->pose.y;
+        tf.transform.rotation = yawQuaternion(pose->pose.yaw);
+        tfs.push_back(tf);
+        nav_msgs::Odometry odom;
+        odom.header = tf.header;
+        odom.child_frame_id = io.base_frame;
+        odom.pose.pose.position.x = pose->pose.x;
+        odom.pose.pose.position.y = pose->pose.y;
+        odom.pose.pose.orientation = tf.transform.rotation;
+        odom.twist.twist.linear.x = robot.twist.v;
+        odom.twist.twist.angular.z = robot.twist.w;
+        io.odom_pub.publish(odom);
+      }
+      if (k % static_cast<std::uint64_t>(lidar_period_) == 0 && io.scan_pub.getNumSubscribers() > 0)
+        publishScan(io, robot, t);
+      const auto snap = iface.map(i);
+      if (snap.map && snap.stamp != io.last_map_stamp && !snap.map->empty()) {
+        io.last_map_stamp = snap.stamp;
+        io.map_pub.publish(tmrrt::plugins::toMsg(*snap.map, io.map_frame, ros::Time(snap.stamp)));
+      }
+      if (k % static_cast<std::uint64_t>(costmap_period_) == 0 &&
+          robot.costmap.version() != io.costmap_version) {
+        io.costmap_version = robot.costmap.version();
+        publishCostmap(io, robot.costmap, t);
+      }
+    }
+    if (!tfs.empty()) tf_.sendTransform(tfs);
+    if (k % static_cast<std::uint64_t>(metrics_period_) == 0) {
+      std_msgs::String m;
+      m.data = sim_->metrics().toJson();
+      metrics_pub_.publish(m);
+    }
+  }
+
+  void publishScan(RobotIo& io, const tmrrt::sim::SimRobot& robot, const ros::Time& t) {
+    const auto& cfg = sim_->config().lidar;
+    sensor_msgs::LaserScan scan;
+    scan.header.stamp = t;
+    scan.header.frame_id = io.base_frame;
+    scan.angle_min = 0.f;
+    scan.angle_increment = static_cast<float>(robot.scan.angle_increment);
+    scan.angle_max = static_cast<float>(robot.scan.angle_increment *
+                                        std::max<double>(0., double(robot.scan.ranges.size()) - 1.));
+    scan.scan_time = static_cast<float>(1. / cfg.rate);
+    scan.range_min = static_cast<float>(cfg.range_min);
+    scan.range_max = static_cast<float>(cfg.range_max);
+    scan.ranges = robot.scan.ranges;
+    for (std::size_t j = 0; j < scan.ranges.size() && j < robot.scan.hit.size(); ++j)
+      if (!robot.scan.hit[j]) scan.ranges[j] = std::numeric_limits<float>::infinity();  // REP 117
+    io.scan_pub.publish(scan);
+  }
+
+  void publishCostmap(RobotIo& io, const tmrrt::sim::Costmap& c, const ros::Time& t) {
+    nav_msgs::OccupancyGrid g;
+    g.header.stamp = t;
+    g.header.frame_id = io.map_frame;
+    g.info.map_load_time = t;
+    g.info.resolution = static_cast<float>(c.planResolution());
+    g.info.width = static_cast<std::uint32_t>(c.planWidth());
+    g.info.height = static_cast<std::uint32_t>(c.planHeight());
+    g.info.origin.position.x = c.info().origin_x;
+    g.info.origin.position.y = c.info().origin_y;
+    g.info.origin.orientation.w = 1.;
+    const auto& nav = sim_->config().navigator;
+    const double span = std::max(1e-9, nav.caution_cost + nav.unknown_cost);
+    g.data.resize(static_cast<std::size_t>(c.planWidth()) * static_cast<std::size_t>(c.planHeight()));
+    for (std::size_t p = 0; p < g.data.size(); ++p) {
+      const float cost = c.planCost(static_cast<int>(p));
+      g.data[p] = cost >= tmrrt::sim::Costmap::kLethal
+                      ? 100
+                      : static_cast<std::int8_t>(std::clamp((cost - 1.) / span * 99., 0., 99.));
+    }
+    io.costmap_pub.publish(g);
+  }
+
+  // --- move_base action servers ------------------------------------------------------------
+  void onGoal(std::size_t i) {
+    RobotIo& io = *robots_[i];
+    const auto goal = io.server->acceptNewGoal();  // preempts the previous goal, if any
+    io.in_flight = false;
+    if (!goal) return;
+    const std::string source = "/" + io.name + "/move_base goal";
+    const std::string frame = goal->target_pose.header.frame_id;
+    const std::string bare = !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame;
+    if (!bare.empty() && bare != io.map_frame) {
+      move_base_msgs::MoveBaseResult r;
+      io.server->setAborted(r, "goal frame '" + frame + "' is not " + io.map_frame);
+      ROS_WARN("%s: refused a goal in frame '%s' (expected %s)", io.name.c_str(), frame.c_str(),
+               io.map_frame.c_str());
+      return;
+    }
+    try {
+      const auto pose = tmrrt::plugins::fromMsg(goal->target_pose.pose, source);
+      sim_->interface().sendGoal(i, pose);
+      io.in_flight = true;
+    } catch (const std::exception& e) {
+      move_base_msgs::MoveBaseResult r;
+      io.server->setAborted(r, e.what());
+      ROS_WARN("%s", e.what());
+    }
+  }
+
+  void onPreempt(std::size_t i) {
+    RobotIo& io = *robots_[i];
+    // A new goal preempts through acceptNewGoal(); only a plain cancel stops the navigator.
+    if (io.server->isNewGoalAvailable()) return;
+    if (io.in_flight && tmrrt::assigner::isBusy(sim_->interface().goalStatus(i).status))
+      sim_->interface().cancelGoal(i);
+    if (io.server->isActive()) io.server->setPreempted();
+    io.in_flight = false;
+  }
+
+  void updateServers() {
+    auto& iface = sim_->interface();
+    const bool feedback = sim_->steps() % static_cast<std::uint64_t>(lidar_period_) == 0;
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      RobotIo& io = *robots_[i];
+      if (!io.server || !io.server->isActive() || !io.in_flight) continue;
+      const GoalStatus s = iface.goalStatus(i).status;
+      move_base_msgs::MoveBaseResult r;
+      switch (s) {
+        case GoalStatus::Succeeded:
+          io.server->setSucceeded(r, "goal reached");
+          io.in_flight = false;
+          break;
+        case GoalStatus::Aborted:
+        case GoalStatus::Rejected:
+        case GoalStatus::Lost:
+          io.server->setAborted(r, std::string("navigator: ") + tmrrt::assigner::toString(s));
+          io.in_flight = false;
+          break;
+        case GoalStatus::Preempted:
+        case GoalStatus::Recalled:
+          io.server->setPreempted(r, "navigator preempted");
+          io.in_flight = false;
+          break;
+        default:
+          if (feedback) {
+            if (const auto p = iface.pose(i)) {
+              move_base_msgs::MoveBaseFeedback f;
+              f.base_position.header.stamp = stamp();
+              f.base_position.header.frame_id = io.map_frame;
+              f.base_position.pose.position.x = p->pose.x;
+              f.base_position.pose.position.y = p->pose.y;
+              f.base_position.pose.orientation = yawQuaternion(p->pose.yaw);
+              io.server->publishFeedback(f);
+            }
+          }
+      }
+    }
+  }
+
+  // --- the end of an episode ---------------------------------------------------------------
+  void onStatus(const std_msgs::String::ConstPtr& msg) {
+    try {
+      const YAML::Node s = YAML::Load(msg->data);
+      if (!s.IsMap()) return;
+      if (s["goals_sent"]) goals_sent_ = s["goals_sent"].as<std::size_t>();
+      if (s["timeouts"]) timeouts_ = s["timeouts"].as<std::size_t>();
+      if (s["done"] && s["done"].as<bool>() && !pipeline_done_) {
+        pipeline_done_ = true;
+        done_time_ = s["done_time"] ? s["done_time"].as<double>() : sim_->time();
+        sim_->markDone();
+        ROS_INFO("the pipeline reports exploration done at t = %.1f s", done_time_);
+      }
+    } catch (const YAML::Exception& e) {
+      ROS_WARN_THROTTLE(10., "exploration_status: not a YAML mapping (%s)", e.what());
+    }
+  }
+
+  void finish(std::chrono::steady_clock::time_point wall0) {
+    finished_ = true;
+    tmrrt::explore::EpisodeResult r;
+    r.seed = seed_;
+    r.metrics = sim_->metrics();
+    r.completed = r.metrics.t99 >= 0.;
+    r.stuck = !r.completed && sim_->capReached();
+    r.done_s = pipeline_done_ ? done_time_ : -1.;
+    r.goals = goals_sent_;
+    r.aborted = r.metrics.goals_aborted + r.metrics.goals_rejected;
+    r.timeouts = timeouts_;
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    ROS_INFO("episode over at t = %.1f s (%s): coverage %.4f, T_99 %.1f s, %.1f s wall",
+             sim_->time(), pipeline_done_ ? "pipeline done" : "time limit", r.metrics.coverage,
+             r.metrics.t99, r.wall_s);
+    std_msgs::String m;
+    m.data = r.metrics.toJson();
+    metrics_pub_.publish(m);
+    if (!result_file_.empty()) {
+      std::ofstream out(result_file_);
+      out << tmrrt::explore::summaryJson(info_, {r});
+      if (!out) ROS_ERROR("could not write ~result_file '%s'", result_file_.c_str());
+      else ROS_INFO("wrote %s", result_file_.c_str());
+    }
+  }
+
+  ros::NodeHandle nh_, pnh_;
+  std::unique_ptr<tmrrt::sim::Simulation> sim_;
+  std::vector<std::unique_ptr<RobotIo>> robots_;
+  ros::Publisher clock_pub_, metrics_pub_;
+  ros::Subscriber status_sub_;
+  tf2_ros::TransformBroadcaster tf_;
+  tmrrt::explore::BatchInfo info_;
+  std::uint64_t seed_{1};
+  double speed_{1.}, time_limit_{1800.}, costmap_rate_{1.};
+  std::string result_file_, strategy_{"tmrrt"}, config_name_;
+  bool shutdown_on_done_{false};
+  int lidar_period_{4}, costmap_period_{20}, metrics_period_{20};
+  bool pipeline_done_{false}, finished_{false};
+  double done_time_{-1.};
+  std::size_t goals_sent_{0}, timeouts_{0};
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "tmrrt_sim");
+  SimNode node;
+  try {
+    node.init();
+  } catch (const std::exception& e) {
+    ROS_FATAL("%s", e.what());
+    return 1;
+  }
+  node.run();
+  return 0;
+}

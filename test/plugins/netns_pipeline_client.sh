@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Client side of the ros_netns_exploration test (run by netns_test.sh in namespace B): starts the
+# exploration pipeline (sim_exploration.launch sim:=false) against the simulator node running in
+# namespace A, and succeeds once the simulator's own metrics - published in A - report goals that
+# the pipeline in B sent and that the robots reached.
+set -uo pipefail
+log="${TMRRT_NETNS_TMP:-/tmp}/pipeline.log"
+roslaunch tmrrt_exploration sim_exploration.launch sim:=false robots:=2 map:=map_a >"$log" 2>&1 &
+launch_pid=$!
+trap 'kill -INT $launch_pid 2>/dev/null; wait $launch_pid 2>/dev/null' EXIT
+for _ in $(seq 1 90); do
+  metrics="$(timeout 5 rostopic echo -n 1 /tmrrt_sim/metrics 2>/dev/null | head -n 1)"
+  succeeded="$(printf '%s' "$metrics" | grep -o '\\"goals_succeeded\\": [0-9]*' | grep -o '[0-9]*$')"
+  if [ -n "$succeeded" ] && [ "$succeeded" -ge 2 ]; then
+    echo "[netns_client] the simulator in the other namespace reports $succeeded goals reached"
+    exit 0
+  fi
+  sleep 1
+done
+echo "[netns_client] no goals reached; pipeline log:"
+tail -n 30 "$log"
+exit 1

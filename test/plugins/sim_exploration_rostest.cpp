@@ -1,0 +1,186 @@
+// End-to-end checks of tmrrt_sim_node + the Assigner nodelet through ROS, configured by private
+// parameters of this test node:
+//   ~check = complete           the exploration ends (pipeline done or the sim's time limit) with
+//                               coverage >= ~min_coverage and T_99 <= ~time_limit, and the result
+//                               file (tmrrt_explore's summary.json format) says the same
+//   ~check = missing_move_base  robot ~missing has no action server: it is reported by name, the
+//                               pipeline marks it lost, and the other robots keep exploring
+//   ~check = map_rate           /a/map and /b/map arrive at ~rate_a and ~rate_b [Hz, sim time]
+// Figures come from the simulator's ~metrics topic (EpisodeMetrics JSON).
+#include <chrono>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
+#include <std_msgs/String.h>
+#include <yaml-cpp/yaml.h>
+
+namespace {
+
+struct Observed {
+  std::mutex m;
+  YAML::Node metrics, status;
+  std::vector<std::string> logs;
+};
+
+bool spinUntil(const std::function<bool()>& done, double wall_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(wall_s);
+  while (std::chrono::steady_clock::now() < end && ros::ok()) {
+    if (done()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return done();
+}
+
+double num(const YAML::Node& n, const char* key) {
+  return n && n[key] && !n[key].IsNull() ? n[key].as<double>() : -1.;
+}
+
+class SimExploration : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    metrics_sub_ = nh_.subscribe<std_msgs::String>(
+        "/tmrrt_sim/metrics", 10, [this](const std_msgs::String::ConstPtr& s) {
+          std::lock_guard<std::mutex> lock(o_.m);
+          o_.metrics = YAML::Load(s->data);
+        });
+    status_sub_ = nh_.subscribe<std_msgs::String>(
+        "/exploration_status", 10, [this](const std_msgs::String::ConstPtr& s) {
+          std::lock_guard<std::mutex> lock(o_.m);
+          o_.status = YAML::Load(s->data);
+        });
+    log_sub_ = nh_.subscribe<rosgraph_msgs::Log>(
+        "/rosout", 1000, [this](const rosgraph_msgs::Log::ConstPtr& l) {
+          std::lock_guard<std::mutex> lock(o_.m);
+          o_.logs.push_back(l->name + ": " + l->msg);
+        });
+  }
+  YAML::Node metrics() {
+    std::lock_guard<std::mutex> lock(o_.m);
+    return YAML::Clone(o_.metrics);
+  }
+  YAML::Node status() {
+    std::lock_guard<std::mutex> lock(o_.m);
+    return YAML::Clone(o_.status);
+  }
+  bool logged(const std::vector<std::string>& parts) {
+    std::lock_guard<std::mutex> lock(o_.m);
+    for (const auto& l : o_.logs) {
+      bool all = true;
+      for (const auto& p : parts) all = all && l.find(p) != std::string::npos;
+      if (all) return true;
+    }
+    return false;
+  }
+
+  ros::NodeHandle nh_, pnh_{"~"};
+  Observed o_;
+  ros::Subscriber metrics_sub_, status_sub_, log_sub_;
+};
+
+TEST_F(SimExploration, Run) {
+  std::string check;
+  ASSERT_TRUE(pnh_.getParam("check", check));
+  const double wall_limit = pnh_.param("wall_limit", 240.);
+
+  if (check == "complete") {
+    const double min_coverage = pnh_.param("min_coverage", 0.99);
+    const double time_limit = pnh_.param("time_limit", 600.);
+    const std::string result_file = pnh_.param<std::string>("result_file", "");
+    // The sim node writes the result file when the episode is over (done or time limit).
+    const bool over = spinUntil([&] {
+      const auto s = status();
+      const auto m = metrics();
+      return (s && s["done"] && s["done"].as<bool>() && num(m, "done_time") >= 0.) ||
+             num(m, "time") >= time_limit;
+    }, wall_limit);
+    ASSERT_TRUE(over) << "neither done nor at the time limit after " << wall_limit << " s wall";
+    spinUntil([&] { return std::ifstream(result_file).good(); }, 10.);
+    const auto m = metrics();
+    ASSERT_TRUE(m) << "no metrics from tmrrt_sim";
+    std::cout << "metrics at the end: " << m << "\n";
+    EXPECT_GE(num(m, "coverage"), min_coverage);
+    EXPECT_GE(num(m, "t99"), 0.) << "T_99 not reached";
+    EXPECT_LE(num(m, "t99"), time_limit);
+    std::ifstream in(result_file);
+    ASSERT_TRUE(in.good()) << "no result file " << result_file;
+    const YAML::Node r = YAML::LoadFile(result_file);
+    ASSERT_TRUE(r["runs"] && r["runs"].size() == 1u);
+    EXPECT_EQ(r["map"].as<std::string>(), "map_a");
+    EXPECT_EQ(r["robots"].as<int>(), 3);
+    EXPECT_NEAR(r["runs"][0]["coverage"].as<double>(), num(m, "coverage"), 1e-6);
+    EXPECT_TRUE(r["summary"]) << "not the summary.json format";
+  } else if (check == "missing_move_base") {
+    const std::string missing = pnh_.param<std::string>("missing", "robot_2");
+    const double explore_s = pnh_.param("explore_s", 60.);
+    EXPECT_TRUE(spinUntil([&] { return logged({missing, "move_base", "not connected"}); }, wall_limit))
+        << "no per-robot report of the missing move_base";
+    EXPECT_TRUE(spinUntil([&] {
+      const auto s = status();
+      if (!s || !s["lost"]) return false;
+      for (const auto& r : s["lost"])
+        if (r.as<std::string>() == missing) return true;
+      return false;
+    }, 30.)) << missing << " not marked lost by the pipeline";
+    ASSERT_TRUE(spinUntil([&] { return num(metrics(), "time") >= explore_s; }, wall_limit));
+    const auto m = metrics();
+    std::cout << "metrics: " << m << "\n";
+    // The others explore: goals reached and their own coverage grows; the missing one stays put.
+    EXPECT_GE(num(m, "goals_sent"), 4.);
+    const auto rc = m["robot_coverage"];
+    const auto dist = m["distance"];
+    ASSERT_TRUE(rc && dist && rc.size() == 3u && dist.size() == 3u);
+    const int k = missing.back() - '1';
+    for (int i = 0; i < 3; ++i) {
+      if (i == k) {
+        EXPECT_LT(dist[i].as<double>(), 0.05) << "the robot without move_base moved";
+      } else {
+        EXPECT_GT(dist[i].as<double>(), 2.0) << "robot_" << i + 1 << " did not explore";
+      }
+    }
+    EXPECT_GT(num(m, "coverage"), 0.3);
+  } else if (check == "map_rate") {
+    // Counts merged maps per simulated second from two pipelines differing in pipeline.merge_rate.
+    const double rate_a = pnh_.param("rate_a", 1.), rate_b = pnh_.param("rate_b", 4.);
+    const double window = pnh_.param("window_s", 10.);
+    std::mutex mm;
+    std::vector<double> a, b;
+    auto sa = nh_.subscribe<nav_msgs::OccupancyGrid>("/a/map", 100, [&](const nav_msgs::OccupancyGrid::ConstPtr& g) {
+      std::lock_guard<std::mutex> lock(mm);
+      a.push_back(g->header.stamp.toSec());
+    });
+    auto sb = nh_.subscribe<nav_msgs::OccupancyGrid>("/b/map", 100, [&](const nav_msgs::OccupancyGrid::ConstPtr& g) {
+      std::lock_guard<std::mutex> lock(mm);
+      b.push_back(g->header.stamp.toSec());
+    });
+    auto span = [&](const std::vector<double>& v) { return v.size() < 2 ? 0. : v.back() - v.front(); };
+    ASSERT_TRUE(spinUntil([&] {
+      std::lock_guard<std::mutex> lock(mm);
+      return span(a) >= window && span(b) >= window;
+    }, wall_limit)) << "maps: /a " << a.size() << ", /b " << b.size();
+    std::lock_guard<std::mutex> lock(mm);
+    const double ra = (a.size() - 1) / span(a), rb = (b.size() - 1) / span(b);
+    std::cout << "merged map rate: /a " << ra << " Hz, /b " << rb << " Hz (sim time)\n";
+    EXPECT_NEAR(ra, rate_a, 0.2 * rate_a);
+    EXPECT_NEAR(rb, rate_b, 0.2 * rate_b);
+  } else {
+    FAIL() << "unknown ~check '" << check << "'";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_sim_exploration");
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
