@@ -322,10 +322,15 @@ void MapMerger::estimatePending(double time_s) {
       // Place it now so that the robots after it can match against it in this same merge.
       s.in_merge = true;
       const bool grew = updateGrid();
+      bool changed_any = false;
       for (Slot& o : slots_) {
-        if (o.in_merge && refreshLayer(o, grew)) o.rewarped = true;
+        if (o.in_merge && refreshLayer(o, grew)) {
+          o.rewarped = true;
+          changed_any = true;
+        }
       }
-      ++anchored_version_;
+      if (changed_any) ++anchored_version_;
+      s.attempt_anchor_version = anchored_version_;  // its own placement is no news to itself
     }
   }
 }

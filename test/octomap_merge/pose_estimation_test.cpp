@@ -1,0 +1,99 @@
+#include "tmrrt/octomap_merge/pose_estimation.h"
+
+#include <memory>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "robot_view.h"
+#include "tmrrt/map2d/map_io.h"
+#include "tmrrt/octomap_merge/map_merger.h"
+#include "tmrrt/octomap_merge/warp.h"
+
+namespace tmrrt::octomap_merge {
+namespace {
+
+using map2d::Map2D;
+
+const bench::GroundTruth& willow() {
+  static const bench::GroundTruth gt = bench::makeGroundTruth(
+      "willow-full", map2d::loadMap(std::string(TMRRT_SOURCE_DIR) + "/maps/willow-full.yaml"));
+  return gt;
+}
+
+/// The ground-truth cells in the window [x0, x1) x [y0, y1) [m], in a robot frame placed at
+/// `gt_from_robot`.
+Map2D window(double x0, double y0, double x1, double y1, const Pose2D& gt_from_robot) {
+  const auto& gt = willow();
+  cv::Mat vis(gt.state.size(), CV_8U, cv::Scalar(0));
+  const double r = gt.grid.resolution;
+  vis(cv::Rect(static_cast<int>(x0 / r), static_cast<int>(y0 / r), static_cast<int>((x1 - x0) / r),
+               static_cast<int>((y1 - y0) / r)))
+      .setTo(255);
+  vis.setTo(0, gt.state == kStateUnknown);
+  return bench::robotMap(gt, vis, gt_from_robot, r);
+}
+
+TEST(PoseEstimation, RecoversKnownTransformOnOverlappingMaps) {
+  const Pose2D gt_from_a{2.0, -3.0, 0.2}, gt_from_b{-5.0, 4.0, 37. * M_PI / 180.};
+  const Map2D a = window(5., 5., 30., 30., gt_from_a);
+  const Map2D b = window(15., 12., 40., 37., gt_from_b);  // ~40 % of each window shared
+  for (FeatureType f : {FeatureType::Orb, FeatureType::Akaze}) {
+    EstimationParams p;
+    p.feature = f;
+    const TransformEstimate e = estimateTransform(a, b, p);
+    const Pose2D truth = gt_from_a.inverse() * gt_from_b;
+    ASSERT_TRUE(e.accepted) << e.reason;
+    const Eigen::Vector2d c = b.cellToWorld(b.width() / 2, b.height() / 2);
+    EXPECT_LT((e.reference_from_moving.apply(c) - truth.apply(c)).norm(), 0.2);
+    EXPECT_LT(std::abs(Pose2D::wrapAngle(e.reference_from_moving.yaw - truth.yaw)), 2. * M_PI / 180.);
+    EXPECT_GT(e.quality.inliers, p.min_inliers);
+    EXPECT_GE(e.quality.agreement, p.min_agreement);
+  }
+}
+
+TEST(PoseEstimation, RefusesMapsWithoutOverlap) {
+  const Map2D a = window(2., 2., 20., 20., Pose2D{});
+  const Map2D b = window(32., 35., 52., 55., Pose2D{1., 2., 1.0});
+  const TransformEstimate e = estimateTransform(a, b, {});
+  EXPECT_FALSE(e.accepted);
+  EXPECT_FALSE(e.reason.empty());
+  // Empty maps: refused with a reason, no crash.
+  const TransformEstimate z = estimateTransform(a, Map2D(map2d::GridInfo{50, 50, 0.1, 0., 0.}), {});
+  EXPECT_FALSE(z.accepted);
+  EXPECT_NE(z.reason.find("no known cell"), std::string::npos);
+}
+
+TEST(PoseEstimation, MergerMixesKnownAndEstimatedPoses) {
+  const Pose2D gt_from_a{0., 0., 0.}, gt_from_b{-5.0, 4.0, 37. * M_PI / 180.};
+  auto a = std::make_shared<Map2D>(window(5., 5., 30., 30., gt_from_a));
+  auto b = std::make_shared<Map2D>(window(15., 12., 40., 37., gt_from_b));
+  auto c = std::make_shared<Map2D>(window(2., 40., 15., 55., Pose2D{3., 3., 2.0}));  // no overlap
+  MergeParams p;
+  p.resolution = 0.1;
+  MapMerger merger(p);
+  merger.setRobot(0, a, gt_from_a);     // known
+  merger.setRobot(1, b, std::nullopt);  // to estimate
+  merger.setRobot(2, c, std::nullopt);  // cannot be estimated: must stay out, reported
+  const MergeResult& r = merger.merge(0.);
+  EXPECT_EQ(r.robots[0].source, PoseSource::Known);
+  ASSERT_EQ(r.robots[1].source, PoseSource::Estimated) << r.robots[1].reason;
+  EXPECT_TRUE(r.robots[1].merged);
+  const Eigen::Vector2d centre = b->cellToWorld(b->width() / 2, b->height() / 2);
+  EXPECT_LT((r.robots[1].world_from_map->apply(centre) - gt_from_b.apply(centre)).norm(), 0.2);
+  EXPECT_EQ(r.robots[2].source, PoseSource::Pending);
+  EXPECT_FALSE(r.robots[2].merged);
+  EXPECT_EQ(r.left_out, (std::vector<std::size_t>{2}));
+  EXPECT_NE(r.robots[2].reason.find("best confidence"), std::string::npos);
+  EXPECT_EQ(r.robots[2].attempts, 1);
+  // No new attempt before the period, none without change; the accepted transform is kept.
+  merger.merge(0.5);
+  EXPECT_EQ(merger.result().robots[2].attempts, 1);
+  merger.merge(10.);
+  EXPECT_EQ(merger.result().robots[2].attempts, 1);  // nothing changed since the last attempt
+  EXPECT_EQ(merger.result().robots[1].source, PoseSource::Estimated);
+  EXPECT_FALSE(merger.worldFromMap(2).has_value());
+}
+
+}  // namespace
+}  // namespace tmrrt::octomap_merge
