@@ -1,5 +1,6 @@
 #include "tmrrt/assigner/exploration_system.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -214,8 +215,15 @@ std::vector<Decision> ExplorationSystem::assign(double now) {
   input.invalid = invalid_;
   input.rng = &rng_;
   const std::vector<Decision> decisions = strategy_->step(input);
-  // Done when the strategy has had no frontier it could still assign for settle_time.
-  if (termination_.update(now, strategy_->openFrontiers(input)) && done_time_ < 0.) done_time_ = now;
+  // Done when, for settle_time, no robot was working on a goal and the strategy had no frontier it
+  // could still assign (tmrrt's memory may refuse the last frontiers to every robot). A busy robot
+  // may still reveal new frontiers, so it holds termination off; its strategy's own timeout (or
+  // none, as in rrt) decides how long.
+  bool any_busy = false;
+  for (const RobotState& r : input.robots) any_busy = any_busy || (r.has_pose && r.busy());
+  const std::size_t open = strategy_->openFrontiers(input);
+  if (termination_.update(now, any_busy ? std::max<std::size_t>(open, 1) : open) && done_time_ < 0.)
+    done_time_ = now;
   states_ = std::move(input.robots);
   invalid_ = std::move(input.invalid);
   execute(decisions, now);
