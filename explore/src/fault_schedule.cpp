@@ -116,16 +116,16 @@ void FaultSchedule::install(sim::Simulation& sim, std::vector<std::string>& log)
         *state = 1;
         switch (f.kind) {
           case FaultKind::Drop:
-            rf.stopped = rf.map_muted = rf.status_muted = true;  // SIMFAULTS
+            rf.stopped = rf.map_muted = rf.status_muted = rf.pose_muted = rf.navigator_down = true;
             break;
           case FaultKind::Mute:
-            rf.map_muted = rf.status_muted = true;  // SIMFAULTS
+            rf.map_muted = rf.status_muted = rf.pose_muted = true;
             break;
           case FaultKind::Abort:
-            // SIMFAULTS abort
+            rf.abort_goals = true;
             break;
           case FaultKind::Kidnap:
-            // SIMFAULTS kidnap
+            if (!s.kidnap(f.robot)) out->push_back(at(t) + ": kidnap " + who + " found no place to go");
             *state = 2;
             break;
           case FaultKind::Slow:
@@ -135,8 +135,8 @@ void FaultSchedule::install(sim::Simulation& sim, std::vector<std::string>& log)
       }
       if (*state == 1 && t >= f.end) {
         *state = 2;
-        if (f.kind == FaultKind::Mute) rf.map_muted = rf.status_muted = false;  // SIMFAULTS
-        // SIMFAULTS abort end
+        if (f.kind == FaultKind::Mute) rf.map_muted = rf.status_muted = rf.pose_muted = false;
+        if (f.kind == FaultKind::Abort) rf.abort_goals = false;
         out->push_back(at(t) + ": end of " + toString(f.kind) + " " + who);
       }
     });

@@ -32,6 +32,10 @@ void Navigator::cancel(double now) {
   if (isBusy(status_)) finish(GoalStatus::Preempted, now);
 }
 
+void Navigator::abort(double now) {
+  if (isBusy(status_)) finish(GoalStatus::Aborted, now);
+}
+
 bool Navigator::replan(const Pose2D& pose) {
   costmap_.refresh();
   const int s = costmap_.planCellOf(pose.x, pose.y);

@@ -16,20 +16,23 @@ assigner::MapSnapshot SimRobotInterface::map(std::size_t i) const {
   return {r.publisher.map(), r.publisher.stamp()};
 }
 std::optional<assigner::PoseStamped2D> SimRobotInterface::pose(std::size_t i) const {
-  return assigner::PoseStamped2D{sim_.robot(i).believed(), sim_.time()};
+  const auto& r = sim_.robot(i);
+  if (r.faults.pose_muted) return assigner::PoseStamped2D{r.reported_pose, r.reported_pose_stamp};
+  return assigner::PoseStamped2D{r.believed(), sim_.time()};
 }
 assigner::StatusStamped SimRobotInterface::goalStatus(std::size_t i) const {
   const auto& r = sim_.robot(i);
   return {r.reported_status, r.reported_stamp};
 }
 bool SimRobotInterface::sendGoal(std::size_t i, const assigner::Pose2D& goal) {
+  if (sim_.robot(i).faults.navigator_down) return false;
   sim_.sendGoal(i, goal);
   return true;
 }
-void SimRobotInterface::cancelGoal(std::size_t i) { sim_.cancelGoal(i); }
-bool SimRobotInterface::navigatorAvailable(std::size_t i) const {
-  (void)sim_.robot(i);
-  return true;
+void SimRobotInterface::cancelGoal(std::size_t i) {
+  if (sim_.robot(i).faults.navigator_down) return;
+  sim_.cancelGoal(i);
 }
+bool SimRobotInterface::navigatorAvailable(std::size_t i) const { return !sim_.robot(i).faults.navigator_down; }
 
 }  // namespace tmrrt::sim

@@ -55,6 +55,7 @@ Simulation::Simulation(std::shared_ptr<const World> world, SimConfig config, std
   metrics_period_ = periodSteps(config_.metrics_rate, config_.step);
   for (auto& rb : robots_) sense(*rb);
   for (auto& rb : robots_) rb->publisher.publish(rb->mapper.states(), 0.);
+  for (auto& rb : robots_) rb->reported_pose = rb->believed();
   updateCoverageEvents();
   curve_.emplace_back(0., coverage_->coverage());
 }
@@ -112,6 +113,7 @@ void Simulation::step() {
   for (auto& rp : robots_) {
     SimRobot& r = *rp;
     const GoalStatus before = r.navigator.status();
+    if (r.faults.abort_goals) r.navigator.abort(now);
     Twist cmd = r.navigator.update(r.believed(), now);
     noteStatus(r, before);
     Twist lim = limitTwist(cmd, r.twist, config_.robot, dt, r.faults.speed_factor);
@@ -130,6 +132,11 @@ void Simulation::step() {
     if ((r.trace.back() - Eigen::Vector2d(next.x, next.y)).norm() >= 0.05) r.trace.emplace_back(next.x, next.y);
   }
   ++steps_;
+  for (auto& r : robots_)
+    if (!r->faults.pose_muted) {
+      r->reported_pose = r->believed();
+      r->reported_pose_stamp = time();
+    }
   if (steps_ % static_cast<std::uint64_t>(lidar_period_) == 0) {
     for (auto& r : robots_) sense(*r);
     updateCoverageEvents();
@@ -156,6 +163,10 @@ void Simulation::sendGoal(std::size_t i, const Pose2D& goal) {
   r.goals.push_back(goal);
   r.navigator.setGoal(goal, time());
   if (r.navigator.status() == GoalStatus::Rejected) ++goals_rejected_;
+  if (r.faults.abort_goals && isBusy(r.navigator.status())) {
+    r.navigator.abort(time());
+    ++goals_aborted_;
+  }
   if (!r.faults.status_muted) {
     r.reported_status = r.navigator.status();
     r.reported_stamp = time();
@@ -185,6 +196,59 @@ bool Simulation::teleport(std::size_t i, const Pose2D& p) {
   if (poseCollides(i, p.x, p.y)) return false;
   robots_.at(i)->truth = p;
   robots_.at(i)->trace.emplace_back(p.x, p.y);
+  return true;
+}
+
+bool Simulation::kidnap(std::size_t i) {
+  SimRobot& r = *robots_.at(i);
+  const World& w = *world_;
+  const int W = w.width(), H = w.height();
+  const auto c0 = w.truth().worldToCell(r.truth.x, r.truth.y);
+  if (!c0) return false;
+  // Collision-free cells reachable from the robot's cell (8-connected BFS; other robots ignored for
+  // reachability, checked at the chosen cell).
+  const double rad = config_.robot.radius;
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(W) * H, 0);
+  std::vector<int> cells{c0->y * W + c0->x};
+  seen[static_cast<std::size_t>(cells[0])] = 1;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const int cx = cells[k] % W, cy = cells[k] / W;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = cx + dx, ny = cy + dy;
+        if (nx < 0 || ny < 0 || nx >= W || ny >= H) continue;
+        const auto ni = static_cast<std::size_t>(ny) * W + nx;
+        if (seen[ni]) continue;
+        seen[ni] = 1;
+        const auto p = w.truth().cellToWorld(nx, ny);
+        if (w.blocked(nx, ny) || w.discCollides(p.x(), p.y(), rad)) continue;
+        cells.push_back(static_cast<int>(ni));
+      }
+  }
+  auto dist = [&](int c) {
+    const auto p = w.truth().cellToWorld(c % W, c / W);
+    return std::hypot(p.x() - r.truth.x, p.y() - r.truth.y);
+  };
+  double far = 0.;
+  for (int c : cells) far = std::max(far, dist(c));
+  std::vector<int> candidates;
+  for (int c : cells) {
+    if (dist(c) < 0.5 * far || dist(c) < 2. * rad) continue;
+    const auto p = w.truth().cellToWorld(c % W, c / W);
+    if (!poseCollides(i, p.x(), p.y())) candidates.push_back(c);
+  }
+  if (candidates.empty()) return false;
+  std::mt19937_64 gen(splitmix64(config_.seed ^ (0x6b69646e6170ull + 0x10000ull * r.kidnaps + i)));
+  const int c = candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(gen)];
+  const auto p = w.truth().cellToWorld(c % W, c / W);
+  const Pose2D believed = r.believed();
+  r.truth = {p.x(), p.y(), r.truth.yaw};
+  r.twist = {};
+  // believed() = local(truth) + drift_error: keep it where it was.
+  const Pose2D local = compose(inverse(r.start), r.truth);
+  r.drift_error = {believed.x - local.x, believed.y - local.y, wrapAngle(believed.yaw - local.yaw)};
+  r.trace.emplace_back(p.x(), p.y());
+  ++r.kidnaps;
   return true;
 }
 

@@ -26,6 +26,8 @@ class Navigator {
 
   void setGoal(const Pose2D& goal, double now);
   void cancel(double now);
+  /// Abort the current goal now (a fault: the navigator gives up), if it is PENDING or ACTIVE.
+  void abort(double now);
   /// One control step at the robot's believed pose (map frame); returns the velocity command.
   Twist update(const Pose2D& pose, double now);
   /// The costmap changed: check the path ahead for lethal cells (replan at the next update).

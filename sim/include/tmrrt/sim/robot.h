@@ -18,12 +18,19 @@ namespace tmrrt::sim {
 
 /// \brief Faults a scenario may inject into a robot (all off by default). The simulation reads them
 /// every step: speed_factor scales the velocity limits, stopped holds the robot still, map_muted
-/// stops map publication, status_muted freezes the status the interface reports.
+/// stops map publication, status_muted freezes the status the interface reports, pose_muted makes
+/// the interface's pose(i) keep returning the last pose with its old stamp, navigator_down makes
+/// navigatorAvailable(i) false and sendGoal refuse goals (cancel does nothing; a goal already
+/// running goes on), abort_goals makes the navigator abort its current goal and every new goal at
+/// once (ABORTED).
 struct RobotFaults {
   double speed_factor{1.};
   bool stopped{false};
   bool map_muted{false};
   bool status_muted{false};
+  bool pose_muted{false};
+  bool navigator_down{false};
+  bool abort_goals{false};
 };
 
 /// \brief A robot's state. Its map frame is its start pose; `truth` is in the world frame and
@@ -58,6 +65,9 @@ class SimRobot {
   RobotFaults faults;
   GoalStatus reported_status{GoalStatus::NoGoal};
   double reported_stamp{-1.};
+  Pose2D reported_pose;             ///< last pose the interface handed out (map frame)
+  double reported_pose_stamp{0.};   ///< its stamp [s]
+  std::size_t kidnaps{0};           ///< times kidnapped
 
  private:
   LocalisationNoiseParams noise_;

@@ -75,6 +75,13 @@ class Simulation {
   RobotFaults& faults(std::size_t robot) { return robots_.at(robot)->faults; }
   /// Move robot i to a world pose (its navigator keeps its goal). False, and no move, on collision.
   bool teleport(std::size_t robot, const Pose2D& world_pose);
+  /// Kidnap robot i: carry it to another collision-free pose far from its current one (reachable
+  /// from there, at least half the farthest such distance away; drawn from a generator seeded by
+  /// the seed, the robot and the kidnap count, so deterministic), keeping its yaw. Its localisation
+  /// does not notice: the believed pose stays where it was and integrates odometry from there on
+  /// (drift_error absorbs the jump), so its map gets a wrong pose; the navigator keeps its goal.
+  /// False, and no move, when no such place exists.
+  bool kidnap(std::size_t robot);
   /// Called at the start of every step (scripts that change faults over time).
   void addStepHook(std::function<void(Simulation&)> hook) { hooks_.push_back(std::move(hook)); }
 
