@@ -105,6 +105,9 @@ void SimConfig::validate() const {
   positive("navigator.lookahead", navigator.lookahead);
   positive("navigator.heading_gain", navigator.heading_gain);
   positive("navigator.rotate_in_place", navigator.rotate_in_place);
+  nonNegative("navigator.yield_distance", navigator.yield_distance);
+  nonNegative("navigator.yield_speed", navigator.yield_speed);
+  nonNegative("navigator.yield_time", navigator.yield_time);
   nonNegative("localisation_noise.xy_std_per_m", localisation_noise.xy_std_per_m);
   nonNegative("localisation_noise.yaw_std_per_m", localisation_noise.yaw_std_per_m);
   nonNegative("localisation_noise.yaw_std_per_rad", localisation_noise.yaw_std_per_rad);
@@ -181,6 +184,9 @@ SimConfig parseConfig(const YAML::Node& node) {
     s.get("lookahead", n.lookahead);
     s.get("heading_gain", n.heading_gain);
     s.get("rotate_in_place", n.rotate_in_place);
+    s.get("yield_distance", n.yield_distance);
+    s.get("yield_speed", n.yield_speed);
+    s.get("yield_time", n.yield_time);
     s.refuseUnknown();
   }
   {

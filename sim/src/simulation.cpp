@@ -64,6 +64,15 @@ Simulation::~Simulation() = default;
 
 assigner::RobotInterface& Simulation::interface() { return *interface_; }
 
+bool Simulation::yieldsTo(const SimRobot& r) const {
+  const double d2 = config_.navigator.yield_distance + 2. * config_.robot.radius;
+  for (std::size_t j = 0; j < r.index; ++j) {
+    const auto& o = robots_[j]->truth;
+    if ((r.truth.x - o.x) * (r.truth.x - o.x) + (r.truth.y - o.y) * (r.truth.y - o.y) < d2 * d2) return true;
+  }
+  return false;
+}
+
 bool Simulation::poseCollides(std::size_t i, double px, double py) const {
   const double r = config_.robot.radius;
   if (world_->discCollides(px, py, r)) return true;
@@ -116,10 +125,15 @@ void Simulation::step() {
     if (r.faults.abort_goals) r.navigator.abort(now);
     Twist cmd = r.navigator.update(r.believed(), now);
     noteStatus(r, before);
+    if (now < r.yield_until && isBusy(r.navigator.status())) cmd = {-config_.navigator.yield_speed, 0.};
     Twist lim = limitTwist(cmd, r.twist, config_.robot, dt, r.faults.speed_factor);
     if (r.faults.stopped) lim = {};
     Pose2D next = integrateUnicycle(r.truth, lim, dt);
-    if (poseCollides(r.index, next.x, next.y)) {  // blocked: turn on the spot, or wait
+    const bool hits = poseCollides(r.index, next.x, next.y);
+    if (now >= r.yield_until && r.navigator.status() == GoalStatus::Active &&
+        (hits || !r.navigator.hasPath()) && yieldsTo(r))
+      r.yield_until = now + config_.navigator.yield_time;
+    if (hits) {  // blocked: turn on the spot, or wait
       next = {r.truth.x, r.truth.y, next.yaw};
       lim.v = 0.;
     }

@@ -58,6 +58,12 @@ struct NavigatorParams {
   double lookahead{0.4};          ///< path-following carrot distance [m]
   double heading_gain{2.5};       ///< angular velocity per heading error [1/s]
   double rotate_in_place{1.0};    ///< rotate in place above this heading error [rad]
+  /// Robot-robot deadlocks (TEB/move_base avoid other robots; here a simple right-of-way rule): a
+  /// robot that is blocked (no path, or its next step hits another robot) while a robot with a
+  /// lower index is within yield_distance [m] backs off at yield_speed [m/s] for yield_time [s].
+  double yield_distance{1.0};
+  double yield_speed{0.1};
+  double yield_time{2.0};
 };
 
 /// \brief Localisation noise: the pose the robot believes drifts from the truth as a random walk.

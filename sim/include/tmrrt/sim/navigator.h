@@ -34,6 +34,8 @@ class Navigator {
   void checkPathBlocked();
 
   GoalStatus status() const { return status_; }
+  /// A plan to the current goal exists (false while planning fails).
+  bool hasPath() const { return have_path_; }
   double statusStamp() const { return status_stamp_; }
   const Pose2D& goal() const { return goal_; }
   /// Current path, map frame [m].

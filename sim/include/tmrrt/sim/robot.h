@@ -62,6 +62,7 @@ class SimRobot {
   std::vector<Eigen::Vector2d> trace;  ///< world-frame path samples
   std::vector<Pose2D> goals;         ///< goals received (map frame)
   double distance{0.};               ///< travelled [m]
+  double yield_until{-1.};           ///< [s] backing off to let a robot with right of way pass
   RobotFaults faults;
   GoalStatus reported_status{GoalStatus::NoGoal};
   double reported_stamp{-1.};

@@ -98,6 +98,8 @@ class Simulation {
  private:
   friend class SimRobotInterface;
   void sense(SimRobot& r);
+  /// A robot with a lower index (right of way) is within navigator.yield_distance of `r`.
+  bool yieldsTo(const SimRobot& r) const;
   void updateCoverageEvents();
   void sendGoal(std::size_t i, const Pose2D& goal);
   void cancelGoal(std::size_t i);
