@@ -105,6 +105,9 @@ TEST_F(SimExploration, Run) {
     const auto m = metrics();
     ASSERT_TRUE(m) << "no metrics from tmrrt_sim";
     std::cout << "metrics at the end: " << m << "\n";
+    RecordProperty("coverage", std::to_string(num(m, "coverage")));
+    RecordProperty("t99", std::to_string(num(m, "t99")));
+    RecordProperty("end_time", std::to_string(num(m, "time")));
     EXPECT_GE(num(m, "coverage"), min_coverage);
     EXPECT_GE(num(m, "t99"), 0.) << "T_99 not reached";
     EXPECT_LE(num(m, "t99"), time_limit);
@@ -131,6 +134,13 @@ TEST_F(SimExploration, Run) {
     ASSERT_TRUE(spinUntil([&] { return num(metrics(), "time") >= explore_s; }, wall_limit));
     const auto m = metrics();
     std::cout << "metrics: " << m << "\n";
+    RecordProperty("coverage", std::to_string(num(m, "coverage")));
+    RecordProperty("goals_sent", std::to_string(num(m, "goals_sent")));
+    {
+      std::ostringstream d;
+      d << m["distance"];
+      RecordProperty("distance", d.str());
+    }
     // The others explore: goals reached and their own coverage grows; the missing one stays put.
     EXPECT_GE(num(m, "goals_sent"), 4.);
     const auto rc = m["robot_coverage"];
@@ -167,6 +177,8 @@ TEST_F(SimExploration, Run) {
     std::lock_guard<std::mutex> lock(mm);
     const double ra = (a.size() - 1) / span(a), rb = (b.size() - 1) / span(b);
     std::cout << "merged map rate: /a " << ra << " Hz, /b " << rb << " Hz (sim time)\n";
+    RecordProperty("rate_a_hz", std::to_string(ra));
+    RecordProperty("rate_b_hz", std::to_string(rb));
     EXPECT_NEAR(ra, rate_a, 0.2 * rate_a);
     EXPECT_NEAR(rb, rate_b, 0.2 * rate_b);
   } else {

@@ -243,7 +243,8 @@ class AssignerNodelet : public nodelet::Nodelet {
   }
 
   void publishTf(const ros::Time& stamp) {
-    if (!publish_tf_ || !system_) return;
+    if (!publish_tf_ || !system_ || stamp == last_tf_stamp_) return;  // tf2 drops repeated stamps
+    last_tf_stamp_ = stamp;
     std::vector<geometry_msgs::TransformStamped> out;
     for (const auto& r : system_->mergeResult().robots) {
       if (!r.world_from_map || r.robot >= robots_->robotCount()) continue;
@@ -353,6 +354,7 @@ class AssignerNodelet : public nodelet::Nodelet {
   std::unique_ptr<assigner::ExplorationSystem> system_;
   bool start_requested_{false}, running_{false}, done_reported_{false}, map_published_{false};
   ros::WallTime started_wall_;
+  ros::Time last_tf_stamp_;
 
   ros::Publisher map_pub_, cleaned_pub_, points_pub_, frontiers_pub_, invalid_pub_, goals_pub_,
       markers_pub_, status_pub_;
