@@ -135,6 +135,8 @@ FieldTable makeTable(ExplorationParams& p, const std::string& file) {
   t.number("tmrrt.interrupt_near_factor", p.tmrrt.interrupt_near_factor);
   t.number("tmrrt.interrupt_far_factor", p.tmrrt.interrupt_far_factor);
   t.number("tmrrt.non_interrupt_time", p.tmrrt.non_interrupt_time);
+  t.choice<Interruption>("tmrrt.interruption", p.tmrrt.interruption,
+                         {{"paper", Interruption::Paper}, {"code", Interruption::Code}});
 
   t.number("rrt.info_multiplier", p.rrt.info_multiplier);
   t.number("rrt.hysteresis_radius", p.rrt.hysteresis_radius);
@@ -326,6 +328,9 @@ std::string toYamlString(const ExplorationParams& params) {
 
 const char* toString(CostMode m) {
   return m == CostMode::Path ? "path" : "euclidean";
+}
+const char* toString(Interruption i) {
+  return i == Interruption::Code ? "code" : "paper";
 }
 const char* toString(MeanShiftKernel k) {
   return k == MeanShiftKernel::Gaussian ? "gaussian" : "flat";

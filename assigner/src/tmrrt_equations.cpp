@@ -37,4 +37,10 @@ bool interruptible(double distance_to_goal, const TmrrtParams& p) {
   return !skip;
 }
 
+bool interruptibleAsCode(double distance_to_goal, double elapsed, const TmrrtParams& p) {
+  if (distance_to_goal >= p.h_rad && distance_to_goal <= 1.5 * p.rp_dist) return false;
+  if (elapsed > p.non_interrupt_time && distance_to_goal <= p.h_rad) return false;
+  return true;
+}
+
 }  // namespace tmrrt::assigner

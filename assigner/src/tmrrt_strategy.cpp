@@ -132,10 +132,15 @@ std::vector<Decision> TmrrtStrategy::assign(const AssignmentInput& input) {
     if (!r.has_pose) continue;
     const bool busy = r.busy();
     if (busy) {
-      if (input.now - r.goal_start < p_.non_interrupt_time) continue;
-      // Algorithm 2: skip_Assign when dist > 1.5 h_rad and dist <= 1.5 rp_dist, i.e. a busy robot
-      // is interrupted only when very close to or very far from its goal (the text agrees).
-      if (!interruptible((r.position() - r.goal).norm(), p_)) continue;
+      const double d_goal = (r.position() - r.goal).norm();
+      if (p_.interruption == Interruption::Code) {
+        if (!interruptibleAsCode(d_goal, input.now - r.goal_start, p_)) continue;
+      } else {
+        if (input.now - r.goal_start < p_.non_interrupt_time) continue;
+        // Algorithm 2: skip_Assign when dist > 1.5 h_rad and dist <= 1.5 rp_dist, i.e. a busy
+        // robot is interrupted only when very close to or very far from its goal (the text agrees).
+        if (!interruptible(d_goal, p_)) continue;
+      }
     }
     const std::vector<double> R = revenues(input, i, goals);
     std::vector<std::size_t> ranked(R.size());
@@ -146,6 +151,9 @@ std::vector<Decision> TmrrtStrategy::assign(const AssignmentInput& input) {
       if (!std::isfinite(R[k]) || taken[k]) continue;
       const Eigen::Vector2d& c = input.frontiers[k].position;
       if (!passesMemory(input, i, c)) continue;
+      // Code rule: a busy robot's new goal must lie within 2 h_rad of its current goal.
+      if (busy && p_.interruption == Interruption::Code && (c - r.goal).norm() >= 2. * p_.h_rad)
+        continue;
       const double d = (r.position() - c).norm();
       const double deadline = input.now + adaptiveDuration(d, p_);  // Eq. 5, real seconds
       history_[i].push_back(c);

@@ -27,6 +27,15 @@ class ParamError : public std::invalid_argument {
 /// Navigation cost C of a frontier: straight line (the paper's heuristic) or the shortest path
 /// through free cells of the cleaned merged map (8-connected grid Dijkstra).
 enum class CostMode { Euclidean, Path };
+/// When TM-RRT may give a busy robot a new goal (Algorithm 2's skip_Assign).
+///  - Paper: as printed and described in the text: only when the robot is very close to its goal
+///    (d <= interrupt_near_factor * h_rad) or very far from it (d > interrupt_far_factor * rp_dist),
+///    and not within non_interrupt_time of the assignment.
+///  - Code: what the authors' public assigner.py does: a busy robot keeps its goal when
+///    h_rad <= d <= 1.5 rp_dist, and also when d < h_rad once non_interrupt_time has passed (so a
+///    near robot can only be re-assigned right after it got its goal); a new goal for a busy robot
+///    must lie within 2 h_rad of its current goal.
+enum class Interruption { Paper, Code };
 /// Kernel of the mean-shift clustering of detected points.
 enum class MeanShiftKernel { Flat, Gaussian };
 /// How Burgard et al.'s utility of targets near an assigned target is reduced.
@@ -52,6 +61,7 @@ struct TmrrtParams {
   /// A busy robot is not interruptible for this long after its goal was sent [s] (public code;
   /// not in the paper; 0 disables).
   double non_interrupt_time{1.2};
+  Interruption interruption{Interruption::Paper};
 
   /// The lower bound of Eq. 4's middle branch [m].
   double durationMinDistance() const { return duration_min_distance.value_or(h_rad); }
@@ -127,6 +137,7 @@ ExplorationParams loadParams(const std::string& path);
 std::string toYamlString(const ExplorationParams& params);
 
 const char* toString(CostMode m);
+const char* toString(Interruption i);
 const char* toString(MeanShiftKernel k);
 const char* toString(UtilityDiscount d);
 const char* toString(UtilityInit u);

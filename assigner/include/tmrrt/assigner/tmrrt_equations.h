@@ -36,5 +36,9 @@ double revenue(double lambda, double h, double info_gain, double f, double cost)
 /// condition; the text: "interruption only when the AGV is either very close to the goal or too far
 /// away from the goal").
 bool interruptible(double distance_to_goal, const TmrrtParams& p);
+/// The public assigner.py's rule (TmrrtParams::interruption = Code): a busy robot keeps its goal
+/// when h_rad <= d <= 1.5 rp_dist, or when d <= h_rad and more than non_interrupt_time [s] has
+/// elapsed since the goal was sent.
+bool interruptibleAsCode(double distance_to_goal, double elapsed, const TmrrtParams& p);
 
 }  // namespace tmrrt::assigner
