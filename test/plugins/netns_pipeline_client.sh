@@ -9,9 +9,13 @@ roslaunch tmrrt_exploration sim_exploration.launch sim:=false robots:=2 map:=map
 launch_pid=$!
 trap 'kill -INT $launch_pid 2>/dev/null; wait $launch_pid 2>/dev/null' EXIT
 for _ in $(seq 1 90); do
-  metrics="$(timeout 5 rostopic echo -n 1 /tmrrt_sim/metrics 2>/dev/null | head -n 1)"
-  succeeded="$(printf '%s' "$metrics" | grep -o '\\"goals_succeeded\\": [0-9]*' | grep -o '[0-9]*$')"
-  if [ -n "$succeeded" ] && [ "$succeeded" -ge 2 ]; then
+  succeeded="$(timeout 10 python3 -c '
+import json, rospy
+from std_msgs.msg import String
+rospy.init_node("netns_check", anonymous=True, disable_signals=True)
+m = rospy.wait_for_message("/tmrrt_sim/metrics", String, timeout=5)
+print(json.loads(m.data).get("goals_succeeded", 0))' 2>/dev/null | tail -n 1)"
+  if [ -n "$succeeded" ] && [ "$succeeded" -ge 2 ] 2>/dev/null; then
     echo "[netns_client] the simulator in the other namespace reports $succeeded goals reached"
     exit 0
   fi
