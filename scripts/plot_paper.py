@@ -21,7 +21,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-STRATEGIES = ["rrt", "tmrrt", "greedy", "utility"]
+STRATEGIES = ["rrt", "tmrrt", "tmrrt_code", "greedy", "utility"]
 MAPS = ["map_a", "map_b"]
 # The paper's means (Lau et al. 2022, Sec. IV-A; anchors.md). Distances are most likely per robot.
 PAPER = {
