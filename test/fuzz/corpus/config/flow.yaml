@@ -1,0 +1,2 @@
+strategy: rrt
+filter: {bandwidth: 0.35}
