@@ -277,28 +277,33 @@ class AssignerNodelet : public nodelet::Nodelet {
     if (markers_pub_.getNumSubscribers() == 0) return;
 
     visualization_msgs::MarkerArray out;
+    // RViz flags an empty POINTS / LINE_LIST marker as an error: delete it instead.
+    auto add = [&out](visualization_msgs::Marker m) {
+      if (m.points.empty()) m.action = visualization_msgs::Marker::DELETE;
+      out.markers.push_back(std::move(m));
+    };
     MarkerStyle style;
     style.frame_id = world_frame_;
     style.stamp = stamp;
     style.scale = 0.02;
     style.ns = "global_tree";
     style.r = 0.1f, style.g = 0.6f, style.b = 1.f, style.a = 0.6f;
-    if (const auto* g = system_->globalDetector()) out.markers.push_back(treeMarker(g->treeEdges(), style));
+    if (const auto* g = system_->globalDetector()) add(treeMarker(g->treeEdges(), style));
     style.ns = "local_trees";
     style.r = 0.9f, style.g = 0.5f, style.b = 0.1f;
     for (std::size_t i = 0; i < robots_->robotCount(); ++i) {
       style.id = static_cast<int>(i);
-      if (const auto* l = system_->localDetector(i)) out.markers.push_back(treeMarker(l->treeEdges(), style));
+      if (const auto* l = system_->localDetector(i)) add(treeMarker(l->treeEdges(), style));
     }
     style.id = 0;
     style.a = 1.f;
     style.scale = 0.2;
     style.ns = "frontiers";
     style.r = 0.f, style.g = 1.f, style.b = 0.f;
-    out.markers.push_back(pointsMarker(frontiers, style));
+    add(pointsMarker(frontiers, style));
     style.ns = "invalid";
     style.r = 1.f, style.g = 0.f, style.b = 0.f;
-    out.markers.push_back(pointsMarker(system_->invalidFrontiers(), style));
+    add(pointsMarker(system_->invalidFrontiers(), style));
     style.ns = "goals";
     style.r = 1.f, style.g = 0.f, style.b = 1.f;
     style.scale = 0.3;
