@@ -48,14 +48,16 @@ def mean_std(values):
 
 def metrics(summary):
     runs = summary["runs"]
-    done = [r for r in runs if not r["stuck"]]
+    done = [r for r in runs if r["t99_s"] is not None]  # reached 99 % coverage
     return {
         "t99": [r["t99_s"] for r in done],
         "total": [r["total_distance_m"] for r in done],
         "per_robot": [r["total_distance_m"] / max(1, len(r["distance_m"])) for r in done],
         "stuck": sum(1 for r in runs if r["stuck"]),
+        "incomplete": sum(1 for r in runs if r["t99_s"] is None and not r["stuck"]),
         "n": len(runs),
         "ratio_bound": [r["t99_s"] / r["lower_bound_s"] for r in done if r.get("lower_bound_s")],
+        "coverage": [r["coverage"] for r in runs],
     }
 
 
@@ -74,13 +76,16 @@ def table(root, data):
     lines = [
         "# Paper reproduction: 3 robots, config/sim.yaml",
         "",
-        "Means +- standard deviations over the runs that reached 99 % coverage; stuck runs are",
-        "counted separately. 'vs rrt' gives the paper's figure ((rrt - x) / x, positive = better",
-        "than rrt) and the plain ratio x / rrt. Paper values are from Lau et al. 2022, Sec. IV-A.",
+        "Means +- standard deviations over the runs that reached 99 % coverage. 'stuck': hit the",
+        "time cap below 99 %; 'ended early': the system declared itself done below 99 % (mean final",
+        "coverage of all runs in the last column). 'vs rrt' gives the paper's figure ((rrt - x) / x,",
+        "positive = better than rrt) and the plain ratio x / rrt. Paper values: Lau et al. 2022,",
+        "Sec. IV-A (Gazebo, gmapping, move_base with TEB), distances most likely per robot.",
         "",
-        "| map | strategy | runs | stuck | T_99 [s] | T_99 vs rrt | distance per robot [m] |"
-        " distance vs rrt | total distance [m] | T_99 / lower bound | paper T [s] | paper distance [m] |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| map | strategy | runs | stuck | ended early | T_99 [s] | T_99 vs rrt | distance per robot [m] |"
+        " distance vs rrt | total distance [m] | T_99 / lower bound | final coverage | paper T [s] |"
+        " paper distance [m] |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for mp in MAPS:
         base = data.get((mp, "rrt"))
@@ -95,11 +100,12 @@ def table(root, data):
             tot, tots, _ = mean_std(d["total"])
             rb, _, _ = mean_std(d["ratio_bound"])
             paper_t, paper_d = PAPER.get((mp, st), (None, None))
+            cov, _, _ = mean_std(d["coverage"])
             lines.append(
-                f"| {mp} | {st} | {d['n']} | {d['stuck']} | {fmt(t, ts)} | "
+                f"| {mp} | {st} | {d['n']} | {d['stuck']} | {d['incomplete']} | {fmt(t, ts)} | "
                 f"{'-' if st == 'rrt' else change(t, base_t)} | {fmt(pr, prs)} | "
                 f"{'-' if st == 'rrt' else change(pr, base_d)} | {fmt(tot, tots)} | "
-                f"{'n/a' if math.isnan(rb) else f'{rb:.2f}'} | "
+                f"{'n/a' if math.isnan(rb) else f'{rb:.2f}'} | {cov:.4f} | "
                 f"{paper_t if paper_t else '-'} | {paper_d if paper_d else '-'} |")
     lines.append("")
     lines.append("Paper's figures: map A duration 33.46 %, distance 65.26 %; map B 24.76 %, 47.78 %.")
@@ -182,11 +188,11 @@ def sweep(root):
     fig.savefig(os.path.join(root, "rp_dist_sweep.png"), dpi=110)
     plt.close(fig)
     with open(os.path.join(root, "table.md"), "a") as f:
-        f.write("\n## rp_dist sweep on map_b (tmrrt)\n\n| rp_dist [m] | runs | stuck | T_99 [s] |"
-                " distance per robot [m] |\n|---|---|---|---|---|\n")
+        f.write("\n## rp_dist sweep on map_b (tmrrt)\n\n| rp_dist [m] | runs | reached 99 % | T_99 [s] |"
+                " distance per robot [m] | final coverage |\n|---|---|---|---|---|---|\n")
         for x, d in points:
-            f.write(f"| {x:g} | {d['n']} | {d['stuck']} | {fmt(*mean_std(d['t99'])[:2])} | "
-                    f"{fmt(*mean_std(d['per_robot'])[:2])} |\n")
+            f.write(f"| {x:g} | {d['n']} | {len(d['t99'])} | {fmt(*mean_std(d['t99'])[:2])} | "
+                    f"{fmt(*mean_std(d['per_robot'])[:2])} | {mean_std(d['coverage'])[0]:.4f} |\n")
 
 
 def main():
