@@ -283,7 +283,7 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
       std::cerr << p.map << " overlap " << num(p.overlap, 2) << " acc " << e.accepted << " err "
                 << num(em, 3) << " m " << num(ed, 2) << " deg inl " << e.quality.inliers << "/"
                 << e.quality.matches << " conf " << num(e.quality.confidence, 2) << " agr "
-                << num(e.quality.agreement, 3) << " ov " << e.quality.overlap_cells << " hits " << e.quality.wall_hits << " sec " << e.quality.second_inliers << " "
+                << num(e.quality.agreement, 3) << " ov " << e.quality.overlap_cells << " hits " << e.quality.wall_hits << " sec " << e.quality.second_inliers << " score " << num(e.quality.score, 0) << "/" << num(e.quality.second_score, 0) << " feat " << e.quality.from_features << " "
                 << e.reason << "\n";
     if (!e.accepted) continue;
     ++f.accepted;

@@ -49,6 +49,14 @@ void EstimationParams::validate(const std::string& prefix) const {
   if (wall_thickness_cells < 0 || wall_thickness_cells > 10)
     fail(prefix, "wall_thickness_cells", "must be in [0, 10]");
   if (!(period_s >= 0.) || !std::isfinite(period_s)) fail(prefix, "period_s", "must be finite and >= 0");
+  if (!(sweep_step_deg > 0. && sweep_step_deg <= 90.))
+    fail(prefix, "sweep_step_deg", "must be in (0, 90]");
+  if (coarse_factor < 1 || coarse_factor > 16) fail(prefix, "coarse_factor", "must be in [1, 16]");
+  if (refine_candidates < 2) fail(prefix, "refine_candidates", "must be >= 2");
+  if (!(min_margin >= 0. && min_margin <= 1.)) fail(prefix, "min_margin", "must be in [0, 1]");
+  if (!(distinct_m > 0.) || !std::isfinite(distinct_m))
+    fail(prefix, "distinct_m", "must be finite and > 0");
+  if (!(distinct_deg > 0. && distinct_deg <= 180.)) fail(prefix, "distinct_deg", "must be in (0, 180]");
 }
 
 void MergeParams::validate() const {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -11,6 +13,7 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "map_search.h"
 #include "tmrrt/octomap_merge/warp.h"
 
 namespace tmrrt::octomap_merge {
@@ -86,6 +89,119 @@ std::string fmt(double v) {
   return s.str();
 }
 
+/// The feature match's rigid fit in cropped pixel coordinates, ref_px = r mov_px + tp; `reason`
+/// is empty when a fit was found. Fills the feature fields of `q`.
+struct FeatureFit {
+  Eigen::Matrix2d r = Eigen::Matrix2d::Identity();
+  Eigen::Vector2d tp = Eigen::Vector2d::Zero();
+  std::string reason;
+};
+
+FeatureFit featureFit(const cv::Mat& ref_state, const cv::Mat& mov_state,
+                      const EstimationParams& params, EstimateQuality& q) {
+  FeatureFit out;
+  std::vector<cv::KeyPoint> kp_ref, kp_mov;
+  cv::Mat d_ref, d_mov;
+  detect(render(ref_state, params), params, kp_ref, d_ref);
+  detect(render(mov_state, params), params, kp_mov, d_mov);
+  q.keypoints_reference = static_cast<int>(kp_ref.size());
+  q.keypoints_moving = static_cast<int>(kp_mov.size());
+  if (kp_ref.size() < 3 || kp_mov.size() < 3 || d_ref.empty() || d_mov.empty()) {
+    out.reason = "too few features (reference " + std::to_string(kp_ref.size()) + ", moving " +
+                 std::to_string(kp_mov.size()) + ")";
+    return out;
+  }
+  std::vector<cv::Point2f> src, dst;
+  std::vector<std::vector<cv::DMatch>> knn;
+  cv::BFMatcher matcher(cv::NORM_HAMMING);
+  matcher.knnMatch(d_mov, d_ref, knn, 2);
+  for (const auto& m : knn) {
+    if (m.size() < 2 || m[0].distance < params.ratio_test * m[1].distance) {
+      if (m.empty()) continue;
+      src.push_back(kp_mov[m[0].queryIdx].pt);
+      dst.push_back(kp_ref[m[0].trainIdx].pt);
+    }
+  }
+  q.matches = static_cast<int>(src.size());
+  if (q.matches < 3) {
+    out.reason = "too few matches (" + std::to_string(q.matches) + ")";
+    return out;
+  }
+  std::vector<uchar> inlier_mask;
+  const cv::Mat m = cv::estimateAffinePartial2D(src, dst, inlier_mask, cv::RANSAC,
+                                                params.ransac_reproj_px, params.ransac_max_iters,
+                                                params.ransac_confidence, 10);
+  if (m.empty()) {
+    out.reason = "RANSAC found no transform";
+    return out;
+  }
+  q.scale = std::hypot(m.at<double>(0, 0), m.at<double>(1, 0));
+  // Ambiguity: the best consensus among the matches that are not inliers of the first fit, if it
+  // is a different transform (repeated structure: another room of the same shape).
+  {
+    std::vector<cv::Point2f> s2, d2;
+    for (int i = 0; i < q.matches; ++i)
+      if (!inlier_mask[i]) {
+        s2.push_back(src[i]);
+        d2.push_back(dst[i]);
+      }
+    if (s2.size() >= 3) {
+      std::vector<uchar> mask2;
+      const cv::Mat m2 = cv::estimateAffinePartial2D(s2, d2, mask2, cv::RANSAC,
+                                                     params.ransac_reproj_px, params.ransac_max_iters,
+                                                     params.ransac_confidence, 10);
+      if (!m2.empty()) {
+        const double s2c = std::hypot(m2.at<double>(0, 0), m2.at<double>(1, 0));
+        // Same transform as the first (near-threshold support)? Compare both at the matches'
+        // centroid [cells] and in angle [rad].
+        cv::Point2f c(0.f, 0.f);
+        for (const auto& p : src) c += p;
+        c *= 1.f / static_cast<float>(src.size());
+        auto apply = [&c](const cv::Mat& a) {
+          return cv::Point2d(a.at<double>(0, 0) * c.x + a.at<double>(0, 1) * c.y + a.at<double>(0, 2),
+                             a.at<double>(1, 0) * c.x + a.at<double>(1, 1) * c.y + a.at<double>(1, 2));
+        };
+        const double dpos = cv::norm(apply(m) - apply(m2));
+        const double dang = std::abs(Pose2D::wrapAngle(std::atan2(m.at<double>(1, 0), m.at<double>(0, 0)) -
+                                                       std::atan2(m2.at<double>(1, 0), m2.at<double>(0, 0))));
+        const bool different = dpos > 5. * params.ransac_reproj_px || dang > 5. * M_PI / 180.;
+        if (different && std::abs(s2c - 1.) <= params.max_scale_deviation)
+          q.second_inliers = static_cast<int>(std::count(mask2.begin(), mask2.end(), 1));
+      }
+    }
+  }
+  // Rigid least-squares refit of the inliers in pixel coordinates, ref_px = R mov_px + t_px
+  // (closed form in 2D: the angle of the summed cross-covariance).
+  Eigen::Vector2d ca = Eigen::Vector2d::Zero(), cb = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (int i = 0; i < q.matches; ++i) {
+    if (!inlier_mask[i]) continue;
+    ca += Eigen::Vector2d(src[i].x, src[i].y);
+    cb += Eigen::Vector2d(dst[i].x, dst[i].y);
+    ++n;
+  }
+  q.inliers = n;
+  q.inlier_ratio = static_cast<double>(n) / q.matches;
+  q.confidence = n / (8. + 0.3 * q.matches);
+  if (n < 2) {
+    out.reason = "fewer than 2 RANSAC inliers";
+    return out;
+  }
+  ca /= n;
+  cb /= n;
+  double sdot = 0., scross = 0.;
+  for (int i = 0; i < q.matches; ++i) {
+    if (!inlier_mask[i]) continue;
+    const Eigen::Vector2d da = Eigen::Vector2d(src[i].x, src[i].y) - ca;
+    const Eigen::Vector2d db = Eigen::Vector2d(dst[i].x, dst[i].y) - cb;
+    sdot += da.dot(db);
+    scross += da.x() * db.y() - da.y() * db.x();
+  }
+  out.r = Eigen::Rotation2Dd(std::atan2(scross, sdot)).toRotationMatrix();
+  out.tp = cb - out.r * ca;
+  return out;
+}
+
 }  // namespace
 
 void checkAgreement(const cv::Mat& reference, const map2d::GridInfo& reference_grid,
@@ -137,138 +253,109 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
     return est;
   }
 
-  std::vector<cv::KeyPoint> kp_ref, kp_mov;
-  cv::Mat d_ref, d_mov;
-  detect(render(ref_c.state, params), params, kp_ref, d_ref);
-  detect(render(mov_c.state, params), params, kp_mov, d_mov);
   auto& q = est.quality;
-  q.keypoints_reference = static_cast<int>(kp_ref.size());
-  q.keypoints_moving = static_cast<int>(kp_mov.size());
-  if (kp_ref.size() < 3 || kp_mov.size() < 3 || d_ref.empty() || d_mov.empty()) {
-    est.reason = "too few features (reference " + std::to_string(kp_ref.size()) + ", moving " +
-                 std::to_string(kp_mov.size()) + ")";
-    return est;
-  }
-
-  std::vector<cv::Point2f> src, dst;
-  std::vector<std::vector<cv::DMatch>> knn;
-  cv::BFMatcher matcher(cv::NORM_HAMMING);
-  matcher.knnMatch(d_mov, d_ref, knn, 2);
-  for (const auto& m : knn) {
-    if (m.size() < 2 || m[0].distance < params.ratio_test * m[1].distance) {
-      if (m.empty()) continue;
-      src.push_back(kp_mov[m[0].queryIdx].pt);
-      dst.push_back(kp_ref[m[0].trainIdx].pt);
-    }
-  }
-  q.matches = static_cast<int>(src.size());
-  if (q.matches < 3) {
-    est.reason = "too few matches (" + std::to_string(q.matches) + ")";
-    return est;
-  }
-  std::vector<uchar> inlier_mask;
-  const cv::Mat m = cv::estimateAffinePartial2D(src, dst, inlier_mask, cv::RANSAC,
-                                                params.ransac_reproj_px, params.ransac_max_iters,
-                                                params.ransac_confidence, 10);
-  if (m.empty()) {
-    est.reason = "RANSAC found no transform";
-    return est;
-  }
-  q.scale = std::hypot(m.at<double>(0, 0), m.at<double>(1, 0));
-  // Ambiguity: the best consensus among the matches that are not inliers of the first fit, if it
-  // is a different transform (repeated structure: another room of the same shape).
-  {
-    std::vector<cv::Point2f> s2, d2;
-    for (int i = 0; i < q.matches; ++i)
-      if (!inlier_mask[i]) {
-        s2.push_back(src[i]);
-        d2.push_back(dst[i]);
-      }
-    if (s2.size() >= 3) {
-      std::vector<uchar> mask2;
-      const cv::Mat m2 = cv::estimateAffinePartial2D(s2, d2, mask2, cv::RANSAC,
-                                                     params.ransac_reproj_px, params.ransac_max_iters,
-                                                     params.ransac_confidence, 10);
-      if (!m2.empty()) {
-        const double s2c = std::hypot(m2.at<double>(0, 0), m2.at<double>(1, 0));
-        // Same transform as the first (near-threshold support)? Compare both at the matches'
-        // centroid [cells] and in angle [rad].
-        cv::Point2f c(0.f, 0.f);
-        for (const auto& p : src) c += p;
-        c *= 1.f / static_cast<float>(src.size());
-        auto apply = [&c](const cv::Mat& a) {
-          return cv::Point2d(a.at<double>(0, 0) * c.x + a.at<double>(0, 1) * c.y + a.at<double>(0, 2),
-                             a.at<double>(1, 0) * c.x + a.at<double>(1, 1) * c.y + a.at<double>(1, 2));
-        };
-        const double dpos = cv::norm(apply(m) - apply(m2));
-        const double dang = std::abs(Pose2D::wrapAngle(std::atan2(m.at<double>(1, 0), m.at<double>(0, 0)) -
-                                                       std::atan2(m2.at<double>(1, 0), m2.at<double>(0, 0))));
-        const bool different = dpos > 5. * params.ransac_reproj_px || dang > 5. * M_PI / 180.;
-        if (different && std::abs(s2c - 1.) <= params.max_scale_deviation)
-          q.second_inliers = static_cast<int>(std::count(mask2.begin(), mask2.end(), 1));
-      }
-    }
-  }
-  // Rigid least-squares refit of the inliers in pixel coordinates, ref_px = R mov_px + t_px
-  // (closed form in 2D: the angle of the summed cross-covariance).
-  Eigen::Vector2d ca = Eigen::Vector2d::Zero(), cb = Eigen::Vector2d::Zero();
-  int n = 0;
-  for (int i = 0; i < q.matches; ++i) {
-    if (!inlier_mask[i]) continue;
-    ca += Eigen::Vector2d(src[i].x, src[i].y);
-    cb += Eigen::Vector2d(dst[i].x, dst[i].y);
-    ++n;
-  }
-  q.inliers = n;
-  q.inlier_ratio = static_cast<double>(n) / q.matches;
-  q.confidence = n / (8. + 0.3 * q.matches);
-  if (n < 2) {
-    est.reason = "fewer than 2 RANSAC inliers";
-    return est;
-  }
-  ca /= n;
-  cb /= n;
-  double sdot = 0., scross = 0.;
-  for (int i = 0; i < q.matches; ++i) {
-    if (!inlier_mask[i]) continue;
-    const Eigen::Vector2d da = Eigen::Vector2d(src[i].x, src[i].y) - ca;
-    const Eigen::Vector2d db = Eigen::Vector2d(dst[i].x, dst[i].y) - cb;
-    sdot += da.dot(db);
-    scross += da.x() * db.y() - da.y() * db.x();
-  }
-  const Eigen::Matrix2d r = Eigen::Rotation2Dd(std::atan2(scross, sdot)).toRotationMatrix();
-  const Eigen::Vector2d tp = cb - r * ca;
-  // Pixel -> metres: world = O_ref + res (ref_px + 0.5); mov_px = (p - O_mov) / res - 0.5.
   const Eigen::Vector2d o_ref(ref_c.grid.origin_x, ref_c.grid.origin_y);
   const Eigen::Vector2d o_mov(mov_c.grid.origin_x, mov_c.grid.origin_y);
   const Eigen::Vector2d half(0.5, 0.5);
-  const Eigen::Vector2d t = o_ref - r * o_mov + res * (tp + half - r * half);
-  est.reference_from_moving = Pose2D{t.x(), t.y(), std::atan2(r(1, 0), r(0, 0))};
+  // Pixel -> metres: world = O_ref + res (ref_px + 0.5); mov_px = (p - O_mov) / res - 0.5.
+  auto toPose = [&](const Eigen::Matrix2d& r, const Eigen::Vector2d& tp) {
+    const Eigen::Vector2d t = o_ref - r * o_mov + res * (tp + half - r * half);
+    return Pose2D{t.x(), t.y(), std::atan2(r(1, 0), r(0, 0))};
+  };
+  const FeatureFit fit = featureFit(ref_c.state, mov_c.state, params, q);
+  if (!params.map_search) {
+    if (!fit.reason.empty()) {
+      est.reason = fit.reason;
+      return est;
+    }
+    est.reference_from_moving = toPose(fit.r, fit.tp);
+    checkAgreement(ref_c.state, ref_c.grid, mov_c.state, mov_c.grid, est.reference_from_moving, q);
+    if (std::abs(q.scale - 1.) > params.max_scale_deviation)
+      est.reason = "scale " + fmt(q.scale) + " too far from 1";
+    else if (q.inliers < params.min_inliers)
+      est.reason = "inliers " + std::to_string(q.inliers) + " < min_inliers " +
+                   std::to_string(params.min_inliers);
+    else if (q.confidence < params.min_confidence)
+      est.reason = "confidence " + fmt(q.confidence) + " < min_confidence " + fmt(params.min_confidence);
+    else if (q.inlier_ratio < params.min_inlier_ratio)
+      est.reason = "inlier ratio " + fmt(q.inlier_ratio) + " < min_inlier_ratio " +
+                   fmt(params.min_inlier_ratio);
+    else if (q.overlap_cells < params.min_overlap_cells)
+      est.reason = "overlap " + std::to_string(q.overlap_cells) + " cells < min_overlap_cells " +
+                   std::to_string(params.min_overlap_cells);
+    else if (q.second_inliers > params.max_ambiguity * q.inliers)
+      est.reason = "ambiguous: a second transform has " + std::to_string(q.second_inliers) +
+                   " inliers (> max_ambiguity " + fmt(params.max_ambiguity) + " x " +
+                   std::to_string(q.inliers) + ")";
+    else if (q.wall_hits < params.min_wall_hits)
+      est.reason = "wall hits " + std::to_string(q.wall_hits) + " < min_wall_hits " +
+                   std::to_string(params.min_wall_hits);
+    else if (q.agreement < params.min_agreement)
+      est.reason = "wall agreement " + fmt(q.agreement) + " < min_agreement " + fmt(params.min_agreement);
+    est.accepted = est.reason.empty();
+    return est;
+  }
 
+  // Map search: candidates from the features and the rotation sweep, refined and scored on the maps.
+  const detail::MapScorer scorer(ref_c.state, mov_c.state);
+  if (scorer.empty()) {
+    est.reason = "moving map has no wall cell";
+    return est;
+  }
+  const Eigen::Vector2d cm(scorer.centroid().x, scorer.centroid().y);
+  std::vector<detail::Candidate> cands =
+      detail::rotationSweep(ref_c.state, mov_c.state, scorer.centroid(), params,
+                            params.refine_candidates);
+  if (fit.reason.empty() && std::abs(q.scale - 1.) <= params.max_scale_deviation) {
+    detail::Candidate c;
+    c.theta = std::atan2(fit.r(1, 0), fit.r(0, 0));
+    const Eigen::Vector2d u = fit.r * cm + fit.tp;
+    c.u = cv::Point2d(u.x(), u.y());
+    c.from_features = true;
+    cands.push_back(c);
+  }
+  std::vector<detail::Candidate> refined;
+  for (const auto& c : cands) refined.push_back(scorer.refine(c));
+  q.candidates = static_cast<int>(refined.size());
+  if (refined.empty()) {
+    est.reason = "no candidate transform";
+    return est;
+  }
+  std::sort(refined.begin(), refined.end(),
+            [](const detail::Candidate& a, const detail::Candidate& b) { return a.score > b.score; });
+  const detail::Candidate& best = refined.front();
+  double second = 0.;
+  const double dist_cells = params.distinct_m / res, dist_rad = params.distinct_deg * M_PI / 180.;
+  for (std::size_t i = 1; i < refined.size(); ++i) {
+    const double da = std::abs(Pose2D::wrapAngle(refined[i].theta - best.theta));
+    if (da > dist_rad || cv::norm(refined[i].u - best.u) > dist_cells) {
+      second = std::max(second, refined[i].score);
+      if (std::getenv("TMRRT_DEBUG_SEARCH"))
+        std::fprintf(stderr, "  cand %.0f da %.1f du %.1f feat %d\n", refined[i].score, da * 180. / M_PI,
+                     cv::norm(refined[i].u - best.u), refined[i].from_features);
+    }
+  }
+  q.score = best.score;
+  q.second_score = second;
+  q.from_features = best.from_features;
+  q.confidence = best.score > 0. ? 1. - std::max(0., second) / best.score : 0.;
+  const Eigen::Matrix2d r = Eigen::Rotation2Dd(best.theta).toRotationMatrix();
+  const Eigen::Vector2d ub(best.u.x, best.u.y);
+  est.reference_from_moving = toPose(r, ub - r * cm);
   checkAgreement(ref_c.state, ref_c.grid, mov_c.state, mov_c.grid, est.reference_from_moving, q);
-
-  if (std::abs(q.scale - 1.) > params.max_scale_deviation)
-    est.reason = "scale " + fmt(q.scale) + " too far from 1";
-  else if (q.inliers < params.min_inliers)
-    est.reason = "inliers " + std::to_string(q.inliers) + " < min_inliers " +
-                 std::to_string(params.min_inliers);
-  else if (q.confidence < params.min_confidence)
-    est.reason = "confidence " + fmt(q.confidence) + " < min_confidence " + fmt(params.min_confidence);
-  else if (q.inlier_ratio < params.min_inlier_ratio)
-    est.reason = "inlier ratio " + fmt(q.inlier_ratio) + " < min_inlier_ratio " +
-                 fmt(params.min_inlier_ratio);
+  if (best.score <= 0.)
+    est.reason = "best map score " + fmt(best.score) + " <= 0";
   else if (q.overlap_cells < params.min_overlap_cells)
     est.reason = "overlap " + std::to_string(q.overlap_cells) + " cells < min_overlap_cells " +
                  std::to_string(params.min_overlap_cells);
-  else if (q.second_inliers > params.max_ambiguity * q.inliers)
-    est.reason = "ambiguous: a second transform has " + std::to_string(q.second_inliers) +
-                 " inliers (> max_ambiguity " + fmt(params.max_ambiguity) + " x " +
-                 std::to_string(q.inliers) + ")";
   else if (q.wall_hits < params.min_wall_hits)
     est.reason = "wall hits " + std::to_string(q.wall_hits) + " < min_wall_hits " +
                  std::to_string(params.min_wall_hits);
   else if (q.agreement < params.min_agreement)
     est.reason = "wall agreement " + fmt(q.agreement) + " < min_agreement " + fmt(params.min_agreement);
+  else if (q.confidence < params.min_margin)
+    est.reason = "ambiguous: margin 1 - " + fmt(second) + " / " + fmt(best.score) + " = " +
+                 fmt(q.confidence) + " < min_margin " + fmt(params.min_margin);
   est.accepted = est.reason.empty();
   return est;
 }

@@ -27,14 +27,24 @@ struct CleanupParams {
 /// Feature detector for pose estimation.
 enum class FeatureType { Orb, Akaze };
 
-/// \brief Unknown-pose estimation by feature matching (OpenCV) and a rigid RANSAC fit.
+/// \brief Unknown-pose estimation: candidate transforms scored directly against the maps.
 ///
-/// An estimate is accepted when all of: inliers >= min_inliers, confidence >= min_confidence,
-/// inlier_ratio >= min_inlier_ratio, |scale - 1| <= max_scale_deviation (scale of the RANSAC
-/// similarity before the rigid refit), overlap >= min_overlap_cells and agreement >=
-/// min_agreement (walls of one map landing on walls, not on free space, of the other), wall_hits >=
-/// min_wall_hits and second_inliers <= max_ambiguity * inliers (no other transform of similar
-/// support: repeated rooms).
+/// With `map_search` (default) candidates come from the feature match (ORB or AKAZE, RANSAC with
+/// estimateAffinePartial2D, rigid refit) and from a rotation sweep (every `sweep_step_deg`, the
+/// translation of each angle by FFT cross-correlation of coarse wall / free images, `coarse_factor`
+/// cells per coarse cell). The best `refine_candidates` are refined by a local search on the full
+/// grid and scored: score = moving walls on (within 1 cell of) reference walls - 2 x moving walls
+/// on reference free space - 2 x moving free space (away from its walls) on reference walls.
+/// Accepted when: score > 0, overlap >= min_overlap_cells, wall_hits >= min_wall_hits, agreement
+/// >= min_agreement and confidence = 1 - second / best score >= min_margin, where second is the
+/// best refined candidate farther than `distinct_m` / `distinct_deg` from the best (repeated or
+/// mirrored rooms make it close to the best). The feature thresholds (min_inliers,
+/// min_confidence, min_inlier_ratio, max_ambiguity) then do not apply.
+///
+/// Without `map_search` (the feature-only estimator): accepted when all of: inliers >=
+/// min_inliers, confidence = inliers / (8 + 0.3 matches) >= min_confidence, inlier_ratio >=
+/// min_inlier_ratio, |scale - 1| <= max_scale_deviation, overlap >= min_overlap_cells, agreement
+/// >= min_agreement, wall_hits >= min_wall_hits and second_inliers <= max_ambiguity * inliers.
 struct EstimationParams {
   FeatureType feature{FeatureType::Orb};
   int max_features{4000};           ///< ORB nfeatures (AKAZE: keeps the strongest this many)
@@ -59,6 +69,13 @@ struct EstimationParams {
   int wall_thickness_cells{1};       ///< walls are dilated by this radius [cells] for rendering
   bool render_unknown_grey{true};    ///< render unknown grey (else like free)
   double period_s{2.0};              ///< [s] MapMerger: minimum time between two attempts per robot
+  bool map_search{true};             ///< candidates (features + rotation sweep) scored on the maps
+  double sweep_step_deg{2.0};        ///< [deg] rotation sweep step, (0, 90]
+  int coarse_factor{4};              ///< [cells] per coarse cell of the sweep, [1, 16]
+  int refine_candidates{16};         ///< candidates refined on the full grid, >= 2
+  double min_margin{0.3};            ///< map_search: 1 - second / best score, [0, 1]
+  double distinct_m{0.5};            ///< [m] a candidate this far from the best is "another" one
+  double distinct_deg{5.0};          ///< [deg] or this far in angle
 
   void validate(const std::string& prefix = "estimation") const;
 };

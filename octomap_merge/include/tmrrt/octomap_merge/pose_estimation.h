@@ -1,4 +1,6 @@
-// Unknown-pose estimation: where does one map lie in another's frame? Features (ORB or AKAZE) are
+// Unknown-pose estimation: where does one map lie in another's frame? (EstimationParams: with
+// map_search, the feature fit below is one candidate among those of a rotation sweep, all scored
+// on the maps.) Features (ORB or AKAZE) are
 // detected on a rendering of the walls, matched with Lowe's ratio test, and a similarity is fitted
 // with RANSAC (cv::estimateAffinePartial2D). A similarity whose scale is far from 1 is rejected;
 // otherwise the RANSAC inliers are refitted rigidly (rotation + translation, closed-form 2D least squares, no
@@ -23,13 +25,18 @@ struct EstimateQuality {
   int matches{0};           ///< after the ratio test
   int inliers{0};           ///< RANSAC inliers
   double inlier_ratio{0.};  ///< inliers / matches
-  double confidence{0.};    ///< inliers / (8 + 0.3 * matches)
+  double confidence{0.};    ///< map_search: 1 - second_score / score; else inliers / (8 + 0.3 matches)
   double scale{0.};         ///< scale of the RANSAC similarity (1 for a consistent fit)
   int second_inliers{0};    ///< inliers of the best other transform among the non-inliers
   int overlap_cells{0};     ///< cells known in both maps after the fit
   int wall_hits{0};         ///< moving walls within one cell of a reference wall (and vice versa)
   int wall_conflicts{0};    ///< walls of one map on free space (not near a wall) of the other
   double agreement{0.};     ///< wall_hits / (wall_hits + wall_conflicts)
+  // map_search only (EstimationParams):
+  double score{0.};         ///< map score of the accepted / best candidate [cells]
+  double second_score{0.};  ///< best score of a distinct other candidate [cells]
+  int candidates{0};        ///< candidates refined and scored
+  bool from_features{false};  ///< the best candidate came from the feature match
 };
 
 /// \brief Result of one estimation: the transform reference <- moving and why it was (not) accepted.

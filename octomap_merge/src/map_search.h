@@ -1,0 +1,48 @@
+// Private to tmrrt_octomap_merge: candidate rigid transforms between two state images (same
+// resolution), scored directly on the maps. Pixel frame: ref_px = R(theta) (mov_px - c) + u, with
+// c the centroid of the moving map's walls [cells].
+#pragma once
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "tmrrt/octomap_merge/params.h"
+
+namespace tmrrt::octomap_merge::detail {
+
+/// \brief A rigid candidate in pixel coordinates and its map score.
+struct Candidate {
+  double theta{0.};    ///< [rad]
+  cv::Point2d u;       ///< [cells] where the moving walls' centroid lands in the reference
+  double score{0.};    ///< [cells] see MapScorer
+  bool from_features{false};
+};
+
+/// \brief Scores candidates [cells]: a moving wall cell on a reference wall +1, next to one +0.5,
+/// on reference free space (not near a wall) -2; a moving free cell away from the moving walls on
+/// a reference wall -2, on reference free space away from walls +0.1.
+class MapScorer {
+ public:
+  MapScorer(const cv::Mat& ref_state, const cv::Mat& mov_state);
+  double score(double theta, const cv::Point2d& u) const;
+  /// Local search (coordinate steps in angle and translation, shrinking) from `c`.
+  Candidate refine(Candidate c) const;
+  const cv::Point2d& centroid() const { return c_; }
+  bool empty() const { return wall_.empty(); }
+
+ private:
+  cv::Mat label_;  ///< per reference cell: 1 near wall, 2 free far from walls, 0 other
+  cv::Mat wall_ref_;
+  std::vector<cv::Point2f> wall_, free_;  ///< moving points, relative to c_
+  cv::Point2d c_;
+};
+
+/// Rotation sweep: for every angle, the best translations by FFT cross-correlation of coarse
+/// images. Returns candidates sorted by coarse score (not yet map-scored), at most `max_out`,
+/// mutually distinct by a few coarse cells or the sweep step.
+std::vector<Candidate> rotationSweep(const cv::Mat& ref_state, const cv::Mat& mov_state,
+                                     const cv::Point2d& mov_centroid, const EstimationParams& p,
+                                     int max_out);
+
+}  // namespace tmrrt::octomap_merge::detail
