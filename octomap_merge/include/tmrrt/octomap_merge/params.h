@@ -60,7 +60,7 @@ struct EstimationParams {
   double min_inlier_ratio{0.1};      ///< inliers / matches, [0, 1]
   double max_scale_deviation{0.05};  ///< accepted |scale - 1| of the RANSAC similarity
   int min_overlap_cells{500};        ///< known cells of both maps that coincide after the fit
-  double min_agreement{0.85};        ///< wall agreement after the fit, [0, 1]
+  double min_agreement{0.93};        ///< wall agreement after the fit, [0, 1]
   /// Refuse when the best other transform (RANSAC on the remaining matches) has more than this
   /// fraction of the inliers: repeated structure makes the match ambiguous. [0, 1]
   double max_ambiguity{0.4};
@@ -72,8 +72,8 @@ struct EstimationParams {
   bool map_search{true};             ///< candidates (features + rotation sweep) scored on the maps
   double sweep_step_deg{2.0};        ///< [deg] rotation sweep step, (0, 90]
   int coarse_factor{4};              ///< [cells] per coarse cell of the sweep, [1, 16]
-  int refine_candidates{16};         ///< candidates refined on the full grid, >= 2
-  double min_margin{0.3};            ///< map_search: 1 - second / best score, [0, 1]
+  int refine_candidates{32};         ///< candidates refined on the full grid, >= 2
+  double min_margin{0.12};           ///< map_search: 1 - second / best score, [0, 1]
   double distinct_m{0.5};            ///< [m] a candidate this far from the best is "another" one
   double distinct_deg{5.0};          ///< [deg] or this far in angle
 
