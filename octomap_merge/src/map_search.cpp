@@ -14,7 +14,7 @@ namespace {
 constexpr int kFreeStride = 3;  ///< [cells] moving free cells are sampled every 3rd row / column
 constexpr double kWallConflict = 2.;  ///< penalty per moving wall cell on reference free space
 constexpr double kFreeConflict = 2.;  ///< penalty per moving free cell on a reference wall
-constexpr double kFreeReward = 0.0;   ///< reward per moving free cell on reference free space
+constexpr double kFreeReward = 0.01;  ///< reward per moving free cell on reference free space
 constexpr double kNearHit = 0.5;      ///< reward of a moving wall cell next to (not on) a wall
 constexpr std::uint8_t kNear = 1, kFarFree = 2, kOnWall = 3;
 

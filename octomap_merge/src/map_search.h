@@ -20,8 +20,8 @@ struct Candidate {
 };
 
 /// \brief Scores candidates [cells]: a moving wall cell on a reference wall +1, next to one +0.5,
-/// on reference free space (not near a wall) -2; a moving free cell away from the moving walls on
-/// a reference wall -2, on reference free space away from walls +0.1.
+/// on reference free space more than 2 cells from a wall -2; a moving free cell more than 2 cells
+/// from its own walls on a reference wall -2, on reference free space (as above) +0.01.
 class MapScorer {
  public:
   MapScorer(const cv::Mat& ref_state, const cv::Mat& mov_state);

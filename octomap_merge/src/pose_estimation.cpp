@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -330,9 +328,6 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
     const double da = std::abs(Pose2D::wrapAngle(refined[i].theta - best.theta));
     if (da > dist_rad || cv::norm(refined[i].u - best.u) > dist_cells) {
       second = std::max(second, refined[i].score);
-      if (std::getenv("TMRRT_DEBUG_SEARCH"))
-        std::fprintf(stderr, "  cand %.0f da %.1f du %.1f feat %d\n", refined[i].score, da * 180. / M_PI,
-                     cv::norm(refined[i].u - best.u), refined[i].from_features);
     }
   }
   q.score = best.score;
