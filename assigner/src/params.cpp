@@ -46,6 +46,16 @@ class FieldTable {
                        [this, key, &target](const YAML::Node& n) { target = asDouble(key, n); },
                        [&target] { return printDouble(target); }});
   }
+  void flag(const std::string& key, bool& target) {
+    fields_.push_back({key,
+                       [this, key, &target](const YAML::Node& n) {
+                         bool v = false;
+                         if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v))
+                           throw ParamError(key, "expected true or false", file_);
+                         target = v;
+                       },
+                       [&target] { return std::string(target ? "true" : "false"); }});
+  }
   void optionalNumber(const std::string& key, std::optional<double>& target) {
     fields_.push_back({key,
                        [this, key, &target](const YAML::Node& n) {
@@ -135,6 +145,7 @@ FieldTable makeTable(ExplorationParams& p, const std::string& file) {
   t.number("tmrrt.interrupt_near_factor", p.tmrrt.interrupt_near_factor);
   t.number("tmrrt.interrupt_far_factor", p.tmrrt.interrupt_far_factor);
   t.number("tmrrt.non_interrupt_time", p.tmrrt.non_interrupt_time);
+  t.flag("tmrrt.memory_fallback", p.tmrrt.memory_fallback);
   t.choice<Interruption>("tmrrt.interruption", p.tmrrt.interruption,
                          {{"paper", Interruption::Paper}, {"code", Interruption::Code}});
 

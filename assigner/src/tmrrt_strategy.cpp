@@ -98,6 +98,10 @@ bool TmrrtStrategy::passesMemory(const AssignmentInput& input, std::size_t robot
 std::size_t TmrrtStrategy::openFrontiers(const AssignmentInput& input) const {
   std::size_t n = 0;
   for (const Frontier& f : input.frontiers) {
+    if (p_.memory_fallback) {  // only the invalid list can close a frontier
+      n += !within(input.invalid, f.position, invalid_distance_);
+      continue;
+    }
     for (std::size_t i = 0; i < input.robots.size(); ++i) {
       if (passesMemory(input, i, f.position)) {
         ++n;
@@ -147,6 +151,7 @@ std::vector<Decision> TmrrtStrategy::assign(const AssignmentInput& input) {
     std::iota(ranked.begin(), ranked.end(), 0);
     std::stable_sort(ranked.begin(), ranked.end(),
                      [&](std::size_t a, std::size_t b) { return R[a] > R[b]; });
+    bool assigned = false;
     for (std::size_t k : ranked) {
       if (!std::isfinite(R[k]) || taken[k]) continue;
       const Eigen::Vector2d& c = input.frontiers[k].position;
@@ -161,7 +166,24 @@ std::vector<Decision> TmrrtStrategy::assign(const AssignmentInput& input) {
       taken[k] = true;
       out.push_back(Decision::sendGoal(
           i, c, deadline, busy ? DecisionReason::Reassigned : DecisionReason::Assigned));
+      assigned = true;
       break;
+    }
+    // Optional fallback (tmrrt.memory_fallback): an idle robot whose every candidate was refused
+    // by the memory takes the best one that is not invalid, so that frontiers abandoned by an
+    // interruption cannot end the exploration early.
+    if (!assigned && !busy && p_.memory_fallback) {
+      for (std::size_t k : ranked) {
+        if (!std::isfinite(R[k]) || taken[k]) continue;
+        const Eigen::Vector2d& c = input.frontiers[k].position;
+        if (within(input.invalid, c, invalid_distance_)) continue;
+        history_[i].push_back(c);
+        goals[i] = c;
+        taken[k] = true;
+        out.push_back(Decision::sendGoal(i, c, input.now + adaptiveDuration((r.position() - c).norm(), p_),
+                                         DecisionReason::Assigned));
+        break;
+      }
     }
   }
   return out;

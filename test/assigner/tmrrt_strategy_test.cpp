@@ -155,6 +155,26 @@ TEST(TmrrtStrategy, RankedFallbackSkipsRefusedCandidates) {
   EXPECT_TRUE(g.s.assign(g.in).empty());
 }
 
+TEST(TmrrtStrategy, MemoryFallbackTakesARefusedFrontierButNeverAnInvalidOne) {
+  for (bool fallback : {false, true}) {
+    Fixture f;
+    f.params.tmrrt.memory_fallback = fallback;
+    f.reconfigure();
+    f.in.robots = {idleRobot(0., 0.), idleRobot(0., 1.)};
+    f.in.frontiers = {frontier(3., 0., 5.)};
+    ASSERT_EQ(f.s.assign(f.in).size(), 1u);  // one robot takes (3, 0): now in its history
+    const std::size_t owner = f.s.histories()[0].empty() ? 1 : 0;
+    f.in.robots[owner] = idleRobot(0., owner);  // both idle again, the frontier still there
+    f.in.robots[1 - owner] = idleRobot(0., 1 - owner);
+    const auto d = f.s.assign(f.in);
+    EXPECT_EQ(d.size(), fallback ? 1u : 0u) << "fallback " << fallback;
+    EXPECT_EQ(f.s.openFrontiers(f.in), fallback ? 1u : 0u);
+    f.in.invalid = {V(3., 0.)};
+    EXPECT_TRUE(f.s.assign(f.in).empty());
+    EXPECT_EQ(f.s.openFrontiers(f.in), 0u);
+  }
+}
+
 TEST(TmrrtStrategy, TwoIdleRobotsNeverGetTheSameFrontier) {
   for (double radius : {0.3, 0.0}) {
     for (unsigned seed = 0; seed < 50; ++seed) {

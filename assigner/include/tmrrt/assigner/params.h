@@ -62,6 +62,10 @@ struct TmrrtParams {
   /// not in the paper; 0 disables).
   double non_interrupt_time{1.2};
   Interruption interruption{Interruption::Paper};
+  /// Not in the paper nor the public code: an idle robot whose every candidate is refused by the
+  /// own/other memory takes the best candidate that is not invalid (and termination then counts
+  /// every frontier not in the invalid list). Off by default.
+  bool memory_fallback{false};
 
   /// The lower bound of Eq. 4's middle branch [m].
   double durationMinDistance() const { return duration_min_distance.value_or(h_rad); }
