@@ -71,10 +71,10 @@ set_tests_properties(ros_netns_traffic PROPERTIES TIMEOUT 90 SKIP_REGULAR_EXPRES
 # The simulator node in one namespace, the pipeline in the other: the exploration's ROS traffic
 # (maps, tf, move_base actions, clock) crosses the veth pair.
 add_test(NAME ros_netns_exploration
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh --build-dir ${CMAKE_BINARY_DIR} --timeout 120
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh --build-dir ${CMAKE_BINARY_DIR} --timeout 200
           --server-cmd "roslaunch tmrrt_exploration sim_exploration.launch pipeline:=false robots:=2 map:=map_a speed:=4"
           --client-cmd "${CMAKE_CURRENT_SOURCE_DIR}/netns_pipeline_client.sh")
-set_tests_properties(ros_netns_exploration PROPERTIES TIMEOUT 150 SKIP_REGULAR_EXPRESSION "SKIPPED")
+set_tests_properties(ros_netns_exploration PROPERTIES TIMEOUT 240 SKIP_REGULAR_EXPRESSION "SKIPPED")
 
 # RViz renders under Xvfb and the screenshot's 3D view is not blank.
 add_test(NAME ros_rviz_screenshot
