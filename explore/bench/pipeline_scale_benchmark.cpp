@@ -2,7 +2,8 @@
 // number of robots and the map area.
 //
 // For each scenario (robots x generated office map) a child process runs the simulator with the
-// TM-RRT pipeline (config/sim.yaml) for a warm-up, then times every stage of the next cycles
+// TM-RRT pipeline (config/sim.yaml, "far" starts: a corridor packed with robots that see each
+// other is cut into strips the map cleanup removes) for a warm-up, then times every stage of the next cycles
 // separately on the wall clock: merge (+ cleanup), detection (global + local RRTs), filter,
 // assignment. A "full cycle" is one in which a merge ran. Peak memory is the child's maximum
 // resident set size. Prints a table and a JSON object; target: a full cycle for 20 robots on
@@ -53,7 +54,7 @@ Figures measure(const std::string& map, std::size_t robots, double warmup, doubl
   base.cache_dir = std::string(TMRRT_BINARY_DIR) + "/cache";
   base.time_cap = warmup + window + 10.;
   const std::string maps = std::string(TMRRT_SOURCE_DIR) + "/maps";
-  tmrrt::sim::Scenario sc = tmrrt::sim::makeScenario(map, maps, robots, "close", base);
+  tmrrt::sim::Scenario sc = tmrrt::sim::makeScenario(map, maps, robots, "far", base);
   const auto config = tmrrt::assigner::loadPipelineConfig(std::string(TMRRT_SOURCE_DIR) + "/config/sim.yaml");
   tmrrt::sim::Simulation sim(sc.world, sc.config, 1);
   tmrrt::assigner::ExplorationSystem system(sim.interface(), config, 1);
