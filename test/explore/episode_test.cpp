@@ -4,22 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "tmrrt/assigner/pipeline_config.h"
+#include "map_a_spec.h"
 
 namespace tmrrt::explore {
 namespace {
-
-EpisodeSpec mapASpec(std::uint64_t seed) {
-  EpisodeSpec spec;
-  spec.map = "map_a";
-  spec.maps_dir = std::string(TMRRT_SOURCE_DIR) + "/maps";
-  spec.robots = 3;
-  spec.config = assigner::loadPipelineConfig(std::string(TMRRT_SOURCE_DIR) + "/config/sim.yaml");
-  spec.sim.time_cap = 900.;
-  spec.sim.cache_dir = std::string(TMRRT_BINARY_DIR) + "/cache";
-  spec.seed = seed;
-  return spec;
-}
 
 TEST(Episode, ThreeRobotsExploreMapACompletely) {
   const EpisodeResult r = runEpisode(mapASpec(1));

@@ -6,24 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include "tmrrt/assigner/pipeline_config.h"
-#include "tmrrt/explore/episode.h"
+#include "map_a_spec.h"
 
 namespace tmrrt::explore {
 namespace {
 
-EpisodeResult run(const std::string& faults) {
-  EpisodeSpec spec;
-  spec.map = "map_a";
-  spec.maps_dir = std::string(TMRRT_SOURCE_DIR) + "/maps";
-  spec.robots = 3;
-  spec.config = assigner::loadPipelineConfig(std::string(TMRRT_SOURCE_DIR) + "/config/sim.yaml");
-  spec.sim.time_cap = 900.;
-  spec.sim.cache_dir = std::string(TMRRT_BINARY_DIR) + "/cache";
-  spec.seed = 1;
-  spec.faults = faults;
-  return runEpisode(spec);
-}
+EpisodeResult run(const std::string& faults) { return runEpisode(mapASpec(1, faults)); }
 
 /// Time [s] of the first event containing `text`; -1 if none.
 double eventTime(const EpisodeResult& r, const std::string& text) {
