@@ -334,7 +334,7 @@ int main(int argc, char** argv) {
   int repeats = 21, per_bucket = 6;
   unsigned seed = 7;
   std::string feature = "both";
-  bool verbose = false;
+  bool verbose = false, map_search = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -347,6 +347,7 @@ int main(int argc, char** argv) {
     else if (a == "--seed") seed = static_cast<unsigned>(std::stoul(next()));
     else if (a == "--feature") feature = next();
     else if (a == "--verbose") verbose = true;
+    else if (a == "--no-map-search") map_search = false;  // the feature-only estimator
     else { std::cerr << "unknown option " << a << "\n"; return 2; }
   }
   if (repeats < 1 || per_bucket < 1 || (feature != "orb" && feature != "akaze" && feature != "both")) {
@@ -394,6 +395,8 @@ int main(int argc, char** argv) {
               << "  \"success_criterion\": \"accepted and error <= 0.2 m (at the moving map's centroid) and <= 2 deg\",\n";
     const bool orb = feature != "akaze", akaze = feature != "orb";
     om::EstimationParams ep;
+    ep.map_search = map_search;
+    std::cout << "  \"map_search\": " << (map_search ? "true" : "false") << ",\n";
     if (orb) {
       const EstimateFigures f = evaluate(pairs, ep, verbose);
       std::cout << "  \"feature\": \"orb\",\n" << estimateJson(f, "  ") << (akaze ? ",\n" : "\n");

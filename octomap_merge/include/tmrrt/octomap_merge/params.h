@@ -73,7 +73,7 @@ struct EstimationParams {
   double sweep_step_deg{2.0};        ///< [deg] rotation sweep step, (0, 90]
   int coarse_factor{4};              ///< [cells] per coarse cell of the sweep, [1, 16]
   int refine_candidates{32};         ///< candidates refined on the full grid, >= 2
-  double min_margin{0.12};           ///< map_search: 1 - second / best score, [0, 1]
+  double min_margin{0.4};            ///< map_search: 1 - second / best score, [0, 1]
   double distinct_m{0.5};            ///< [m] a candidate this far from the best is "another" one
   double distinct_deg{5.0};          ///< [deg] or this far in angle
 
