@@ -38,16 +38,23 @@ TEST(PoseEstimation, RecoversKnownTransformOnOverlappingMaps) {
   const Pose2D gt_from_a{2.0, -3.0, 0.2}, gt_from_b{-5.0, 4.0, 37. * M_PI / 180.};
   const Map2D a = window(5., 5., 30., 30., gt_from_a);
   const Map2D b = window(15., 12., 40., 37., gt_from_b);  // ~40 % of each window shared
+  for (const bool search : {true, false})
   for (FeatureType f : {FeatureType::Orb, FeatureType::Akaze}) {
+    SCOPED_TRACE(std::string("map_search ") + (search ? "on" : "off"));
     EstimationParams p;
     p.feature = f;
+    p.map_search = search;
     const TransformEstimate e = estimateTransform(a, b, p);
     const Pose2D truth = gt_from_a.inverse() * gt_from_b;
     ASSERT_TRUE(e.accepted) << e.reason;
     const Eigen::Vector2d c = b.cellToWorld(b.width() / 2, b.height() / 2);
     EXPECT_LT((e.reference_from_moving.apply(c) - truth.apply(c)).norm(), 0.2);
     EXPECT_LT(std::abs(Pose2D::wrapAngle(e.reference_from_moving.yaw - truth.yaw)), 2. * M_PI / 180.);
-    EXPECT_GT(e.quality.inliers, p.min_inliers);
+    if (!search) {
+      EXPECT_GT(e.quality.inliers, p.min_inliers);
+    } else {
+      EXPECT_GE(e.quality.confidence, p.min_margin);
+    }
     EXPECT_GE(e.quality.agreement, p.min_agreement);
   }
 }
@@ -55,9 +62,16 @@ TEST(PoseEstimation, RecoversKnownTransformOnOverlappingMaps) {
 TEST(PoseEstimation, RefusesMapsWithoutOverlap) {
   const Map2D a = window(2., 2., 20., 20., Pose2D{});
   const Map2D b = window(32., 35., 52., 55., Pose2D{1., 2., 1.0});
-  const TransformEstimate e = estimateTransform(a, b, {});
-  EXPECT_FALSE(e.accepted);
-  EXPECT_FALSE(e.reason.empty());
+  for (const bool search : {true, false}) {
+    EstimationParams p;
+    p.map_search = search;
+    const TransformEstimate e = estimateTransform(a, b, p);
+    EXPECT_FALSE(e.accepted) << "map_search " << search;
+    EXPECT_FALSE(e.reason.empty());
+  }
+  EstimationParams bad;
+  bad.sweep_step_deg = 0.;
+  EXPECT_THROW(estimateTransform(a, b, bad), std::invalid_argument);
   // Empty maps: refused with a reason, no crash.
   const TransformEstimate z = estimateTransform(a, Map2D(map2d::GridInfo{50, 50, 0.1, 0., 0.}), {});
   EXPECT_FALSE(z.accepted);
