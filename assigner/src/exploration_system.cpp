@@ -226,12 +226,11 @@ std::vector<Decision> ExplorationSystem::assign(double now) {
     done_time_ = now;
   states_ = std::move(input.robots);
   invalid_ = std::move(input.invalid);
-  execute(decisions, now);
+  execute(decisions);
   return decisions;
 }
 
-void ExplorationSystem::execute(const std::vector<Decision>& decisions, double now) {
-  (void)now;
+void ExplorationSystem::execute(const std::vector<Decision>& decisions) {
   for (const Decision& d : decisions) {
     if (d.robot >= states_.size()) continue;
     RobotState& s = states_[d.robot];

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <locale>
 #include <sstream>
+#include <stdexcept>
 
 namespace tmrrt::explore {
 namespace {
@@ -39,12 +40,73 @@ std::string statsJson(const std::vector<double>& values) {
          ", \"median\": " + num(s.n ? s.median : NAN) + ", \"n\": " + std::to_string(s.n) + "}";
 }
 
-template <typename F>
-std::vector<double> column(const std::vector<EpisodeResult>& runs, F f) {
+/// -1 marks "did not happen" in the metrics; NaN leaves the run out of the statistics.
+double happened(double v) { return v < 0. ? NAN : v; }
+
+/// \brief One per-run figure of the summary: its summary.json key, its table label ("" = not in
+/// the table) and unit, and how to read it from a run.
+struct Metric {
+  const char* key;
+  const char* label;
+  const char* unit;
+  double (*of)(const EpisodeResult&);
+};
+
+/// The summary's figures, in summary.json order.
+const Metric kMetrics[] = {
+    {"t90_s", "T_90", "s", [](const EpisodeResult& r) { return happened(r.metrics.t90); }},
+    {"t99_s", "T_99", "s", [](const EpisodeResult& r) { return happened(r.metrics.t99); }},
+    {"done_s", "done", "s", [](const EpisodeResult& r) { return happened(r.done_s); }},
+    {"total_distance_m", "total distance", "m",
+     [](const EpisodeResult& r) { return r.metrics.total_distance; }},
+    {"distance_per_robot_m", "distance per robot", "m",
+     [](const EpisodeResult& r) {
+       return r.metrics.distance.empty()
+                  ? NAN
+                  : r.metrics.total_distance / static_cast<double>(r.metrics.distance.size());
+     }},
+    {"coverage", "coverage", "", [](const EpisodeResult& r) { return r.metrics.coverage; }},
+    {"overlap", "overlap", "", [](const EpisodeResult& r) { return r.metrics.overlap; }},
+    {"goals", "goals sent", "", [](const EpisodeResult& r) { return static_cast<double>(r.goals); }},
+    {"aborted", "goals aborted", "",
+     [](const EpisodeResult& r) { return static_cast<double>(r.aborted); }},
+    {"timeouts", "goal timeouts", "",
+     [](const EpisodeResult& r) { return static_cast<double>(r.timeouts); }},
+    {"t99_over_bound", "T_99 / lower bound", "",
+     [](const EpisodeResult& r) { return happened(r.metrics.t99_over_bound); }},
+    {"wall_s", "", "s", [](const EpisodeResult& r) { return r.wall_s; }},
+};
+
+/// The table's rows, by summary.json key.
+const char* const kTableOrder[] = {"t90_s",    "t99_s",   "done_s", "t99_over_bound",
+                                   "distance_per_robot_m", "total_distance_m", "coverage",
+                                   "overlap",  "goals",   "aborted", "timeouts"};
+
+std::vector<double> column(const std::vector<EpisodeResult>& runs, const Metric& m) {
   std::vector<double> v;
-  for (const auto& r : runs) v.push_back(f(r));
+  for (const auto& r : runs) v.push_back(m.of(r));
   return v;
 }
+
+const Metric& metric(const std::string& key) {
+  for (const Metric& m : kMetrics)
+    if (key == m.key) return m;
+  throw std::logic_error("summary: no metric '" + key + "'");
+}
+
+/// \brief Counts over a batch.
+struct Totals {
+  std::size_t stuck{0}, completed{0};
+  double simulated{0.}, wall{0.};  ///< [s]
+  explicit Totals(const std::vector<EpisodeResult>& runs) {
+    for (const auto& r : runs) {
+      stuck += r.stuck;
+      completed += r.completed;
+      simulated += r.metrics.time;
+      wall += r.wall_s;
+    }
+  }
+};
 
 }  // namespace
 
@@ -90,36 +152,10 @@ std::string summaryJson(const BatchInfo& info, const std::vector<EpisodeResult>&
     for (std::size_t i = 0; i < r.log.size(); ++i) o << (i ? ", " : "") << str(r.log[i]);
     o << "]}";
   }
-  double simulated = 0., wall = 0.;
-  std::size_t stuck = 0, completed = 0;
-  for (const auto& r : runs) {
-    simulated += r.metrics.time;
-    wall += r.wall_s;
-    stuck += r.stuck;
-    completed += r.completed;
-  }
-  o << "\n  ],\n  \"summary\": {\n    \"runs\": " << runs.size() << ",\n    \"completed\": " << completed
-    << ",\n    \"stuck\": " << stuck << ",\n    \"speedup\": " << num(wall > 0. ? simulated / wall : NAN);
-  const std::pair<const char*, std::vector<double>> cols[] = {
-      {"t90_s", column(runs, [](const EpisodeResult& r) { return r.metrics.t90 < 0 ? NAN : r.metrics.t90; })},
-      {"t99_s", column(runs, [](const EpisodeResult& r) { return r.metrics.t99 < 0 ? NAN : r.metrics.t99; })},
-      {"done_s", column(runs, [](const EpisodeResult& r) { return r.done_s < 0 ? NAN : r.done_s; })},
-      {"total_distance_m", column(runs, [](const EpisodeResult& r) { return r.metrics.total_distance; })},
-      {"distance_per_robot_m", column(runs, [](const EpisodeResult& r) {
-         return r.metrics.distance.empty() ? NAN
-                                           : r.metrics.total_distance / static_cast<double>(r.metrics.distance.size());
-       })},
-      {"coverage", column(runs, [](const EpisodeResult& r) { return r.metrics.coverage; })},
-      {"overlap", column(runs, [](const EpisodeResult& r) { return r.metrics.overlap; })},
-      {"goals", column(runs, [](const EpisodeResult& r) { return static_cast<double>(r.goals); })},
-      {"aborted", column(runs, [](const EpisodeResult& r) { return static_cast<double>(r.aborted); })},
-      {"timeouts", column(runs, [](const EpisodeResult& r) { return static_cast<double>(r.timeouts); })},
-      {"t99_over_bound", column(runs, [](const EpisodeResult& r) {
-         return r.metrics.t99_over_bound < 0 ? NAN : r.metrics.t99_over_bound;
-       })},
-      {"wall_s", column(runs, [](const EpisodeResult& r) { return r.wall_s; })},
-  };
-  for (const auto& [name, values] : cols) o << ",\n    \"" << name << "\": " << statsJson(values);
+  const Totals t(runs);
+  o << "\n  ],\n  \"summary\": {\n    \"runs\": " << runs.size() << ",\n    \"completed\": " << t.completed
+    << ",\n    \"stuck\": " << t.stuck << ",\n    \"speedup\": " << num(t.wall > 0. ? t.simulated / t.wall : NAN);
+  for (const Metric& m : kMetrics) o << ",\n    \"" << m.key << "\": " << statsJson(column(runs, m));
   o << "\n  }\n}\n";
   return o.str();
 }
@@ -144,34 +180,15 @@ void printTable(std::ostream& out, const BatchInfo& info, const std::vector<Epis
     out << std::fixed << std::setprecision(2) << std::setw(10) << s.mean << " +- " << std::setw(8)
         << s.std << "  median " << std::setw(9) << s.median << " " << unit << "  (n=" << s.n << ")\n";
   };
-  std::size_t stuck = 0, completed = 0;
-  double simulated = 0., wall = 0.;
-  for (const auto& r : runs) {
-    stuck += r.stuck;
-    completed += r.completed;
-    simulated += r.metrics.time;
-    wall += r.wall_s;
-  }
+  const Totals t(runs);
   out << "\n" << info.strategy << " on " << info.map << ", " << info.robots << " robots, " << runs.size()
-      << " runs: " << completed << " reached 99 %, " << stuck << " stuck";
-  if (wall > 0.) out << ", " << std::fixed << std::setprecision(0) << simulated / wall << "x real time";
+      << " runs: " << t.completed << " reached 99 %, " << t.stuck << " stuck";
+  if (t.wall > 0.) out << ", " << std::fixed << std::setprecision(0) << t.simulated / t.wall << "x real time";
   out << "\n";
-  line("T_90", column(runs, [](const EpisodeResult& r) { return r.metrics.t90 < 0 ? NAN : r.metrics.t90; }), "s");
-  line("T_99", column(runs, [](const EpisodeResult& r) { return r.metrics.t99 < 0 ? NAN : r.metrics.t99; }), "s");
-  line("done", column(runs, [](const EpisodeResult& r) { return r.done_s < 0 ? NAN : r.done_s; }), "s");
-  line("T_99 / lower bound", column(runs, [](const EpisodeResult& r) {
-         return r.metrics.t99_over_bound < 0 ? NAN : r.metrics.t99_over_bound;
-       }), "");
-  line("distance per robot", column(runs, [](const EpisodeResult& r) {
-         return r.metrics.distance.empty() ? NAN
-                                           : r.metrics.total_distance / static_cast<double>(r.metrics.distance.size());
-       }), "m");
-  line("total distance", column(runs, [](const EpisodeResult& r) { return r.metrics.total_distance; }), "m");
-  line("coverage", column(runs, [](const EpisodeResult& r) { return r.metrics.coverage; }), "");
-  line("overlap", column(runs, [](const EpisodeResult& r) { return r.metrics.overlap; }), "");
-  line("goals sent", column(runs, [](const EpisodeResult& r) { return static_cast<double>(r.goals); }), "");
-  line("goals aborted", column(runs, [](const EpisodeResult& r) { return static_cast<double>(r.aborted); }), "");
-  line("goal timeouts", column(runs, [](const EpisodeResult& r) { return static_cast<double>(r.timeouts); }), "");
+  for (const char* key : kTableOrder) {
+    const Metric& m = metric(key);
+    line(m.label, column(runs, m), m.unit);
+  }
 }
 
 }  // namespace tmrrt::explore

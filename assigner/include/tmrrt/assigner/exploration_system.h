@@ -129,7 +129,7 @@ class ExplorationSystem {
  private:
   void configureStrategy(std::unique_ptr<AssignmentStrategy> strategy);
   void refreshRobots(double now);
-  void execute(const std::vector<Decision>& decisions, double now);
+  void execute(const std::vector<Decision>& decisions);
   std::shared_ptr<const map2d::Map2D> cleanedSnapshot() const;
 
   RobotInterface& robots_;
