@@ -36,6 +36,8 @@ class Costmap {
   double planResolution() const { return info_.resolution * k_; }
   /// Cost of entering a planning cell (>= 1, kLethal if not traversable). Call refresh() first.
   float planCost(int pindex) const { return pcost_[static_cast<std::size_t>(pindex)]; }
+  /// All planning costs, row-major (planWidth() x planHeight()). Call refresh() first.
+  const float* planCosts() const { return pcost_.data(); }
   /// Planning cell of a map-frame point; -1 outside.
   int planCellOf(double x, double y) const;
   /// Map-frame centre of a planning cell [m].

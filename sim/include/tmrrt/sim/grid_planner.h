@@ -10,7 +10,9 @@ namespace tmrrt::sim {
 
 /// \brief A* over planning cells; the cost of a move is its length [cells] times the cost of the
 /// cell entered; diagonal moves may not cut a lethal corner. The start cell may be lethal (a robot
-/// pressed against an obstacle can still leave); a lethal goal has no path. Buffers are reused
+/// pressed against an obstacle can still leave); a lethal goal has no path. The open list is a
+/// 4-ary min-heap of 64-bit keys (f's float bits, then the cell index: the order (f, index) of a
+/// comparison-based heap, so the expansions do not depend on the heap's layout). Buffers are reused
 /// between calls (a generation stamp avoids clearing them).
 class GridPlanner {
  public:
@@ -20,17 +22,22 @@ class GridPlanner {
   std::size_t expanded() const { return expanded_; }
 
  private:
-  std::vector<float> g_;
-  std::vector<int> parent_;
-  std::vector<std::uint32_t> seen_, closed_;
+  /// Per planning cell: cost so far and a stamp: generation << 4 | closed << 3 | the move (0-7)
+  /// that reached the cell from its parent.
+  struct NodeState {
+    float g;
+    std::uint32_t mark;
+  };
+  void push(std::uint64_t key);
+  std::uint64_t pop();
+
+  std::vector<NodeState> nodes_;
   std::uint32_t generation_{0};
   std::size_t expanded_{0};
-  struct Node {
-    float f;
-    int index;
-    bool operator<(const Node& o) const { return f > o.f || (f == o.f && index > o.index); }
-  };
-  std::vector<Node> heap_;
+  /// The heap, heap_size_ entries, followed by at least 4 sentinels (~0) so that a node's four
+  /// children can be compared without bounds checks.
+  std::vector<std::uint64_t> heap_;
+  std::size_t heap_size_{0};
 };
 
 }  // namespace tmrrt::sim
