@@ -99,16 +99,19 @@ Map2D::Map2D(const GridInfo& info, Cell fill) : info_(info) {
   raster_.assign(static_cast<std::size_t>(info_.width) * info_.height, static_cast<std::int8_t>(fill));
   key_offset_x_ = static_cast<int>(std::floor(info_.origin_x / info_.resolution + 0.5)) + kKeyCentre;
   key_offset_y_ = static_cast<int>(std::floor(info_.origin_y / info_.resolution + 0.5)) + kKeyCentre;
-  rebuildTree();
+  tree_ = std::make_shared<octomap::OcTree>(info_.resolution);
+  tree_rebuild_ = fill != Cell::Unknown;  // an all-unknown map is the empty tree
 }
 
-Map2D::Map2D(const Map2D& other)
-    : info_(other.info_),
-      raster_(other.raster_),
-      tree_(std::make_unique<octomap::OcTree>(*other.tree_)),
-      key_offset_x_(other.key_offset_x_),
-      key_offset_y_(other.key_offset_y_),
-      revision_(other.revision_) {}
+Map2D::Map2D(const Map2D& other) : info_(other.info_), raster_(other.raster_) {
+  const std::lock_guard<std::mutex> lock(other.tree_mutex_);
+  tree_ = other.tree_;  // shared until one of the two syncs a change
+  tree_pending_ = other.tree_pending_;
+  tree_rebuild_ = other.tree_rebuild_;
+  key_offset_x_ = other.key_offset_x_;
+  key_offset_y_ = other.key_offset_y_;
+  revision_ = other.revision_;
+}
 
 Map2D& Map2D::operator=(const Map2D& other) {
   if (this != &other) {
@@ -118,8 +121,30 @@ Map2D& Map2D::operator=(const Map2D& other) {
   return *this;
 }
 
-Map2D::Map2D(Map2D&& other) noexcept = default;
-Map2D& Map2D::operator=(Map2D&& other) noexcept = default;
+Map2D::Map2D(Map2D&& other) noexcept
+    : info_(other.info_),
+      raster_(std::move(other.raster_)),
+      tree_(std::move(other.tree_)),
+      tree_pending_(std::move(other.tree_pending_)),
+      tree_rebuild_(other.tree_rebuild_),
+      key_offset_x_(other.key_offset_x_),
+      key_offset_y_(other.key_offset_y_),
+      revision_(other.revision_) {}
+
+Map2D& Map2D::operator=(Map2D&& other) noexcept {
+  if (this != &other) {
+    info_ = other.info_;
+    raster_ = std::move(other.raster_);
+    tree_ = std::move(other.tree_);
+    tree_pending_ = std::move(other.tree_pending_);
+    tree_rebuild_ = other.tree_rebuild_;
+    key_offset_x_ = other.key_offset_x_;
+    key_offset_y_ = other.key_offset_y_;
+    revision_ = other.revision_;
+  }
+  return *this;
+}
+
 Map2D::~Map2D() = default;
 
 std::size_t Map2D::count(Cell state) const {
@@ -162,7 +187,7 @@ bool Map2D::set(int x, int y, Cell state) {
   auto& v = raster_[static_cast<std::size_t>(y) * info_.width + x];
   if (v == static_cast<std::int8_t>(state)) return false;
   v = static_cast<std::int8_t>(state);
-  applyToTree(x, y, state);
+  noteTreeChange(static_cast<std::size_t>(y) * info_.width + x);
   ++revision_;
   return true;
 }
@@ -184,7 +209,7 @@ std::size_t Map2D::assign(const std::vector<std::int8_t>& grid, int occupied_thr
         state = Cell::Free;
       if (raster_[i] != static_cast<std::int8_t>(state)) {
         raster_[i] = static_cast<std::int8_t>(state);
-        applyToTree(x, y, state);
+        noteTreeChange(i);
         ++changed;
       }
     }
@@ -195,7 +220,8 @@ std::size_t Map2D::assign(const std::vector<std::int8_t>& grid, int occupied_thr
 
 void Map2D::fill(Cell state) {
   raster_.assign(raster_.size(), static_cast<std::int8_t>(state));
-  rebuildTree();
+  tree_pending_.clear();
+  tree_rebuild_ = true;
   ++revision_;
 }
 
@@ -205,38 +231,75 @@ octomap::OcTreeKey Map2D::keyOf(int x, int y) const {
                             static_cast<octomap::key_type>(kKeyCentre));
 }
 
-void Map2D::applyToTree(int x, int y, Cell state) {
+void Map2D::noteTreeChange(std::size_t index) {
+  if (tree_rebuild_) return;
+  // Past a quarter of the cells a rebuild from the raster is cheaper than replaying the queue.
+  if (tree_pending_.size() >= raster_.size() / 4 + 64) {
+    tree_pending_.clear();
+    tree_rebuild_ = true;
+    return;
+  }
+  tree_pending_.push_back(static_cast<std::uint32_t>(index));
+}
+
+const octomap::OcTree& Map2D::tree() const {
+  const std::lock_guard<std::mutex> lock(tree_mutex_);
+  syncTree();
+  return *tree_;
+}
+
+void Map2D::syncTree() const {
+  if (!tree_rebuild_ && tree_pending_.empty()) return;
+  if (tree_.use_count() > 1) {
+    // A copy shares the tree: leave theirs alone.
+    tree_ = tree_rebuild_ ? std::make_shared<octomap::OcTree>(info_.resolution)
+                          : std::make_shared<octomap::OcTree>(*tree_);
+  }
+  if (tree_rebuild_) {
+    buildTree(*tree_);
+  } else {
+    const std::size_t w = static_cast<std::size_t>(info_.width);
+    for (std::uint32_t i : tree_pending_) {
+      const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
+      applyToTree(*tree_, x, y, cellUnchecked(x, y));
+    }
+  }
+  tree_pending_.clear();
+  tree_rebuild_ = false;
+}
+
+void Map2D::applyToTree(octomap::OcTree& tree, int x, int y, Cell state) const {
   const octomap::OcTreeKey key = keyOf(x, y);
   switch (state) {
     case Cell::Occupied:
-      tree_->setNodeValue(key, tree_->getClampingThresMaxLog());
+      tree.setNodeValue(key, tree.getClampingThresMaxLog());
       break;
     case Cell::Free:
-      tree_->setNodeValue(key, tree_->getClampingThresMinLog());
+      tree.setNodeValue(key, tree.getClampingThresMinLog());
       break;
     case Cell::Unknown:
-      eraseVoxel(*tree_, key);
+      eraseVoxel(tree, key);
       break;
   }
 }
 
-void Map2D::rebuildTree() {
-  tree_ = std::make_unique<octomap::OcTree>(info_.resolution);
-  const float occupied = tree_->getClampingThresMaxLog();
-  const float free = tree_->getClampingThresMinLog();
+void Map2D::buildTree(octomap::OcTree& tree) const {
+  tree.clear();
+  const float occupied = tree.getClampingThresMaxLog();
+  const float free = tree.getClampingThresMinLog();
   for (int y = 0; y < info_.height; ++y) {
     for (int x = 0; x < info_.width; ++x) {
       const Cell c = cellUnchecked(x, y);
       if (c == Cell::Unknown) continue;
-      tree_->setNodeValue(keyOf(x, y), c == Cell::Occupied ? occupied : free, /*lazy_eval=*/true);
+      tree.setNodeValue(keyOf(x, y), c == Cell::Occupied ? occupied : free, /*lazy_eval=*/true);
     }
   }
-  tree_->updateInnerOccupancy();
-  tree_->prune();
+  tree.updateInnerOccupancy();
+  tree.prune();
 }
 
 void Map2D::writeBinaryTree(const std::string& path) const {
-  if (!tree_->writeBinaryConst(path))
+  if (!tree().writeBinaryConst(path))
     throw std::runtime_error("cannot write OcTree file '" + path + "'");
 }
 
@@ -247,9 +310,10 @@ Cell classifyNode(const octomap::OcTree& tree, const octomap::OcTreeKey& key) {
 }
 
 bool Map2D::treeAndRasterAgree() const {
+  const octomap::OcTree& t = tree();
   for (int y = 0; y < info_.height; ++y)
     for (int x = 0; x < info_.width; ++x)
-      if (classifyNode(*tree_, keyOf(x, y)) != cellUnchecked(x, y)) return false;
+      if (classifyNode(t, keyOf(x, y)) != cellUnchecked(x, y)) return false;
   return true;
 }
 

@@ -86,6 +86,39 @@ TEST(Map2D, CopiesAreDeep) {
   EXPECT_EQ(classifyNode(b.tree(), b.keyOf(1, 1)), Cell::Free);
 }
 
+TEST(Map2D, CopiesShareTheTreeUntilOneOfThemChanges) {
+  Map2D a(smallInfo());
+  a.set(1, 1, Cell::Occupied);
+  const octomap::OcTree& ta = a.tree();  // synced
+  Map2D b = a;
+  EXPECT_EQ(&b.tree(), &ta);  // nothing changed: one tree
+  a.set(2, 2, Cell::Free);    // the original changes after the copy
+  b.set(1, 1, Cell::Unknown);
+  EXPECT_NE(&a.tree(), &b.tree());
+  EXPECT_EQ(classifyNode(a.tree(), a.keyOf(1, 1)), Cell::Occupied);
+  EXPECT_EQ(classifyNode(a.tree(), a.keyOf(2, 2)), Cell::Free);
+  EXPECT_EQ(classifyNode(b.tree(), b.keyOf(1, 1)), Cell::Unknown);
+  EXPECT_EQ(classifyNode(b.tree(), b.keyOf(2, 2)), Cell::Unknown);
+  EXPECT_TRUE(a.treeAndRasterAgree());
+  EXPECT_TRUE(b.treeAndRasterAgree());
+}
+
+TEST(Map2D, TreeFollowsManyWritesAndAssign) {
+  const GridInfo info{40, 30, 0.05, -1.0, 0.5};
+  Map2D m(info, Cell::Free);  // a non-unknown fill is built into the tree on first read
+  EXPECT_EQ(classifyNode(m.tree(), m.keyOf(39, 29)), Cell::Free);
+  std::vector<std::int8_t> grid(40 * 30, -1);
+  for (int i = 0; i < 40 * 30; i += 3) grid[static_cast<std::size_t>(i)] = 100;
+  m.assign(grid);  // more changes than the queue keeps: a rebuild
+  EXPECT_TRUE(m.treeAndRasterAgree());
+  for (int x = 0; x < 40; ++x) m.set(x, 7, Cell::Free);  // a few: replayed from the queue
+  const Map2D copy = m;
+  EXPECT_TRUE(m.treeAndRasterAgree());
+  EXPECT_TRUE(copy.treeAndRasterAgree());
+  EXPECT_EQ(classifyNode(copy.tree(), copy.keyOf(5, 7)), Cell::Free);
+  EXPECT_EQ(classifyNode(copy.tree(), copy.keyOf(0, 0)), Cell::Occupied);
+}
+
 TEST(Map2D, BadGeometryIsRefusedWithTheFieldName) {
   auto message = [](const GridInfo& info) {
     try {

@@ -1,8 +1,13 @@
 // The 2D map shared by every component: free / occupied / unknown cells on a regular grid.
 //
 // The map of record is an octomap::OcTree holding one layer of voxels at z = 0 (exportable as
-// .bt, viewable in octovis). A dense raster of the same cells serves O(1) reads in hot loops; every
-// write goes through this class and updates both, so the two never disagree.
+// .bt, viewable in octovis). A dense raster of the same cells serves O(1) reads in hot loops. Every
+// write goes through this class: it updates the raster at once and queues the cell for the tree,
+// which is brought up to date whenever it is read (tree(), writeBinaryTree(),
+// treeAndRasterAgree()), so a reader never sees the two disagree. Copies share the tree until one
+// of them has to change it, so copying a map (a published snapshot) costs a raster copy, and maps
+// whose tree nobody reads (the simulator's robot maps, the pipeline's merged map) never pay for
+// OcTree updates. Thread safety: const calls (tree() included) may run concurrently.
 //
 // Frames and units: the map frame is the world frame of whoever owns the map. Cell (0, 0) is the
 // cell whose lower-left corner is at `origin()` [m]; x grows with the column index, y with the row
@@ -14,6 +19,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -117,7 +123,9 @@ class Map2D {
   void fill(Cell state);
 
   // --- the OcTree of record ---------------------------------------------------------------------
-  const octomap::OcTree& tree() const { return *tree_; }
+  /// The OcTree, brought up to date with every write so far. The reference stays valid until the
+  /// next write to this map is followed by another tree() call (or the map is destroyed).
+  const octomap::OcTree& tree() const;
   /// The OcTree key of a cell's voxel at z = 0 (exact integer mapping).
   octomap::OcTreeKey keyOf(int x, int y) const;
   /// Write the OcTree as a .bt file (octovis). Throws std::runtime_error naming the file.
@@ -126,12 +134,21 @@ class Map2D {
   bool treeAndRasterAgree() const;
 
  private:
-  void applyToTree(int x, int y, Cell state);
-  void rebuildTree();
+  /// Queue raster cell `index` for the tree (the cell's state is read from the raster at sync).
+  void noteTreeChange(std::size_t index);
+  /// Apply the queued cells to the tree (unsharing it first if a copy shares it). Caller holds
+  /// tree_mutex_.
+  void syncTree() const;
+  void buildTree(octomap::OcTree& tree) const;
+  void applyToTree(octomap::OcTree& tree, int x, int y, Cell state) const;
 
   GridInfo info_;
   std::vector<std::int8_t> raster_;
-  std::unique_ptr<octomap::OcTree> tree_;
+  // The tree and the cells it lags behind; mutable: tree() syncs lazily (under tree_mutex_).
+  mutable std::shared_ptr<octomap::OcTree> tree_;
+  mutable std::vector<std::uint32_t> tree_pending_;  ///< raster indices (duplicates allowed)
+  mutable bool tree_rebuild_{true};                  ///< too many pending: rebuild from raster
+  mutable std::mutex tree_mutex_;  ///< not copied or moved: each map has its own
   int key_offset_x_{0};  ///< OcTree key of column 0
   int key_offset_y_{0};  ///< OcTree key of row 0
   std::uint64_t revision_{0};
