@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "robot_view.h"
@@ -256,13 +257,55 @@ std::vector<Pair> makePairs(const om::bench::GroundTruth& gt, int per_bucket, st
   return pairs;
 }
 
+/// An overlay picture in A's frame: A walls black, A free grey, unknown white; B (placed at
+/// `a_from_b`) walls red, B free tinted blue; A's frame is padded to contain B. Row 0 at the top
+/// is the map's top row (the image is flipped vertically).
+void dumpOverlay(const Pair& p, const om::Pose2D& a_from_b, const std::string& file) {
+  const m2::GridInfo ga = p.a.info();
+  const m2::GridInfo gb = p.b.info();
+  // Grid covering both.
+  m2::GridInfo g = ga;
+  const cv::Rect rb = om::coveredRect(gb, a_from_b, m2::GridInfo{100000, 100000, ga.resolution,
+                                                                 ga.origin_x - 5000 * ga.resolution,
+                                                                 ga.origin_y - 5000 * ga.resolution});
+  const double x0 = std::min(ga.origin_x, ga.origin_x - 5000 * ga.resolution + rb.x * ga.resolution);
+  const double y0 = std::min(ga.origin_y, ga.origin_y - 5000 * ga.resolution + rb.y * ga.resolution);
+  const double x1 = std::max(ga.origin_x + ga.width * ga.resolution,
+                             ga.origin_x + (rb.x + rb.width - 5000) * ga.resolution);
+  const double y1 = std::max(ga.origin_y + ga.height * ga.resolution,
+                             ga.origin_y + (rb.y + rb.height - 5000) * ga.resolution);
+  g.origin_x = x0;
+  g.origin_y = y0;
+  g.width = static_cast<int>(std::ceil((x1 - x0) / g.resolution));
+  g.height = static_cast<int>(std::ceil((y1 - y0) / g.resolution));
+  const cv::Rect all(0, 0, g.width, g.height);
+  const cv::Mat sa = om::warpToGrid(om::toStateImage(p.a), ga, om::Pose2D{}, g, all);
+  const cv::Mat sb = om::warpToGrid(om::toStateImage(p.b), gb, a_from_b, g, all);
+  cv::Mat img(sa.size(), CV_8UC3, cv::Scalar(255, 255, 255));
+  img.setTo(cv::Scalar(200, 200, 200), sa == om::kStateFree);
+  cv::Mat bf = sb == om::kStateFree;
+  img.setTo(cv::Scalar(255, 220, 170), bf & (sa != om::kStateFree));
+  img.setTo(cv::Scalar(220, 170, 120), bf & (sa == om::kStateFree));
+  img.setTo(cv::Scalar(0, 0, 0), sa == om::kStateOccupied);
+  img.setTo(cv::Scalar(0, 0, 255), sb == om::kStateOccupied);
+  img.setTo(cv::Scalar(0, 160, 0), (sb == om::kStateOccupied) & (sa == om::kStateOccupied));
+  cv::flip(img, img, 0);
+  cv::imwrite(file, img);
+}
+
 struct EstimateFigures {
   int pairs{0}, accepted{0}, success{0}, wrong{0}, pairs30{0}, success30{0};
   std::vector<double> err_m, err_deg, time_ms;
   std::vector<int> b_pairs, b_acc, b_succ, b_wrong;
+  // Failures at overlap >= 30 % (not accepted, or accepted but wrong), by cause:
+  int fail_no_candidate{0};      ///< no refined candidate within the success tolerance of the truth
+  int fail_no_candidate_truth_wins{0};  ///< ... and the truth, refined, outscores the best (search miss)
+  int fail_outscored{0};         ///< a candidate near the truth, but a wrong one scored >= it
+  int fail_refused{0};           ///< the best candidate is near the truth but was refused
 };
 
-EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationParams& ep, bool verbose) {
+EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationParams& ep, bool verbose,
+                         const std::string& dump_dir) {
   EstimateFigures f;
   const int nb = static_cast<int>(kBucketEdges.size()) - 1;
   f.b_pairs.assign(nb, 0);
@@ -271,6 +314,15 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
     const auto t0 = Clock::now();
     const om::TransformEstimate e = om::estimateTransform(p.a, p.b, ep);
     f.time_ms.push_back(ms(t0, Clock::now()));
+    // Diagnosis (not timed): the same estimation with the candidates and the truth as a probe.
+    om::EstimateDiagnostics diag;
+    diag.probe = p.a_from_b;
+    if (ep.map_search) om::estimateTransform(p.a, p.b, ep, &diag);
+    auto near = [&p](const om::Pose2D& t) {
+      const double dm = (t.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm();
+      const double dd = std::abs(om::Pose2D::wrapAngle(t.yaw - p.a_from_b.yaw)) * 180. / M_PI;
+      return dm <= 0.2 && dd <= 2.0;
+    };
     const int b = bucketOf(p.overlap);
     ++f.pairs;
     ++f.b_pairs[b];
@@ -280,11 +332,66 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
     const double ed =
         std::abs(om::Pose2D::wrapAngle(e.reference_from_moving.yaw - p.a_from_b.yaw)) * 180. / M_PI;
     if (verbose)
-      std::cerr << p.map << " overlap " << num(p.overlap, 2) << " acc " << e.accepted << " err "
+      std::cerr << "pair " << f.pairs - 1 << " " << p.map << " overlap " << num(p.overlap, 2) << " acc " << e.accepted << " err "
                 << num(em, 3) << " m " << num(ed, 2) << " deg inl " << e.quality.inliers << "/"
                 << e.quality.matches << " conf " << num(e.quality.confidence, 2) << " agr "
                 << num(e.quality.agreement, 3) << " ov " << e.quality.overlap_cells << " hits " << e.quality.wall_hits << " sec " << e.quality.second_inliers << " score " << num(e.quality.score, 0) << "/" << num(e.quality.second_score, 0) << " feat " << e.quality.from_features << " "
                 << e.reason << "\n";
+    const bool ok = e.accepted && em <= 0.2 && ed <= 2.0;
+    if (big && !ok && ep.map_search) {
+      std::string cause;
+      if (!diag.candidates.empty() && near(diag.candidates.front().reference_from_moving)) {
+        ++f.fail_refused;
+        cause = "refused";
+      } else {
+        bool any = false;
+        for (const auto& c : diag.candidates) any = any || near(c.reference_from_moving);
+        if (any) {
+          ++f.fail_outscored;
+          cause = "outscored";
+        } else {
+          ++f.fail_no_candidate;
+          cause = "no_candidate";
+          if (diag.probe_result && !diag.candidates.empty() &&
+              diag.probe_result->score > diag.candidates.front().score) {
+            ++f.fail_no_candidate_truth_wins;
+            cause += "(truth wins)";
+          }
+        }
+      }
+      if (!dump_dir.empty()) {
+        const std::string stem = dump_dir + "/pair" + std::to_string(f.pairs - 1) + "_" + p.map;
+        dumpOverlay(p, p.a_from_b, stem + "_truth.png");
+        if (!diag.candidates.empty())
+          dumpOverlay(p, diag.candidates.front().reference_from_moving, stem + "_best.png");
+        for (const auto& c : diag.candidates)  // the best candidate that is not near the truth
+          if (!near(c.reference_from_moving)) {
+            dumpOverlay(p, c.reference_from_moving, stem + "_rival.png");
+            break;
+          }
+      }
+      if (verbose) {
+        auto terms = [](const om::EstimateDiagnostics::Scored& c) {
+          return "ov " + std::to_string(c.overlap) + " fa " + std::to_string(c.free_agree) +
+                 " wh " + std::to_string(c.wall_hits) + " wc " + std::to_string(c.wall_conflicts);
+        };
+        if (diag.probe_result) std::cerr << "  truth " << terms(*diag.probe_result) << "\n";
+        for (const auto& c : diag.candidates)
+          if (!near(c.reference_from_moving)) {
+            std::cerr << "  rival " << num(c.score, 1) << " " << terms(c) << "\n";
+            break;
+          }
+        std::cerr << "  cause " << cause << " truth_score "
+                  << (diag.probe_result ? num(diag.probe_result->score, 1) : "-") << " cands";
+        for (std::size_t i = 0; i < std::min<std::size_t>(5, diag.candidates.size()); ++i) {
+          const auto& c = diag.candidates[i];
+          const double dm = (c.reference_from_moving.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm();
+          const double dd = om::Pose2D::wrapAngle(c.reference_from_moving.yaw - p.a_from_b.yaw) * 180. / M_PI;
+          std::cerr << " [" << num(c.score, 1) << " " << num(dm, 2) << "m " << num(dd, 1) << "d]";
+        }
+        std::cerr << "\n";
+      }
+    }
     if (!e.accepted) continue;
     ++f.accepted;
     ++f.b_acc[b];
@@ -317,6 +424,9 @@ std::string estimateJson(const EstimateFigures& f, const std::string& indent) {
     << indent << "\"estimate_error_deg\": " << num(median(f.err_deg), 3) << ",\n"
     << indent << "\"estimate_error_deg_max\": " << num(maxOf(f.err_deg), 3) << ",\n"
     << indent << "\"estimate_ms\": " << num(median(f.time_ms), 2) << ",\n"
+    << indent << "\"failures_overlap_ge_30\": {\"no_candidate\": " << f.fail_no_candidate
+    << ", \"no_candidate_truth_scores_higher\": " << f.fail_no_candidate_truth_wins
+    << ", \"outscored\": " << f.fail_outscored << ", \"refused\": " << f.fail_refused << "},\n"
     << indent << "\"overlap_buckets\": [";
   for (std::size_t b = 0; b + 1 < kBucketEdges.size(); ++b)
     o << (b ? ", " : "") << "{\"overlap\": [" << num(kBucketEdges[b], 2) << ", "
@@ -335,6 +445,7 @@ int main(int argc, char** argv) {
   unsigned seed = 7;
   std::string feature = "both";
   bool verbose = false, map_search = true;
+  std::string dump_dir;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -347,6 +458,7 @@ int main(int argc, char** argv) {
     else if (a == "--seed") seed = static_cast<unsigned>(std::stoul(next()));
     else if (a == "--feature") feature = next();
     else if (a == "--verbose") verbose = true;
+    else if (a == "--dump-dir") dump_dir = next();  // overlay PNGs of the failures (>= 30 %)
     else if (a == "--no-map-search") map_search = false;  // the feature-only estimator
     else { std::cerr << "unknown option " << a << "\n"; return 2; }
   }
@@ -398,12 +510,12 @@ int main(int argc, char** argv) {
     ep.map_search = map_search;
     std::cout << "  \"map_search\": " << (map_search ? "true" : "false") << ",\n";
     if (orb) {
-      const EstimateFigures f = evaluate(pairs, ep, verbose);
+      const EstimateFigures f = evaluate(pairs, ep, verbose, dump_dir);
       std::cout << "  \"feature\": \"orb\",\n" << estimateJson(f, "  ") << (akaze ? ",\n" : "\n");
     }
     if (akaze) {
       ep.feature = om::FeatureType::Akaze;
-      const EstimateFigures f = evaluate(pairs, ep, verbose);
+      const EstimateFigures f = evaluate(pairs, ep, verbose, dump_dir);
       std::cout << "  \"akaze\": {\n" << estimateJson(f, "    ") << "\n  }\n";
     }
     std::cout << "}\n";

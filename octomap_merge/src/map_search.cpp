@@ -65,6 +65,9 @@ MapScorer::MapScorer(const cv::Mat& ref_state, const cv::Mat& mov_state) {
   label_.setTo(kNear, ref_near);
   label_.setTo(kOnWall, ref_wall);
   wall_ref_ = ref_wall;
+  ref_state_ = ref_state;
+  mov_state_ = mov_state;
+  ref_far_free_ = (ref_state == kStateFree) & ~near5(ref_wall);
   const cv::Mat mov_wall = mov_state == kStateOccupied;
   const cv::Mat mov_far_free = (mov_state == kStateFree) & ~near5(mov_wall);
   std::vector<cv::Point> pts;
@@ -103,6 +106,25 @@ double MapScorer::score(double theta, const cv::Point2d& u) const {
   }
   return hits + kNearHit * near - kWallConflict * wall_conf +
          kFreeStride * kFreeStride * (kFreeReward * free_ok - kFreeConflict * free_conf);
+}
+
+MatchTerms MapScorer::evaluate(double theta, const cv::Point2d& u) const {
+  // mov_px = R^T (ref_px - u) + c: the inverse map for warpAffine(WARP_INVERSE_MAP).
+  const double cs = std::cos(theta), sn = std::sin(theta);
+  const cv::Matx23d m(cs, sn, c_.x - (cs * u.x + sn * u.y), -sn, cs, c_.y - (-sn * u.x + cs * u.y));
+  cv::Mat mov;
+  cv::warpAffine(mov_state_, mov, m, ref_state_.size(), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_CONSTANT, cv::Scalar(kStateUnknown));
+  MatchTerms t;
+  const cv::Mat mov_wall = mov == kStateOccupied;
+  const cv::Mat mov_far_free = (mov == kStateFree) & ~near5(mov_wall);
+  t.overlap = cv::countNonZero((ref_state_ != kStateUnknown) & (mov != kStateUnknown));
+  t.free_agree = cv::countNonZero(ref_far_free_ & mov_far_free);
+  t.wall_hits = cv::countNonZero(mov_wall & near3(wall_ref_)) +
+                cv::countNonZero(wall_ref_ & near3(mov_wall));
+  t.wall_conflicts = cv::countNonZero(mov_wall & ref_far_free_) +
+                     cv::countNonZero(wall_ref_ & mov_far_free);
+  return t;
 }
 
 Candidate MapScorer::refine(Candidate c) const {

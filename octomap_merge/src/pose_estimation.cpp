@@ -227,7 +227,8 @@ void checkAgreement(const cv::Mat& reference, const map2d::GridInfo& reference_g
 
 TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridInfo& reference_grid,
                                     const cv::Mat& moving, const map2d::GridInfo& moving_grid,
-                                    const EstimationParams& params) {
+                                    const EstimationParams& params,
+                                    EstimateDiagnostics* diag) {
   params.validate();
   checkImage(reference, reference_grid, "reference");
   checkImage(moving, moving_grid, "moving");
@@ -322,6 +323,32 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
   std::sort(refined.begin(), refined.end(),
             [](const detail::Candidate& a, const detail::Candidate& b) { return a.score > b.score; });
   const detail::Candidate& best = refined.front();
+  auto poseOf = [&](const detail::Candidate& c) {
+    const Eigen::Matrix2d rc = Eigen::Rotation2Dd(c.theta).toRotationMatrix();
+    return toPose(rc, Eigen::Vector2d(c.u.x, c.u.y) - rc * cm);
+  };
+  if (diag) {
+    diag->candidates.clear();
+    auto scored = [&](const detail::Candidate& c) {
+      const detail::MatchTerms t = scorer.evaluate(c.theta, c.u);
+      return EstimateDiagnostics::Scored{poseOf(c), c.score, c.from_features, t.overlap,
+                                         t.free_agree, t.wall_hits, t.wall_conflicts};
+    };
+    for (const auto& c : refined) diag->candidates.push_back(scored(c));
+    diag->probe_result.reset();
+    if (diag->probe) {
+      // Pose -> pixel candidate: tp = (t - O_ref + R O_mov) / res - half + R half, u = R cm + tp.
+      const Eigen::Matrix2d rp = Eigen::Rotation2Dd(diag->probe->yaw).toRotationMatrix();
+      const Eigen::Vector2d t(diag->probe->x, diag->probe->y);
+      const Eigen::Vector2d tp = (t - o_ref + rp * o_mov) / res - half + rp * half;
+      const Eigen::Vector2d u = rp * cm + tp;
+      detail::Candidate pc;
+      pc.theta = diag->probe->yaw;
+      pc.u = cv::Point2d(u.x(), u.y());
+      pc = scorer.refine(pc);
+      diag->probe_result = scored(pc);
+    }
+  }
   double second = 0.;
   const double dist_cells = params.distinct_m / res, dist_rad = params.distinct_deg * M_PI / 180.;
   for (std::size_t i = 1; i < refined.size(); ++i) {
@@ -356,9 +383,10 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
 }
 
 TransformEstimate estimateTransform(const map2d::Map2D& reference, const map2d::Map2D& moving,
-                                    const EstimationParams& params) {
+                                    const EstimationParams& params,
+                                    EstimateDiagnostics* diag) {
   return estimateTransform(toStateImage(reference), reference.info(), toStateImage(moving),
-                           moving.info(), params);
+                           moving.info(), params, diag);
 }
 
 }  // namespace tmrrt::octomap_merge

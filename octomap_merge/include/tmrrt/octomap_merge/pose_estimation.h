@@ -8,7 +8,9 @@
 // reference grid and its walls must land on walls, not free space (`agreement`).
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -47,14 +49,30 @@ struct TransformEstimate {
   std::string reason;            ///< empty when accepted, else the failed criterion
 };
 
+/// \brief Optional look inside one map-search estimation (failure analysis in the benchmark).
+struct EstimateDiagnostics {
+  /// \brief One refined candidate.
+  struct Scored {
+    Pose2D reference_from_moving;
+    double score{0.};  ///< map score [cells]
+    bool from_features{false};
+    int overlap{0}, free_agree{0}, wall_hits{0}, wall_conflicts{0};  ///< exact overlay counts
+  };
+  std::vector<Scored> candidates;     ///< out: the refined candidates, best score first
+  std::optional<Pose2D> probe;        ///< in: a transform to refine and score like a candidate
+  std::optional<Scored> probe_result;  ///< out: the probe after refinement (map search only)
+};
+
 /// Estimate the transform from `moving`'s frame to `reference`'s frame. Both are state images
 /// (warp.h) with their grids; the moving map is resampled to the reference resolution. Throws
 /// std::invalid_argument on bad params or an image that does not match its grid.
 TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridInfo& reference_grid,
                                     const cv::Mat& moving, const map2d::GridInfo& moving_grid,
-                                    const EstimationParams& params);
+                                    const EstimationParams& params,
+                                    EstimateDiagnostics* diagnostics = nullptr);
 TransformEstimate estimateTransform(const map2d::Map2D& reference, const map2d::Map2D& moving,
-                                    const EstimationParams& params = {});
+                                    const EstimationParams& params = {},
+                                    EstimateDiagnostics* diagnostics = nullptr);
 
 /// Evaluate a given transform reference <- moving with the map check of the estimator (fills the
 /// overlap / wall fields of `quality`).
