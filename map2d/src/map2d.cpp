@@ -1,5 +1,6 @@
 #include "tmrrt/map2d/map2d.h"
 
+#include <atomic>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -67,6 +68,11 @@ void eraseVoxel(octomap::OcTree& tree, const octomap::OcTreeKey& key) {
 constexpr int kKeyCentre = 32768;  // octomap's key of the voxel at coordinate 0
 constexpr int kKeySpace = 65536;   // 16-bit keys
 
+std::uint64_t newWriterId() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+
 std::string cellText(int x, int y) {
   std::ostringstream s;
   s << "(" << x << ", " << y << ")";
@@ -101,9 +107,23 @@ Map2D::Map2D(const GridInfo& info, Cell fill) : info_(info) {
   key_offset_y_ = static_cast<int>(std::floor(info_.origin_y / info_.resolution + 0.5)) + kKeyCentre;
   tree_ = std::make_shared<octomap::OcTree>(info_.resolution);
   tree_rebuild_ = fill != Cell::Unknown;  // an all-unknown map is the empty tree
+  writer_ = newWriterId();
+  tiles_x_ = (info_.width + kTileSize - 1) >> kTileShift;
+  tiles_y_ = (info_.height + kTileSize - 1) >> kTileShift;
+  stampAllTiles();
 }
 
-Map2D::Map2D(const Map2D& other) : info_(other.info_), raster_(other.raster_) {
+void Map2D::stampAllTiles() {
+  tiles_.assign(static_cast<std::size_t>(tiles_x_) * tiles_y_, TileStamp{writer_, revision_});
+}
+
+Map2D::Map2D(const Map2D& other)
+    : info_(other.info_),
+      raster_(other.raster_),
+      writer_(newWriterId()),
+      tiles_x_(other.tiles_x_),
+      tiles_y_(other.tiles_y_),
+      tiles_(other.tiles_) {
   const std::lock_guard<std::mutex> lock(other.tree_mutex_);
   tree_ = other.tree_;  // shared until one of the two syncs a change
   tree_pending_ = other.tree_pending_;
@@ -124,6 +144,10 @@ Map2D& Map2D::operator=(const Map2D& other) {
 Map2D::Map2D(Map2D&& other) noexcept
     : info_(other.info_),
       raster_(std::move(other.raster_)),
+      writer_(other.writer_),
+      tiles_x_(other.tiles_x_),
+      tiles_y_(other.tiles_y_),
+      tiles_(std::move(other.tiles_)),
       tree_(std::move(other.tree_)),
       tree_pending_(std::move(other.tree_pending_)),
       tree_rebuild_(other.tree_rebuild_),
@@ -135,6 +159,10 @@ Map2D& Map2D::operator=(Map2D&& other) noexcept {
   if (this != &other) {
     info_ = other.info_;
     raster_ = std::move(other.raster_);
+    writer_ = other.writer_;
+    tiles_x_ = other.tiles_x_;
+    tiles_y_ = other.tiles_y_;
+    tiles_ = std::move(other.tiles_);
     tree_ = std::move(other.tree_);
     tree_pending_ = std::move(other.tree_pending_);
     tree_rebuild_ = other.tree_rebuild_;
@@ -189,6 +217,7 @@ bool Map2D::set(int x, int y, Cell state) {
   v = static_cast<std::int8_t>(state);
   noteTreeChange(static_cast<std::size_t>(y) * info_.width + x);
   ++revision_;
+  stampTile(x, y, revision_);
   return true;
 }
 
@@ -198,6 +227,7 @@ std::size_t Map2D::assign(const std::vector<std::int8_t>& grid, int occupied_thr
     throw std::invalid_argument("Map2D::assign: data has " + std::to_string(grid.size()) +
                                 " values, the map has " + std::to_string(raster_.size()) + " cells");
   std::size_t changed = 0;
+  const std::uint64_t revision = revision_ + 1;  // of this write, if it changes anything
   for (int y = 0; y < info_.height; ++y) {
     for (int x = 0; x < info_.width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * info_.width + x;
@@ -210,11 +240,12 @@ std::size_t Map2D::assign(const std::vector<std::int8_t>& grid, int occupied_thr
       if (raster_[i] != static_cast<std::int8_t>(state)) {
         raster_[i] = static_cast<std::int8_t>(state);
         noteTreeChange(i);
+        stampTile(x, y, revision);
         ++changed;
       }
     }
   }
-  if (changed > 0) ++revision_;
+  if (changed > 0) revision_ = revision;
   return changed;
 }
 
@@ -223,6 +254,7 @@ void Map2D::fill(Cell state) {
   tree_pending_.clear();
   tree_rebuild_ = true;
   ++revision_;
+  stampAllTiles();
 }
 
 octomap::OcTreeKey Map2D::keyOf(int x, int y) const {

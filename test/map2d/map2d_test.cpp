@@ -119,6 +119,32 @@ TEST(Map2D, TreeFollowsManyWritesAndAssign) {
   EXPECT_EQ(classifyNode(copy.tree(), copy.keyOf(0, 0)), Cell::Occupied);
 }
 
+TEST(Map2D, TileStampsTellWhichTilesChangedSinceACopy) {
+  const GridInfo info{150, 70, 0.05, 0., 0.};  // 3 x 2 tiles of 64 cells, the last ones clipped
+  Map2D a(info);
+  ASSERT_EQ(a.tilesX(), 3);
+  ASSERT_EQ(a.tilesY(), 2);
+  EXPECT_NE(Map2D(info).tileStamps()[0], a.tileStamps()[0]);  // two fresh maps never match
+  const Map2D seen = a;                                        // what a reader kept
+  EXPECT_EQ(seen.tileStamps(), a.tileStamps());
+  a.set(130, 65, Cell::Occupied);  // tile (2, 1)
+  a.set(130, 65, Cell::Occupied);  // no change, no stamp
+  std::vector<std::int8_t> grid(a.raster());
+  grid[5 * 150 + 10] = 0;  // tile (0, 0), through assign
+  a.assign(grid);
+  std::vector<int> changed;
+  for (std::size_t t = 0; t < a.tileStamps().size(); ++t)
+    if (a.tileStamps()[t] != seen.tileStamps()[t]) changed.push_back(static_cast<int>(t));
+  EXPECT_EQ(changed, (std::vector<int>{0, 5}));
+  Map2D b = seen;  // a second copy that writes the same cell: its stamp is its own
+  b.set(130, 65, Cell::Occupied);
+  EXPECT_NE(b.tileStamps()[5], a.tileStamps()[5]);
+  EXPECT_EQ(b.tileStamps()[0], seen.tileStamps()[0]);
+  a.fill(Cell::Free);
+  for (std::size_t t = 0; t < a.tileStamps().size(); ++t)
+    EXPECT_NE(a.tileStamps()[t], seen.tileStamps()[t]);
+}
+
 TEST(Map2D, BadGeometryIsRefusedWithTheFieldName) {
   auto message = [](const GridInfo& info) {
     try {

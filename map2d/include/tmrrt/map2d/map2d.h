@@ -59,6 +59,18 @@ struct GridInfo {
 /// The largest grid side accepted [cells]: the OcTree key space is 2^16 voxels per axis.
 constexpr int kMaxGridSide = 32768;
 
+/// \brief Which write last changed a tile (a block of Map2D::kTileSize x kTileSize cells): the
+/// writing map's identity and its revision at that write. Two maps that are copies of one another
+/// (or the same map at two times) hold equal stamps for a tile only if neither wrote to it since
+/// they parted, so equal stamps mean equal cells - what incremental readers (the map merger) use
+/// to find what changed without comparing cells. Unequal stamps may still hold equal cells.
+struct TileStamp {
+  std::uint64_t writer{0};    ///< identity of the map that wrote (unique per map object)
+  std::uint64_t revision{0};  ///< that map's revision() after the write
+  bool operator==(const TileStamp& o) const { return writer == o.writer && revision == o.revision; }
+  bool operator!=(const TileStamp& o) const { return !(*this == o); }
+};
+
 class Map2D {
  public:
   /// An empty 0 x 0 map (resolution 0.05 m). Every query on it reports "out of bounds".
@@ -109,6 +121,15 @@ class Map2D {
   /// Incremented on every write that changed at least one cell; lets readers detect updates.
   std::uint64_t revision() const { return revision_; }
 
+  // --- change tracking per tile -----------------------------------------------------------------
+  static constexpr int kTileShift = 6;
+  static constexpr int kTileSize = 1 << kTileShift;  ///< [cells] side of a tile
+  int tilesX() const { return tiles_x_; }
+  int tilesY() const { return tiles_y_; }
+  /// Stamp of every tile, row-major (tile (tx, ty) covers cells [tx, tx + 1) * kTileSize by
+  /// [ty, ty + 1) * kTileSize, clipped to the map).
+  const std::vector<TileStamp>& tileStamps() const { return tiles_; }
+
   // --- writes (update raster and tree together) -------------------------------------------------
   /// Bounds-checked write; throws std::out_of_range. Returns true if the cell changed.
   bool set(int x, int y, Cell state);
@@ -142,8 +163,16 @@ class Map2D {
   void buildTree(octomap::OcTree& tree) const;
   void applyToTree(octomap::OcTree& tree, int x, int y, Cell state) const;
 
+  void stampTile(int x, int y, std::uint64_t revision) {
+    tiles_[static_cast<std::size_t>(y >> kTileShift) * tiles_x_ + (x >> kTileShift)] = {writer_, revision};
+  }
+  void stampAllTiles();
+
   GridInfo info_;
   std::vector<std::int8_t> raster_;
+  std::uint64_t writer_{0};  ///< unique identity of this object (copies get their own)
+  int tiles_x_{0}, tiles_y_{0};
+  std::vector<TileStamp> tiles_;
   // The tree and the cells it lags behind; mutable: tree() syncs lazily (under tree_mutex_).
   mutable std::shared_ptr<octomap::OcTree> tree_;
   mutable std::vector<std::uint32_t> tree_pending_;  ///< raster indices (duplicates allowed)
