@@ -6,6 +6,10 @@
 
 #include "tmrrt/sim/grid_ray.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace tmrrt::sim {
 
 using map2d::Cell;
@@ -72,9 +76,9 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
     }
   }
   // Pass 2: free cells along each beam, before its end: the cells the beam crosses (Amanatides-Woo,
-  // as traverseGrid), on row-major indices, without bounds checks when both ends are on the grid
-  // (the cells crossed lie in the box of the end cells, give or take a tie). A cell already at the free clamp is left
-  // alone (a miss cannot change it).
+  // as traverseGrid). A cell at the free clamp is skipped (a miss cannot change it; whether another
+  // beam of this scan hits it does not matter either, since the hits are applied after this pass);
+  // any other cell is updated once per scan and never when a beam of this scan ends in it.
   const auto miss = static_cast<float>(params_.logodds_miss);
   const auto lmin = static_cast<float>(params_.logodds_min);
   std::uint32_t* const stamp = stamp_.data();
@@ -82,6 +86,16 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
   const int ix0 = static_cast<int>(std::floor(ox)), iy0 = static_cast<int>(std::floor(oy));
   const bool origin_in = ix0 >= 0 && iy0 >= 0 && ix0 < w && iy0 < h;
   constexpr double kInf = std::numeric_limits<double>::infinity();
+  auto visit = [&](int idx) {
+    if (lo[idx] > lmin && stamp[idx] < free_mark) {  // neither hit nor updated in this scan
+      stamp[idx] = free_mark;
+      update(idx, miss, changes);
+    }
+  };
+  // Beams whose cells all lie on the grid are traversed on row-major indices without bounds checks
+  // (the cells crossed lie in the box of the end cells, give or take a tie: 1-cell slack), several
+  // at a time so that their stepping (a branch-free select per cell) overlaps.
+  fast_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const double len = scan.ranges[i] / res;
     const double ca = cy * cos_[i] - sy * sin_[i], sa = sy * cos_[i] + cy * sin_[i];
@@ -92,44 +106,121 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
       stop = (ex >= 0 && ey >= 0 && ex < w && ey < h) ? ey * w + ex : -2;
     }
     const int fx = static_cast<int>(std::floor(ox + len * ca)), fy = static_cast<int>(std::floor(oy + len * sa));
-    if (!origin_in || fx < 1 || fy < 1 || fx >= w - 1 || fy >= h - 1 || stop == -2) {  // 1-cell slack: ties
+    if (!origin_in || fx < 1 || fy < 1 || fx >= w - 1 || fy >= h - 1 || stop == -2) {
       // Slow path near the grid's edge.
       const int ex = stop >= 0 ? stop % w : -1, ey = stop >= 0 ? stop / w : -1;
       traverseGrid(ox, oy, ca, sa, len, [&](int ix, int iy, double) {
         if (ix < 0 || iy < 0 || ix >= w || iy >= h) return false;
         if (ix == ex && iy == ey) return false;
-        const int idx = iy * w + ix;
-        auto& st = stamp_[static_cast<std::size_t>(idx)];
-        if (st != hit_mark && st != free_mark) {
-          st = free_mark;
-          update(idx, miss, changes);
-        }
+        visit(iy * w + ix);
         return true;
       });
       continue;
     }
-    const int step_x = ca > 0 ? 1 : -1, step_y = sa > 0 ? w : -w;
-    const double tdx = ca != 0. ? std::abs(1. / ca) : kInf;
-    const double tdy = sa != 0. ? std::abs(1. / sa) : kInf;
-    double tx = ca != 0. ? ((ca > 0 ? (ix0 + 1 - ox) : (ox - ix0)) * tdx) : kInf;
-    double ty = sa != 0. ? ((sa > 0 ? (iy0 + 1 - oy) : (oy - iy0)) * tdy) : kInf;
-    int idx = iy0 * w + ix0;
-    double t = 0.;
-    while (t <= len && idx != stop) {
-      if (stamp[idx] < free_mark) {  // neither hit nor updated in this scan
-        stamp[idx] = free_mark;
-        if (lo[idx] > lmin) update(idx, miss, changes);
-      }
+    fast_.push_back({ca, sa, len, stop});
+  }
+  // Amanatides-Woo state of a beam in flight: the next cell to visit (idx, already known to be
+  // before the beam's end) and the ray parameters of the next x and y boundaries.
+  const int idx0 = iy0 * w + ix0;
+  auto setup = [&](const FastBeam& f, double& tx, double& ty, double& tdx, double& tdy, int& sx, int& sy) {
+    sx = f.ca > 0 ? 1 : -1;
+    sy = f.sa > 0 ? w : -w;
+    tdx = f.ca != 0. ? std::abs(1. / f.ca) : kInf;
+    tdy = f.sa != 0. ? std::abs(1. / f.sa) : kInf;
+    tx = f.ca != 0. ? ((f.ca > 0 ? (ix0 + 1 - ox) : (ox - ix0)) * tdx) : kInf;
+    ty = f.sa != 0. ? ((f.sa > 0 ? (iy0 + 1 - oy) : (oy - iy0)) * tdy) : kInf;
+  };
+  // The rest of a beam, one cell at a time (as traverseGrid: on a tie the y boundary first).
+  auto finish = [&](double tx, double ty, double tdx, double tdy, int sx, int sy, double len, int idx, int stop) {
+    for (;;) {
+      visit(idx);
+      double t;
       if (tx < ty) {
         t = tx;
         tx += tdx;
-        idx += step_x;
+        idx += sx;
       } else {
         t = ty;
         ty += tdy;
-        idx += step_y;
+        idx += sy;
+      }
+      if (!(t <= len) || idx == stop) return;
+    }
+  };
+  std::size_t next = 0;
+  // Next beam with at least one cell to mark (its first cell is the origin's), or false.
+  auto fetch = [&]() -> const FastBeam* {
+    while (next < fast_.size()) {
+      const FastBeam& f = fast_[next++];
+      if (f.len >= 0. && f.stop != idx0) return &f;
+    }
+    return nullptr;
+  };
+#if defined(__SSE2__)
+  // Two beams at a time in the lanes of SSE2 registers: the step is a compare and masked adds
+  // (the same additions as the scalar step, so the same cells), without a branch per cell.
+  alignas(16) double TX[2], TY[2], TDX[2], TDY[2], LEN[2];
+  alignas(16) std::int64_t IDX[2], SX[2], SY[2];
+  int STOP[2];
+  auto load = [&](int j, const FastBeam& f) {
+    int sx, sy;
+    setup(f, TX[j], TY[j], TDX[j], TDY[j], sx, sy);
+    SX[j] = sx;
+    SY[j] = sy;
+    LEN[j] = f.len;
+    IDX[j] = idx0;
+    STOP[j] = f.stop;
+  };
+  const FastBeam* b0 = fetch();
+  const FastBeam* b1 = b0 ? fetch() : nullptr;
+  if (b0) load(0, *b0);
+  if (b1) load(1, *b1);
+  bool on[2] = {b0 != nullptr, b1 != nullptr};
+  while (on[0] && on[1]) {
+    __m128d tx = _mm_load_pd(TX), ty = _mm_load_pd(TY);
+    const __m128d tdx = _mm_load_pd(TDX), tdy = _mm_load_pd(TDY), len = _mm_load_pd(LEN);
+    __m128i idx = _mm_load_si128(reinterpret_cast<const __m128i*>(IDX));
+    const __m128i sx = _mm_load_si128(reinterpret_cast<const __m128i*>(SX));
+    const __m128i sy = _mm_load_si128(reinterpret_cast<const __m128i*>(SY));
+    int i0 = static_cast<int>(IDX[0]), i1 = static_cast<int>(IDX[1]);
+    const int s0 = STOP[0], s1 = STOP[1];
+    int done;
+    for (;;) {
+      visit(i0);
+      visit(i1);
+      const __m128d m = _mm_cmplt_pd(tx, ty);
+      const __m128d t = _mm_min_pd(tx, ty);  // tx < ty ? tx : ty
+      tx = _mm_add_pd(tx, _mm_and_pd(m, tdx));
+      ty = _mm_add_pd(ty, _mm_andnot_pd(m, tdy));
+      const __m128i mi = _mm_castpd_si128(m);
+      idx = _mm_add_epi64(idx, _mm_or_si128(_mm_and_si128(mi, sx), _mm_andnot_si128(mi, sy)));
+      i0 = static_cast<int>(_mm_cvtsi128_si64(idx));
+      i1 = static_cast<int>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(idx, idx)));
+      done = (_mm_movemask_pd(_mm_cmple_pd(t, len)) ^ 3) | (i0 == s0 ? 1 : 0) | (i1 == s1 ? 2 : 0);
+      if (done) break;
+    }
+    _mm_store_pd(TX, tx);
+    _mm_store_pd(TY, ty);
+    _mm_store_si128(reinterpret_cast<__m128i*>(IDX), idx);
+    for (int j = 0; j < 2; ++j) {
+      if (!(done & (1 << j))) continue;
+      const FastBeam* f = fetch();
+      if (f) {
+        load(j, *f);
+      } else {
+        on[j] = false;
       }
     }
+  }
+  for (int j = 0; j < 2; ++j)
+    if (on[j]) finish(TX[j], TY[j], TDX[j], TDY[j], static_cast<int>(SX[j]), static_cast<int>(SY[j]), LEN[j],
+                      static_cast<int>(IDX[j]), STOP[j]);
+#endif
+  while (const FastBeam* f = fetch()) {
+    double tx, ty, tdx, tdy;
+    int sx, sy;
+    setup(*f, tx, ty, tdx, tdy, sx, sy);
+    finish(tx, ty, tdx, tdy, sx, sy, f->len, idx0, f->stop);
   }
   const auto hitv = static_cast<float>(params_.logodds_hit);
   for (int idx : hits_) update(idx, hitv, changes);

@@ -42,6 +42,11 @@ class OccupancyMapper {
   std::vector<std::uint32_t> stamp_;  ///< scan id of the last update of a cell
   std::vector<int> hits_;
   std::vector<double> cos_, sin_;  ///< beam directions of the last scan layout at yaw 0
+  struct FastBeam {
+    double ca, sa, len;  ///< direction, length [cells]
+    int stop;            ///< its hit cell, -1 none
+  };
+  std::vector<FastBeam> fast_;  ///< scratch: beams traversed without bounds checks
   std::uint32_t scan_id_{0};
 };
 
