@@ -51,6 +51,7 @@ struct MapMerger::Slot {
   cv::Rect roi;
   cv::Mat state;     ///< CV_8U states over roi
   cv::Mat log_odds;  ///< CV_32F over roi (FusionMode::LogOdds only)
+  std::vector<map2d::TileStamp> seen_tiles;  ///< the map's tile stamps when last warped (tiled)
   bool rewarped{false};
   bool in_merge{false};
 
@@ -91,9 +92,7 @@ MapMerger::MapMerger(MergeParams params) : params_(std::move(params)) {
   } else {
     grid_ = map2d::GridInfo{0, 0, params_.resolution, params_.anchor_x, params_.anchor_y};
   }
-  merged_ = map2d::Map2D(grid_);
-  cleaned_ = map2d::Map2D(grid_);
-  state_ = cv::Mat(grid_.height, grid_.width, CV_8U, cv::Scalar(kStateUnknown));
+  resetGrid();
   result_.map = &merged_;
   result_.cleaned = params_.cleanup.enabled ? &cleaned_ : nullptr;
 }
@@ -217,22 +216,64 @@ bool MapMerger::updateGrid() {
   g.validate("merged grid (robot maps placed too far apart?)");
   grid_ = g;
   ++grid_version_;
-  merged_ = map2d::Map2D(grid_);
-  cleaned_ = map2d::Map2D(grid_);
-  state_ = cv::Mat(grid_.height, grid_.width, CV_8U, cv::Scalar(kStateUnknown));
+  resetGrid();
   return true;
 }
 
-bool MapMerger::refreshLayer(Slot& s, bool force) {
+void MapMerger::resetGrid() {
+  merged_ = map2d::Map2D(grid_);
+  cleaned_ = map2d::Map2D(grid_);
+  state_ = cv::Mat(grid_.height, grid_.width, CV_8U, cv::Scalar(kStateUnknown));
+  cleaned_state_ = state_.clone();
+  constexpr int t = map2d::Map2D::kTileSize;
+  tiles_x_ = (grid_.width + t - 1) / t;
+  tiles_y_ = (grid_.height + t - 1) / t;
+  dirty_.assign(static_cast<std::size_t>(tiles_x_) * tiles_y_, 0);
+  removed_.assign(dirty_.size(), 0);
+}
+
+cv::Rect MapMerger::tileRect(int tx, int ty) const {
+  constexpr int t = map2d::Map2D::kTileSize;
+  return cv::Rect(tx * t, ty * t, t, t) & cv::Rect(0, 0, grid_.width, grid_.height);
+}
+
+bool MapMerger::tiledLayer(const map2d::Map2D& m) const {
+  return params_.fusion == FusionMode::Max && grid_.resolution / m.resolution() <= 1.01;
+}
+
+std::vector<cv::Rect> MapMerger::tilesIn(const cv::Rect& area) const {
+  std::vector<cv::Rect> rects;
+  if (area.empty()) return rects;
+  constexpr int t = map2d::Map2D::kTileSize;
+  for (int ty = area.y / t; ty <= (area.y + area.height - 1) / t; ++ty)
+    for (int tx = area.x / t; tx <= (area.x + area.width - 1) / t; ++tx)
+      rects.push_back(tileRect(tx, ty) & area);
+  return rects;
+}
+
+MapMerger::Refresh MapMerger::refreshLayer(Slot& s, bool force) {
   const map2d::Map2D& m = *s.input.map;
-  const bool valid = s.cached && !force && !s.force && s.cached_map == &m &&
-                     s.cached_rev == m.revision() && sameInfo(s.cached_info, m.info()) &&
-                     s.cached_lo == s.input.log_odds.get() && samePose(s.cached_pose, *s.pose) &&
-                     s.cached_grid_version == grid_version_;
-  if (valid) return false;
+  const bool same_frame = s.cached && !force && !s.force && sameInfo(s.cached_info, m.info()) &&
+                          s.cached_lo == s.input.log_odds.get() && samePose(s.cached_pose, *s.pose) &&
+                          s.cached_grid_version == grid_version_;
+  if (same_frame && s.cached_map == &m && s.cached_rev == m.revision()) return Refresh::None;
+  if (same_frame) {
+    const std::optional<std::size_t> tiles = partialRefresh(s);
+    if (tiles) {
+      s.cached_map = &m;
+      s.cached_rev = m.revision();
+      return *tiles > 0 ? Refresh::Partial : Refresh::None;
+    }
+  }
   checkLogOdds(static_cast<std::size_t>(&s - slots_.data()), s.input);
   s.roi = coveredRect(m.info(), *s.pose, grid_);
-  if (!s.roi.empty() && !m.empty()) {
+  s.seen_tiles.clear();
+  if (!s.roi.empty() && !m.empty() && tiledLayer(m)) {
+    s.state.create(s.roi.size(), CV_8U);
+    warpStatesInto(m, *s.pose, grid_, s.roi, tilesIn(s.roi), s.state);
+    s.log_odds.release();
+    s.seen_tiles = m.tileStamps();
+  } else if (!s.roi.empty() && !m.empty()) {
     const cv::Mat src = toStateImage(m);
     s.state = warpToGrid(src, m.info(), *s.pose, grid_, s.roi);
     if (params_.fusion == FusionMode::LogOdds) {
@@ -259,7 +300,47 @@ bool MapMerger::refreshLayer(Slot& s, bool force) {
   s.cached_lo = s.input.log_odds.get();
   s.cached_pose = *s.pose;
   s.cached_grid_version = grid_version_;
-  return true;
+  return Refresh::Full;
+}
+
+std::optional<std::size_t> MapMerger::partialRefresh(Slot& s) {
+  const map2d::Map2D& m = *s.input.map;
+  const std::vector<map2d::TileStamp>& now = m.tileStamps();
+  if (!tiledLayer(m) || s.roi.empty() || s.seen_tiles.size() != now.size()) return std::nullopt;
+  // Merged tiles under the map tiles that changed since the layer was warped.
+  constexpr int t = map2d::Map2D::kTileSize;
+  std::vector<std::uint8_t> mark(dirty_.size(), 0);
+  for (int ty = 0; ty < m.tilesY(); ++ty) {
+    for (int tx = 0; tx < m.tilesX(); ++tx) {
+      const std::size_t k = static_cast<std::size_t>(ty) * m.tilesX() + tx;
+      if (now[k] == s.seen_tiles[k]) continue;
+      map2d::GridInfo sub = m.info();
+      sub.origin_x += tx * t * sub.resolution;
+      sub.origin_y += ty * t * sub.resolution;
+      sub.width = std::min(t, m.width() - tx * t);
+      sub.height = std::min(t, m.height() - ty * t);
+      const cv::Rect area = coveredRect(sub, *s.pose, grid_) & s.roi;
+      if (area.empty()) continue;
+      for (int gy = area.y / t; gy <= (area.y + area.height - 1) / t; ++gy)
+        for (int gx = area.x / t; gx <= (area.x + area.width - 1) / t; ++gx)
+          mark[static_cast<std::size_t>(gy) * tiles_x_ + gx] = 1;
+    }
+  }
+  std::vector<cv::Rect> rects;
+  for (int gy = 0; gy < tiles_y_; ++gy) {
+    for (int gx = 0; gx < tiles_x_; ++gx) {
+      const std::size_t k = static_cast<std::size_t>(gy) * tiles_x_ + gx;
+      if (!mark[k]) continue;
+      // The same pieces as the full warp (tilesIn(roi)), so a tile reads the same either way.
+      const cv::Rect r = tileRect(gx, gy) & s.roi;
+      if (r.empty()) continue;
+      rects.push_back(r);
+      dirty_[k] = 1;
+    }
+  }
+  warpStatesInto(m, *s.pose, grid_, s.roi, rects, s.state);
+  s.seen_tiles = now;
+  return rects.size();
 }
 
 void MapMerger::compose(cv::Mat& state, std::optional<std::size_t> exclude) const {
@@ -324,7 +405,7 @@ void MapMerger::estimatePending(double time_s) {
       const bool grew = updateGrid();
       bool changed_any = false;
       for (Slot& o : slots_) {
-        if (o.in_merge && refreshLayer(o, grew)) {
+        if (o.in_merge && refreshLayer(o, grew) != Refresh::None) {
           o.rewarped = true;
           changed_any = true;
         }
@@ -340,51 +421,158 @@ const MergeResult& MapMerger::merge(double time_s) {
   updatePoses();
   const std::uint64_t grid_before = grid_version_;
   updateGrid();
-  std::size_t rewarped = 0;
+  std::fill(dirty_.begin(), dirty_.end(), 0);
   bool layers_changed = false;
+  bool full = false;  // recompose the whole grid (else only the dirty_ tiles)
   // Place every robot with a transform.
   for (Slot& s : slots_) {
     s.rewarped = false;
     const bool was_in = s.in_merge;
     s.in_merge = s.set && s.pose.has_value() && s.input.map != nullptr;
-    if (s.in_merge && refreshLayer(s, false)) {
-      s.rewarped = true;
-      ++rewarped;
+    if (s.in_merge) {
+      const Refresh r = refreshLayer(s, false);
+      s.rewarped = r != Refresh::None;
+      full = full || r == Refresh::Full;
     }
+    if (was_in != s.in_merge) full = true;
     if (s.rewarped || was_in != s.in_merge) layers_changed = true;
   }
   if (layers_changed) ++anchored_version_;
   // Estimate the robots that have no transform yet (and re-estimate the estimated ones).
   const std::uint64_t anchored_before = anchored_version_;
   estimatePending(time_s);
-  if (anchored_version_ != anchored_before) layers_changed = true;
+  if (anchored_version_ != anchored_before) layers_changed = full = true;
   for (Slot& s : slots_) {
     if (s.in_merge && s.cached_grid_version != grid_version_) {  // the grid grew meanwhile
       refreshLayer(s, true);
       s.rewarped = true;
     }
   }
-  rewarped = 0;
+  std::size_t rewarped = 0;
   for (const Slot& s : slots_) rewarped += s.rewarped;
   const bool grid_changed = grid_version_ != grid_before;
+  full = full || grid_changed;
 
   result_.changed_cells = 0;
-  if (layers_changed || grid_changed) {
-    compose(state_, std::nullopt);
-    stateToOccupancy(state_, buffer_);
-    result_.changed_cells = merged_.assign(buffer_);
-    if (params_.cleanup.enabled) {
-      cv::Mat cleaned = state_.clone();
-      result_.cleanup_removed = cleanupStateImage(cleaned, params_.cleanup);
-      stateToOccupancy(cleaned, buffer_);
-      cleaned_.assign(buffer_);
-    }
+  result_.recomposed_tiles = 0;
+  result_.full = false;
+  if (full) {
+    writeFull();
+  } else if (layers_changed) {
+    writeTiles();
   }
   result_.rewarped = rewarped;
   result_.grid_changed = grid_changed;
   result_.time = time_s;
   publish(grid_changed);
   return result_;
+}
+
+void MapMerger::writeFull() {
+  compose(state_, std::nullopt);
+  stateToOccupancy(state_, buffer_);
+  result_.changed_cells = merged_.assign(buffer_);
+  if (params_.cleanup.enabled) {
+    state_.copyTo(cleaned_state_);
+    cleanupStateImage(cleaned_state_, params_.cleanup);
+    stateToOccupancy(cleaned_state_, buffer_);
+    cleaned_.assign(buffer_);
+    countRemoved(std::vector<std::uint8_t>(dirty_.size(), 1));
+  }
+  result_.recomposed_tiles = dirty_.size();
+  result_.full = true;
+}
+
+namespace {
+
+/// Write the states of `area` of a state image into a map; returns the cells that changed.
+std::size_t writeArea(const cv::Mat& state, const cv::Rect& area, map2d::Map2D& map) {
+  static constexpr map2d::Cell kCells[3] = {map2d::Cell::Unknown, map2d::Cell::Free,
+                                            map2d::Cell::Occupied};
+  std::size_t changed = 0;
+  for (int y = area.y; y < area.y + area.height; ++y) {
+    const std::uint8_t* row = state.ptr<std::uint8_t>(y);
+    for (int x = area.x; x < area.x + area.width; ++x) {
+      const map2d::Cell c = kCells[std::min<std::uint8_t>(row[x], 2)];
+      if (map.cellUnchecked(x, y) != c) changed += map.set(x, y, c);
+    }
+  }
+  return changed;
+}
+
+}  // namespace
+
+void MapMerger::writeTiles() {
+  // Recompose and write the dirty tiles.
+  std::size_t n = 0;
+  for (int ty = 0; ty < tiles_y_; ++ty) {
+    for (int tx = 0; tx < tiles_x_; ++tx) {
+      if (!dirty_[static_cast<std::size_t>(ty) * tiles_x_ + tx]) continue;
+      const cv::Rect r = tileRect(tx, ty);
+      cv::Mat dst = state_(r);
+      dst.setTo(cv::Scalar(kStateUnknown));
+      for (const Slot& s : slots_) {
+        if (!s.in_merge || s.roi.empty()) continue;
+        const cv::Rect part = r & s.roi;
+        if (part.empty()) continue;
+        cv::Mat d = state_(part);
+        cv::max(d, s.state(part - s.roi.tl()), d);
+      }
+      result_.changed_cells += writeArea(state_, r, merged_);
+      ++n;
+    }
+  }
+  result_.recomposed_tiles = n;
+  if (!params_.cleanup.enabled || n == 0) return;
+  // Clean around each horizontal run of dirty tiles. A changed cell changes the opening within
+  // `reach` cells, and the opening of a window is exact `reach` cells inside its edges.
+  const int reach = 2 * params_.cleanup.iterations * (params_.cleanup.kernel_size / 2);
+  const cv::Rect image(0, 0, grid_.width, grid_.height);
+  std::vector<std::uint8_t> recount(dirty_.size(), 0);
+  constexpr int t = map2d::Map2D::kTileSize;
+  for (int ty = 0; ty < tiles_y_; ++ty) {
+    for (int tx = 0; tx < tiles_x_; ++tx) {
+      if (!dirty_[static_cast<std::size_t>(ty) * tiles_x_ + tx]) continue;
+      int end = tx;
+      while (end + 1 < tiles_x_ && dirty_[static_cast<std::size_t>(ty) * tiles_x_ + end + 1]) ++end;
+      const cv::Rect run = tileRect(tx, ty) | tileRect(end, ty);
+      const cv::Rect out = cv::Rect(run.x - reach, run.y - reach, run.width + 2 * reach,
+                                    run.height + 2 * reach) & image;
+      const cv::Rect in = cv::Rect(out.x - reach, out.y - reach, out.width + 2 * reach,
+                                   out.height + 2 * reach) & image;
+      cv::Mat window = state_(in).clone();
+      cleanupStateImage(window, params_.cleanup);
+      window(out - in.tl()).copyTo(cleaned_state_(out));
+      writeArea(cleaned_state_, out, cleaned_);
+      for (int gy = out.y / t; gy <= (out.y + out.height - 1) / t; ++gy)
+        for (int gx = out.x / t; gx <= (out.x + out.width - 1) / t; ++gx)
+          recount[static_cast<std::size_t>(gy) * tiles_x_ + gx] = 1;
+      tx = end;
+    }
+  }
+  countRemoved(recount);
+}
+
+void MapMerger::countRemoved(const std::vector<std::uint8_t>& tiles) {
+  std::size_t total = 0;
+  for (int ty = 0; ty < tiles_y_; ++ty) {
+    for (int tx = 0; tx < tiles_x_; ++tx) {
+      const std::size_t k = static_cast<std::size_t>(ty) * tiles_x_ + tx;
+      if (tiles[k]) {
+        const cv::Rect r = tileRect(tx, ty);
+        std::size_t n = 0;
+        for (int y = r.y; y < r.y + r.height; ++y) {
+          const std::uint8_t* a = state_.ptr<std::uint8_t>(y);
+          const std::uint8_t* c = cleaned_state_.ptr<std::uint8_t>(y);
+          for (int x = r.x; x < r.x + r.width; ++x)
+            n += a[x] == kStateFree && c[x] == kStateUnknown;
+        }
+        removed_[k] = n;
+      }
+      total += removed_[k];
+    }
+  }
+  result_.cleanup_removed = total;
 }
 
 void MapMerger::publish(bool /*grid_changed*/) {

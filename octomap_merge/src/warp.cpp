@@ -9,19 +9,30 @@
 
 namespace tmrrt::octomap_merge {
 
-cv::Mat toStateImage(const map2d::Map2D& map) {
-  cv::Mat state(map.height(), map.width(), CV_8U);
-  if (map.empty()) return state;
+namespace {
+
+/// OccupancyGrid value read as uint8 (-1 = 255, 0, 100) -> state.
+const cv::Mat& occupancyToStateLut() {
   static const cv::Mat lut = [] {
     cv::Mat l(1, 256, CV_8U, cv::Scalar(kStateUnknown));
     l.at<std::uint8_t>(0) = kStateFree;        // 0 = free
     l.at<std::uint8_t>(100) = kStateOccupied;  // 100 = occupied, 255 (= -1) unknown
     return l;
   }();
-  // The raster is int8 (-1 / 0 / 100); read it as uint8 through a header without copying.
-  const cv::Mat raster(map.height(), map.width(), CV_8U,
-                       const_cast<std::int8_t*>(map.raster().data()));
-  cv::LUT(raster, lut, state);
+  return lut;
+}
+
+/// The raster is int8 (-1 / 0 / 100); read it as uint8 through a header without copying.
+cv::Mat rasterHeader(const map2d::Map2D& map) {
+  return cv::Mat(map.height(), map.width(), CV_8U, const_cast<std::int8_t*>(map.raster().data()));
+}
+
+}  // namespace
+
+cv::Mat toStateImage(const map2d::Map2D& map) {
+  cv::Mat state(map.height(), map.width(), CV_8U);
+  if (map.empty()) return state;
+  cv::LUT(rasterHeader(map), occupancyToStateLut(), state);
   return state;
 }
 
@@ -114,6 +125,24 @@ cv::Mat warpToGrid(const cv::Mat& src_image, const map2d::GridInfo& src, const P
                  roi.size(), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT,
                  cv::Scalar(border));
   return out;
+}
+
+void warpStatesInto(const map2d::Map2D& src, const Pose2D& dst_from_src, const map2d::GridInfo& dst,
+                    const cv::Rect& roi, const std::vector<cv::Rect>& rects, cv::Mat& layer) {
+  CV_Assert(layer.type() == CV_8U && layer.rows == roi.height && layer.cols == roi.width);
+  const cv::Mat raster = rasterHeader(src);
+  for (const cv::Rect& r : rects) {
+    CV_Assert((r & roi) == r);
+    cv::Mat part = layer(r - roi.tl());  // a header: warpAffine writes into the layer
+    if (src.empty()) {
+      part.setTo(cv::Scalar(kStateUnknown));
+      continue;
+    }
+    cv::warpAffine(raster, part, cv::Mat(dstToSrcMatrix(src.info(), dst_from_src, dst, r.x, r.y)),
+                   r.size(), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT,
+                   cv::Scalar(255));  // 255 = -1 = unknown
+    cv::LUT(part, occupancyToStateLut(), part);
+  }
 }
 
 }  // namespace tmrrt::octomap_merge

@@ -1,5 +1,6 @@
 #include "tmrrt/octomap_merge/map_merger.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -141,6 +142,67 @@ TEST(MapMerger, IncrementalReWarpsOnlyChangedMaps) {
   EXPECT_EQ(r.map->get(*r.map->worldToCell(1.5 + std::cos(0.3) * 1.025 - std::sin(0.3) * 1.025,
                                            std::sin(0.3) * 1.025 + std::cos(0.3) * 1.025)),
             Cell::Occupied);
+}
+
+// The tile-wise incremental merge (changed map tiles only) gives exactly what a fresh merger
+// computes from the same maps: merged map, cleaned map and the count of removed cells.
+TEST(MapMerger, IncrementalTilesMatchAFullMerge) {
+  struct Robot {
+    GridInfo info;
+    Pose2D pose;
+  };
+  const std::vector<Robot> robots = {{{300, 260, 0.05, 0.0, 0.0}, {0.0, 0.0, 0.0}},
+                                     {{280, 240, 0.05, -1.0, 0.5}, {4.0, 1.5, 37. * M_PI / 180.}},
+                                     {{150, 130, 0.10, 0.0, 0.0}, {-2.0, 3.0, M_PI / 2.}}};
+  std::vector<std::shared_ptr<Map2D>> maps;
+  for (const Robot& r : robots)
+    maps.push_back(std::make_shared<Map2D>(
+        testing::fromState(testing::roomsState(r.info.width, r.info.height), r.info)));
+  MergeParams p;  // a growing grid, max fusion, cleanup on
+  MapMerger incremental(p);
+  auto feed = [&](MapMerger& m) {
+    for (std::size_t i = 0; i < maps.size(); ++i) m.setRobot(i, maps[i], robots[i].pose);
+  };
+  feed(incremental);
+  ASSERT_TRUE(incremental.merge(0.).full);
+  std::uint32_t rng = 12345;
+  auto next = [&rng](int n) {
+    rng = rng * 1664525u + 1013904223u;
+    return static_cast<int>((rng >> 8) % static_cast<std::uint32_t>(n));
+  };
+  for (int step = 1; step <= 12; ++step) {
+    SCOPED_TRACE("step " + std::to_string(step));
+    const std::size_t k = static_cast<std::size_t>(step) % maps.size();
+    // A published snapshot: copy, then change a patch (walls, free leaks, unknown specks).
+    auto changed = std::make_shared<Map2D>(*maps[k]);
+    const int cx = next(changed->width()), cy = next(changed->height());
+    for (int n = 0; n < 300; ++n) {
+      const int x = std::clamp(cx + next(41) - 20, 0, changed->width() - 1);
+      const int y = std::clamp(cy + next(41) - 20, 0, changed->height() - 1);
+      const int v = next(3);
+      changed->set(x, y, v == 0 ? Cell::Free : v == 1 ? Cell::Occupied : Cell::Unknown);
+    }
+    for (int x = 0; x < 30; ++x)  // a one-cell free leak
+      changed->set(std::min(cx + x, changed->width() - 1), cy, Cell::Free);
+    maps[k] = changed;
+    feed(incremental);
+    const MergeResult& a = incremental.merge(step);
+    EXPECT_FALSE(a.full);
+    EXPECT_GT(a.recomposed_tiles, 0u);
+    EXPECT_EQ(a.rewarped, 1u);
+    MapMerger fresh(p);
+    feed(fresh);
+    const MergeResult& b = fresh.merge(step);
+    ASSERT_EQ(a.map->info().width, b.map->info().width);
+    ASSERT_EQ(a.map->info().height, b.map->info().height);
+    EXPECT_LT(a.recomposed_tiles, b.recomposed_tiles);
+    EXPECT_TRUE(a.map->raster() == b.map->raster());
+    EXPECT_TRUE(a.cleaned->raster() == b.cleaned->raster());
+    EXPECT_EQ(a.cleanup_removed, b.cleanup_removed);
+  }
+  // Nothing changed: nothing recomposed.
+  feed(incremental);
+  EXPECT_EQ(incremental.merge(20.).recomposed_tiles, 0u);
 }
 
 TEST(MapMerger, MergedOriginIsStableAsMapsGrow) {

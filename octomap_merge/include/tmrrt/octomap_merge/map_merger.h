@@ -8,9 +8,13 @@
 // point never changes its merged cell. See doc/octomap_merge.md.
 //
 // Incremental: each robot's warped layer is cached; merge() re-warps only robots whose map
-// (pointer, revision() or geometry), log-odds layer pointer or transform changed, recomposes the
-// layers (a per-cell max or sum over each layer's bounding box) and writes the result through
-// Map2D::assign, so only changed cells touch the OcTree.
+// (pointer, revision() or geometry), log-odds layer pointer or transform changed. With max fusion
+// and a robot map no finer than the merged grid, a robot whose geometry and transform stayed
+// re-warps only the merged tiles (Map2D::kTileSize cells square) under the tiles of its map whose
+// TileStamp changed, and only those merged tiles are recomposed, written and cleaned (the cleanup
+// window around them is exact: an opening reaches 2 * iterations * (kernel_size / 2) cells).
+// Anything else (first merge, new transform, grid growth, log-odds fusion) recomposes the whole
+// grid. Either way only changed cells are written to the merged Map2Ds.
 //
 // Not thread-safe: the caller must not write the robots' maps while merge() runs.
 #pragma once
@@ -75,7 +79,9 @@ struct MergeResult {
   const map2d::Map2D* cleaned{nullptr};  ///< cleaned merged map; nullptr when cleanup is off
   std::vector<RobotStatus> robots;       ///< one per robot slot, index = robot
   std::vector<std::size_t> left_out;     ///< robots not in the merged map (see their reason)
-  std::size_t rewarped{0};               ///< layers re-warped in this merge
+  std::size_t rewarped{0};               ///< layers re-warped (wholly or in part) in this merge
+  std::size_t recomposed_tiles{0};       ///< merged tiles recomposed (all of them on a full merge)
+  bool full{false};                      ///< the whole grid was recomposed
   std::size_t changed_cells{0};          ///< merged cells that changed
   std::size_t cleanup_removed{0};        ///< free cells the cleanup turned unknown
   bool grid_changed{false};              ///< the merged grid grew (the maps were rebuilt)
@@ -118,11 +124,21 @@ class MapMerger {
 
  private:
   struct Slot;
+  enum class Refresh { None, Partial, Full };
   void updatePoses();
   void estimatePending(double time_s);
   bool updateGrid();
-  bool refreshLayer(Slot& s, bool force);
+  void resetGrid();
+  Refresh refreshLayer(Slot& s, bool force);
+  /// Re-warp the merged tiles under the changed tiles of s's map; nullopt if s needs a full warp.
+  std::optional<std::size_t> partialRefresh(Slot& s);
+  bool tiledLayer(const map2d::Map2D& m) const;
+  std::vector<cv::Rect> tilesIn(const cv::Rect& area) const;
   void compose(cv::Mat& state, std::optional<std::size_t> exclude) const;
+  void writeFull();
+  void writeTiles();
+  void countRemoved(const std::vector<std::uint8_t>& tiles);
+  cv::Rect tileRect(int tx, int ty) const;
   void publish(bool grid_changed);
 
   MergeParams params_;
@@ -132,6 +148,10 @@ class MapMerger {
   std::uint64_t anchored_version_{0};  ///< bumps whenever a merged layer changes
   bool reference_frame_{false};        ///< the world is a reference robot's map frame
   cv::Mat state_;                      ///< composed merged states
+  cv::Mat cleaned_state_;              ///< state_ after the cleanup (cleanup enabled only)
+  int tiles_x_{0}, tiles_y_{0};        ///< merged grid tiles
+  std::vector<std::uint8_t> dirty_;    ///< merged tiles to recompose in this merge
+  std::vector<std::size_t> removed_;   ///< per merged tile: free cells the cleanup removed
   std::vector<std::int8_t> buffer_;
   map2d::Map2D merged_;
   map2d::Map2D cleaned_;

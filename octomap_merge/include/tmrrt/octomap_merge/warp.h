@@ -47,4 +47,14 @@ cv::Matx23d dstToSrcMatrix(const map2d::GridInfo& src, const Pose2D& dst_from_sr
 cv::Mat warpToGrid(const cv::Mat& src_image, const map2d::GridInfo& src, const Pose2D& dst_from_src,
                    const map2d::GridInfo& dst, const cv::Rect& roi, double border = 0.);
 
+/// Nearest-neighbour warp of a map's cell states into parts of a layer, without converting the
+/// whole map: `layer` is the CV_8U state image over `roi` of the dst grid, and every rectangle of
+/// `rects` (dst grid cells, inside `roi`) is resampled from `src`'s raster with the matrix of
+/// dstToSrcMatrix() for that rectangle's corner. Warping a layer rectangle by rectangle on a fixed
+/// tiling gives the same pixels whichever subset of the tiles is redone, which is what the
+/// incremental merge relies on. Cells outside src read unknown. Requires src no finer than dst
+/// (no footprint max-filter here; warpToGrid() does that).
+void warpStatesInto(const map2d::Map2D& src, const Pose2D& dst_from_src, const map2d::GridInfo& dst,
+                    const cv::Rect& roi, const std::vector<cv::Rect>& rects, cv::Mat& layer);
+
 }  // namespace tmrrt::octomap_merge
