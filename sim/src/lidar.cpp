@@ -45,6 +45,91 @@ double castRay(const World& world, double ox, double oy, double dx, double dy, d
   return std::numeric_limits<double>::infinity();
 }
 
+namespace {
+
+/// castRay for many rays at once, in waves: each wave makes one sphere-tracing jump of every ray
+/// in flight (independent iterations without a data-dependent branch, so that the latency of one
+/// ray's clearance read overlaps the others'), then runs the traversal bursts of the rays that came
+/// too close to a wall. Every ray takes the same steps as castRay, so the results agree bit for bit.
+class RayCaster {
+ public:
+  void cast(const World& world, double ox, double oy, const double* dxs, const double* dys, int n, double max_t,
+            double* out) {
+    constexpr double kNear = 2.;
+    constexpr int kBurst = 6;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    const double inv_res = 1. / world.resolution();
+    const auto un = static_cast<std::size_t>(n);
+    t_.assign(un, 0.);
+    px_.resize(un);
+    py_.resize(un);
+    live_.resize(un);
+    near_.resize(un);
+    for (int i = 0; i < n; ++i) live_[static_cast<std::size_t>(i)] = i;
+    std::size_t nlive = un;
+    while (nlive > 0) {
+      // Jumps: rays still farther than kNear from any wall advance; the others go to a burst.
+      std::size_t keep = 0, nnear = 0;
+      for (std::size_t k = 0; k < nlive; ++k) {
+        const int r = live_[k];
+        const auto ur = static_cast<std::size_t>(r);
+        const double t = t_[ur];
+        if (!(t <= max_t)) {
+          out[r] = kInf;
+          continue;
+        }
+        const double px = ox + t * dxs[r], py = oy + t * dys[r];
+        const double safe =
+            world.clearance(static_cast<int>(std::floor(px)), static_cast<int>(std::floor(py))) * inv_res - M_SQRT2;
+        const bool jump = safe >= kNear;
+        t_[ur] = t + (jump ? safe : 0.);  // t + 0 is t
+        px_[ur] = px;
+        py_[ur] = py;
+        live_[keep] = r;
+        near_[nnear] = r;
+        keep += jump;
+        nnear += !jump;
+      }
+      // Bursts: traverseGrid(px, py, dx, dy, max_t - t) for kBurst cells at most.
+      for (std::size_t k = 0; k < nnear; ++k) {
+        const int r = near_[k];
+        const auto ur = static_cast<std::size_t>(r);
+        const double t = t_[ur];
+        int left = kBurst;
+        double t_end = -1.;
+        bool blocked = false;
+        traverseGrid(px_[ur], py_[ur], dxs[r], dys[r], max_t - t, [&](int ix, int iy, double tl) {
+          if (world.blocked(ix, iy)) {
+            t_end = tl;
+            blocked = true;
+            return false;
+          }
+          if (left-- == 0) {
+            t_end = tl;
+            return false;
+          }
+          return true;
+        });
+        if (blocked) {
+          out[r] = t + t_end;
+        } else if (t_end < 0.) {
+          out[r] = kInf;  // reached max_t
+        } else {
+          t_[ur] = t + t_end;
+          live_[keep++] = r;
+        }
+      }
+      nlive = keep;
+    }
+  }
+
+ private:
+  std::vector<double> t_, px_, py_;
+  std::vector<int> live_, near_;
+};
+
+}  // namespace
+
 Lidar::Lidar(const LidarParams& params) : params_(params) {
   for (int i = 0; i < params_.beams; ++i) {
     cos_.push_back(std::cos(2. * M_PI * i / params_.beams));
@@ -71,12 +156,19 @@ void Lidar::scan(const World& world, const Pose2D& pose, const std::vector<Disc>
   }
   const double cy = std::cos(pose.yaw), sy = std::sin(pose.yaw);
   std::normal_distribution<double> noise(0., params_.range_noise_std);
+  std::vector<double> dxs(static_cast<std::size_t>(n)), dys(dxs.size()), t_hits(dxs.size());
+  for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
+    dxs[k] = cy * cos_[k] - sy * sin_[k];
+    dys[k] = sy * cos_[k] + cy * sin_[k];
+  }
+  thread_local RayCaster caster;
+  caster.cast(world, ox, oy, dxs.data(), dys.data(), n, max_t, t_hits.data());
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const double dx = cy * cos_[k] - sy * sin_[k], dy = sy * cos_[k] + cy * sin_[k];
+    const double dx = dxs[k], dy = dys[k];
     double range = params_.range_max;
     bool hit = false;
-    const double t_hit = castRay(world, ox, oy, dx, dy, max_t);
+    const double t_hit = t_hits[k];
     if (t_hit <= max_t) {
       range = t_hit * res;
       hit = true;
