@@ -1,9 +1,12 @@
 // sim_benchmark: simulated seconds per wall second of whole exploration episodes driven by the
 // nearest-frontier picker. Prints one JSON object keyed by scenario ("3_map_b", "10_willow_full").
 // Usage: sim_benchmark [scenario ...]   (default: all); env TMRRT_SIM_SEED overrides the seed.
+// "speedup" is simulated s per wall s of the episode (setup excluded); "cpu_speedup" divides by the
+// episode's CPU time instead, which on a shared machine does not count waiting for a core.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -37,8 +40,12 @@ int main(int argc, char** argv) {
       Scenario sc = makeScenario(c.map, std::string(TMRRT_SOURCE_DIR) + "/maps", c.robots, "close", base);
       Simulation sim(sc.world, sc.config, seed);
       const auto t1 = std::chrono::steady_clock::now();
+      const std::clock_t c1 = std::clock();
       runFrontierEpisode(sim);
+      const std::clock_t c2 = std::clock();
       const auto t2 = std::chrono::steady_clock::now();
+      // CPU time of the episode: on a shared machine the wall time also counts waiting for a core.
+      const double cpu = static_cast<double>(c2 - c1) / CLOCKS_PER_SEC;
       const double setup = std::chrono::duration<double>(t1 - t0).count();
       const double wall = std::chrono::duration<double>(t2 - t1).count();
       const auto m = sim.metrics();
@@ -47,12 +54,12 @@ int main(int argc, char** argv) {
         plans += sim.robot(r).navigator.plans();
         expanded += sim.robot(r).navigator.expanded();
       }
-      char buf[640];
+      char buf[704];
       std::snprintf(buf, sizeof buf,
-                    "%s\n  \"%s\": {\"speedup\": %.1f, \"sim_time\": %.2f, \"wall_time\": %.3f, \"setup_time\": %.3f, "
+                    "%s\n  \"%s\": {\"speedup\": %.1f, \"sim_time\": %.2f, \"wall_time\": %.3f, \"cpu_time\": %.3f, \"cpu_speedup\": %.1f, \"setup_time\": %.3f, "
                     "\"coverage\": %.4f, \"t90\": %.2f, \"t99\": %.2f, \"lower_bound\": %.2f, \"total_distance\": %.2f, "
                     "\"goals_sent\": %zu, \"goals_aborted\": %zu, \"plans\": %zu, \"expanded_per_plan\": %zu, \"done\": %s}",
-                    first ? "" : ",", c.key.c_str(), sim.time() / wall, sim.time(), wall, setup, m.coverage, m.t90,
+                    first ? "" : ",", c.key.c_str(), sim.time() / wall, sim.time(), wall, cpu, cpu > 0. ? sim.time() / cpu : 0., setup, m.coverage, m.t90,
                     m.t99, m.lower_bound, m.total_distance, m.goals_sent, m.goals_aborted, plans, plans ? expanded / plans : 0,
                     sim.done() ? "true" : "false");
       std::cout << buf << std::flush;
