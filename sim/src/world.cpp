@@ -139,7 +139,13 @@ std::vector<Pose2D> defaultStarts(const World& world, const std::string& map_yam
     if (it != sets.end() && it->second.size() >= count)
       return {it->second.begin(), it->second.begin() + static_cast<std::ptrdiff_t>(count)};
   }
-  const auto comp = largestFreeComponent(world, radius);
+  // Starts lie in the largest region that leaves room around the footprint: the navigator's
+  // lethal radius is robot radius + inflation_margin (0.08 m by default), so a start that only
+  // clears the footprint can sit in a spot no plan leaves (seen on willow-full, whose
+  // farthest-point starts ended in the tips of narrow passages).
+  constexpr double kStartMargin = 0.15;  // [m]
+  auto comp = largestFreeComponent(world, radius + kStartMargin);
+  if (comp.empty()) comp = largestFreeComponent(world, radius);
   if (comp.empty()) throw std::invalid_argument("world '" + world.name() + "': no collision-free cell for a start");
   const int w = world.width();
   auto pos = [&](int idx) { return world.truth().cellToWorld(idx % w, idx / w); };
