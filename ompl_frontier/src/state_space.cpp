@@ -17,6 +17,21 @@ Box2 mapBox(const map2d::Map2D& map) {
 }
 
 std::optional<Box2> knownBox(const map2d::Map2D& map) {
+  // Every detector of a pipeline asks for the same map in a cycle: remember the last answer of
+  // this thread, keyed by the map's contents (identity, revision).
+  struct Cached {
+    std::uint64_t identity{0}, revision{0};
+    std::optional<Box2> box;
+  };
+  thread_local Cached cache;
+  if (cache.identity == map.identity() && cache.revision == map.revision()) return cache.box;
+  cache.identity = map.identity();
+  cache.revision = map.revision();
+  cache.box = scanKnownBox(map);
+  return cache.box;
+}
+
+std::optional<Box2> scanKnownBox(const map2d::Map2D& map) {
   int x0 = map.width(), y0 = map.height(), x1 = -1, y1 = -1;
   const auto& r = map.raster();
   for (int y = 0; y < map.height(); ++y) {

@@ -106,3 +106,25 @@ TEST(ValidityChecker, BackendsAgreeOnEveryCellOfTheBundledMaps) {
 
 }  // namespace
 }  // namespace tmrrt::ompl_frontier
+
+namespace tmrrt::ompl_frontier {
+namespace {
+
+TEST(KnownBox, FollowsWritesAndMatchesAScan) {
+  map2d::Map2D m(map2d::GridInfo{50, 40, 0.1, -1.0, 2.0});
+  EXPECT_FALSE(knownBox(m).has_value());
+  m.set(10, 5, map2d::Cell::Free);
+  ASSERT_TRUE(knownBox(m).has_value());
+  EXPECT_NEAR(knownBox(m)->lo.x(), 0.0, 1e-9);  // -1.0 + 10 cells of 0.1 m
+  m.set(30, 25, map2d::Cell::Occupied);         // same object, new revision: not the cached box
+  EXPECT_NEAR(knownBox(m)->hi.x(), 2.1, 1e-9);
+  EXPECT_NEAR(knownBox(m)->hi.y(), 4.6, 1e-9);
+  map2d::Map2D copy = m;  // another identity, same contents
+  copy.set(0, 0, map2d::Cell::Free);
+  EXPECT_NEAR(knownBox(copy)->lo.x(), -1.0, 1e-9);
+  EXPECT_NEAR(knownBox(m)->lo.x(), 0.0, 1e-9);
+  EXPECT_EQ(knownBox(m)->hi, scanKnownBox(m)->hi);
+}
+
+}  // namespace
+}  // namespace tmrrt::ompl_frontier

@@ -120,6 +120,9 @@ class Map2D {
   const std::vector<std::int8_t>& raster() const { return raster_; }
   /// Incremented on every write that changed at least one cell; lets readers detect updates.
   std::uint64_t revision() const { return revision_; }
+  /// Unique identity of this map object (a copy gets its own; never reused in the process), so
+  /// (identity(), revision()) names the map's contents for caches.
+  std::uint64_t identity() const { return writer_; }
 
   // --- change tracking per tile -----------------------------------------------------------------
   static constexpr int kTileShift = 6;

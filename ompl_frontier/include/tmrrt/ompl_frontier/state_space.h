@@ -21,8 +21,11 @@ struct Box2 {
 
 /// The map's rectangle [m].
 Box2 mapBox(const map2d::Map2D& map);
-/// Bounding box [m] of the cells that are not unknown (cell outlines); nullopt if none.
+/// Bounding box [m] of the cells that are not unknown (cell outlines); nullopt if none. The last
+/// answer per thread is cached by (map.identity(), map.revision()).
 std::optional<Box2> knownBox(const map2d::Map2D& map);
+/// The same, always scanning every cell.
+std::optional<Box2> scanKnownBox(const map2d::Map2D& map);
 
 /// Position of a RealVectorStateSpace(2) state [m].
 Eigen::Vector2d toVector(const ompl::base::State* state);
