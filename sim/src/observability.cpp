@@ -92,7 +92,10 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
 }
 
 Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, double radius,
-                                   const LidarParams& lidar, double stride, const std::string& cache_dir) {
+                                   const LidarParams& lidar, double stride, const std::string& cache_dir,
+                                   double reach_margin) {
+  if (!std::isfinite(reach_margin) || reach_margin < 0.)
+    throw std::invalid_argument("observability: reach_margin must be finite and >= 0");
   const double range = lidar.range_max;
   const int w = world.width(), h = world.height();
   const auto n = static_cast<std::size_t>(w) * h;
@@ -109,7 +112,7 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
   std::string cache_file;
   if (!cache_dir.empty()) {
     std::ostringstream name;
-    name << cache_dir << "/observable_" << world.name() << "_" << std::hex << cacheKey(world, starts, radius, lidar, stride)
+    name << cache_dir << "/observable_" << world.name() << "_" << std::hex << cacheKey(world, starts, radius + reach_margin, lidar, stride)
          << ".bin";
     cache_file = name.str();
     if (readCache(cache_file, n, o)) {
@@ -124,7 +127,7 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
     auto& v = ok[static_cast<std::size_t>(i)];
     if (v < 0) {
       const auto c = world.truth().cellToWorld(i % w, i / w);
-      v = !world.blocked(i % w, i / w) && !world.discCollides(c.x(), c.y(), radius);
+      v = !world.blocked(i % w, i / w) && !world.discCollides(c.x(), c.y(), radius + reach_margin);
     }
     return v == 1;
   };

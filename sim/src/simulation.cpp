@@ -42,7 +42,7 @@ Simulation::Simulation(std::shared_ptr<const World> world, SimConfig config, std
                                     std::to_string(j) + "]");
   }
   obs_ = computeObservability(*world_, config_.starts, r, config_.lidar, config_.observable_stride,
-                              config_.cache_dir);
+                              config_.cache_dir, config_.navigator.inflation_margin);
   std::vector<map2d::GridInfo> geoms;
   for (std::size_t i = 0; i < config_.starts.size(); ++i) {
     robots_.push_back(std::make_unique<SimRobot>(i, config_.starts[i], *world_, config_, splitmix64(seed + i)));

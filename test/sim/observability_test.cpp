@@ -40,6 +40,21 @@ TEST(Observability, CorridorLowerBoundAndCache) {
   EXPECT_EQ(cached.reach_distance, o.reach_distance);
 }
 
+TEST(Observability, ReachMarginClosesDoorsTheNavigatorCannotPass) {
+  // Two 2 x 2 m rooms joined by a 0.5 m door: the 0.44 m footprint fits, a planner that keeps
+  // 0.08 m more (lethal radius 0.30 m) does not, so room B is then seen only through the door.
+  test::Builder b(102, 44);
+  b.room(2, 2, 42, 42).room(60, 2, 100, 42).room(42, 17, 60, 27);
+  auto world = b.world();
+  const auto wide = computeObservability(*world, {{1.1, 1.1, 0.}}, 0.22, 3.5, 0.05, "");
+  const auto kept = computeObservability(*world, {{1.1, 1.1, 0.}}, 0.22, LidarParams{}, 0.05, "", 0.08);
+  EXPECT_EQ(wide.count, 2u * 40u * 40u + 18u * 10u);
+  EXPECT_LT(kept.count, wide.count - 200u);
+  EXPECT_TRUE(kept.observable[static_cast<std::size_t>(22) * 102 + 30]);  // room A
+  EXPECT_THROW(computeObservability(*world, {{1.1, 1.1, 0.}}, 0.22, LidarParams{}, 0.05, "", -1.),
+               std::invalid_argument);
+}
+
 TEST(World, DiscCollisionIsExact) {
   auto world = test::Builder(60, 60).room(10, 10, 50, 50).world();  // free x in [0.5, 2.5)
   EXPECT_FALSE(world->discCollides(0.5 + 0.221, 1.5, 0.22));

@@ -10,7 +10,9 @@
 namespace tmrrt::sim {
 
 /// \brief Ground-truth free cells that a beam of the simulated LiDAR can mark free from some pose
-/// reachable from the starts (disc of the robot radius collision-free, 8-connected to a start), and
+/// reachable from the starts (a disc of the robot radius plus `reach_margin` collision-free,
+/// 8-connected to a start; the simulator passes the navigator's inflation margin, so "reachable"
+/// means reachable by a robot whose planner keeps that clearance), and
 /// for each such cell the shortest path length [m] from the nearest start to a pose that sees it.
 /// Poses are sampled every `stride` on the reachable cells (plus the start cells). From each pose the
 /// LiDAR's own beams are cast (its beam count, range_min, range_max) at several yaw offsets, enough
@@ -29,8 +31,10 @@ struct Observability {
 
 /// Compute (or read from `cache_dir` when a matching file exists; "" = no cache). Throws
 /// std::invalid_argument naming the start ("starts[i]") when a start pose is in collision.
+/// The start poses themselves need only clear the robot radius.
 Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, double robot_radius,
-                                   const LidarParams& lidar, double stride, const std::string& cache_dir);
+                                   const LidarParams& lidar, double stride, const std::string& cache_dir,
+                                   double reach_margin = 0.);
 /// The same with the default LiDAR (360 beams, range_min 0.12 m) and range_max = `sensor_range` [m].
 Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, double robot_radius,
                                    double sensor_range, double stride, const std::string& cache_dir);
