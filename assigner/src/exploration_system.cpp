@@ -65,6 +65,7 @@ void ExplorationSystem::reset() {
   local_budget_.assign(n, 0.);
   frontiers_.clear();
   invalid_.clear();
+  invalid_since_.clear();
   last_detections_.clear();
   counters_ = {};
   last_merge_ = -1e300;
@@ -226,8 +227,24 @@ std::vector<Decision> ExplorationSystem::assign(double now) {
     done_time_ = now;
   states_ = std::move(input.robots);
   invalid_ = std::move(input.invalid);
+  expireInvalid(now);
   execute(decisions);
   return decisions;
+}
+
+void ExplorationSystem::expireInvalid(double now) {
+  invalid_since_.resize(invalid_.size(), now);  // the strategy only appends
+  const double ttl = config_.pipeline.invalid_ttl;
+  if (ttl <= 0.) return;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < invalid_.size(); ++i) {
+    if (now - invalid_since_[i] > ttl) continue;
+    invalid_[kept] = invalid_[i];
+    invalid_since_[kept] = invalid_since_[i];
+    ++kept;
+  }
+  invalid_.resize(kept);
+  invalid_since_.resize(kept);
 }
 
 void ExplorationSystem::execute(const std::vector<Decision>& decisions) {

@@ -133,6 +133,7 @@ void readPipeline(const YAML::Node& node, PipelineParams& p, const std::string& 
   s.choice<PoseMode>("poses", p.poses,
                      {{"known", PoseMode::Known}, {"estimate", PoseMode::Estimate}});
   s.number("robot_timeout", p.robot_timeout);
+  s.number("invalid_ttl", p.invalid_ttl);
   s.read(node);
   try {
     p.validate();
@@ -149,6 +150,8 @@ void PipelineParams::validate() const {
   };
   positive("pipeline.merge_rate", merge_rate);
   positive("pipeline.robot_timeout", robot_timeout);
+  if (!(invalid_ttl >= 0.) || !std::isfinite(invalid_ttl))
+    throw ParamError("pipeline.invalid_ttl", "must be finite and >= 0 (0 = never forget)");
   if (!(global_iterations_per_s >= 0.) || !std::isfinite(global_iterations_per_s))
     throw ParamError("pipeline.global_iterations_per_s", "must be finite and >= 0");
   if (!(local_iterations_per_s >= 0.) || !std::isfinite(local_iterations_per_s))

@@ -90,6 +90,7 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, bool stop_at_99,
   result.goals = system.counters().goals_sent;
   result.aborted = result.metrics.goals_aborted + result.metrics.goals_rejected;
   result.timeouts = system.counters().timeouts;
+  result.invalid_left = system.invalidFrontiers().size();
   if (!spec.png.empty()) sim.render(spec.png);
   return result;
 }

@@ -55,6 +55,31 @@ TEST(Faults, AbortWindowBlacklistsAndGoesOn) {
   expectFinished(r);
 }
 
+TEST(Faults, InvalidFrontiersAreForgottenAfterTheirTtl) {
+  EpisodeSpec spec = mapASpec(1, "abort:3@20-50");
+  const EpisodeResult kept = runEpisode(spec);
+  spec.config.pipeline.invalid_ttl = 30.;
+  const EpisodeResult forgotten = runEpisode(spec);
+  EXPECT_GT(kept.aborted, 3u);
+  EXPECT_GE(kept.invalid_left, 3u);  // the paper's list only grows
+  EXPECT_GT(forgotten.done_s, 0.);
+  // Every abort of the window is at least 30 s old when the system declares itself done.
+  EXPECT_LT(forgotten.invalid_left, kept.invalid_left);
+  expectFinished(forgotten);
+}
+
+TEST(Faults, InvalidTtlIsValidatedWithItsKey) {
+  for (const char* bad : {"-1", ".nan", ".inf"}) {
+    try {
+      assigner::pipelineConfigFromYamlString(std::string("pipeline:\n  invalid_ttl: ") + bad + "\n", "t.yaml");
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const assigner::ParamError& e) {
+      EXPECT_EQ(e.key(), "pipeline.invalid_ttl");
+    }
+  }
+  EXPECT_EQ(assigner::pipelineConfigFromYamlString("pipeline:\n  invalid_ttl: 60\n").pipeline.invalid_ttl, 60.);
+}
+
 TEST(Faults, SlowRobotStillFinishes) {
   const EpisodeResult r = run("slow:1x0.5");
   expectFinished(r);

@@ -129,6 +129,7 @@ class ExplorationSystem {
  private:
   void configureStrategy(std::unique_ptr<AssignmentStrategy> strategy);
   void refreshRobots(double now);
+  void expireInvalid(double now);
   void execute(const std::vector<Decision>& decisions);
   std::shared_ptr<const map2d::Map2D> cleanedSnapshot() const;
 
@@ -148,6 +149,7 @@ class ExplorationSystem {
   std::vector<const map2d::Map2D*> fed_maps_;  ///< map pointer last handed to the merger
   std::vector<Frontier> frontiers_;
   std::vector<Eigen::Vector2d> invalid_;
+  std::vector<double> invalid_since_;  ///< [s] when each invalid_ entry was added
   std::vector<Eigen::Vector2d> last_detections_;
   ExplorationCounters counters_;
   double last_merge_{-1e300};  ///< [s]

@@ -28,6 +28,10 @@ struct PipelineParams {
   /// A robot whose pose has not been updated for this long [s] is treated as lost: skipped by
   /// the assigner, its goal released for the others, its map kept in the merge.
   double robot_timeout{5.0};
+  /// An invalid frontier (a goal the navigator aborted) is forgotten after this long [s], so that
+  /// a frontier that was unreachable only for a while (a robot in the doorway, a map still
+  /// unresolved) can be assigned again. 0 = never (the paper: the invalid list only grows).
+  double invalid_ttl{0.0};
 
   void validate() const;  ///< throws ParamError naming the key ("pipeline.merge_rate")
 };

@@ -37,6 +37,7 @@ struct EpisodeResult {
   bool stuck{false};      ///< hit the time cap without 99 % coverage
   double done_s{-1.};     ///< when the system declared itself done [s]
   std::size_t goals{0}, aborted{0}, timeouts{0};
+  std::size_t invalid_left{0};  ///< invalid frontiers still listed at the end
   double wall_s{0.};      ///< wall-clock duration of the episode [s] (measured by the caller)
   std::vector<std::string> log;  ///< notable events (faults noticed, robots lost/recovered)
 };
