@@ -190,10 +190,15 @@ MapSpec office(double side, double res) {
     const double x = side / 2. + ((k / 2) - 4.5) * 1.0;
     if (x > 1.0 && x < side - 1.0) s.close.push_back({x, y0 + ((k % 2) ? 0.5 : -0.5), 0.});
   }
-  for (std::size_t k = 0; k < 20; ++k) {
+  // Far: spread along the corridors in turn; a position within 1 m of an earlier one in the same
+  // corridor is skipped (small offices hold fewer than 20 far starts; more robots get
+  // programmatic starts).
+  for (std::size_t k = 0; k < 400 && s.far.size() < 20; ++k) {
     const double yc = corridors[k % corridors.size()];
     const double x = 1.5 + std::fmod(static_cast<double>(k / corridors.size()) * 7.3 + 3., side - 3.);
-    s.far.push_back({x, yc, 0.});
+    bool clear = true;
+    for (const Start& o : s.far) clear = clear && (o.y != yc || std::abs(o.x - x) >= 1.0);
+    if (clear) s.far.push_back({x, yc, 0.});
   }
   return s;
 }
