@@ -29,12 +29,17 @@ OccupancyMapper::OccupancyMapper(const map2d::GridInfo& info, const MappingParam
   logodds_.assign(n, 0.f);
   state_.assign(n, static_cast<std::int8_t>(Cell::Unknown));
   stamp_.assign(n, 0);
+  const bool clamped = 0.f <= static_cast<float>(params_.logodds_min);
+  clamped_.assign((n + 63) / 64, clamped ? ~0ull : 0ull);
 }
 
 void OccupancyMapper::update(int index, float delta, std::vector<CellChange>& changes) {
   const auto i = static_cast<std::size_t>(index);
   float& l = logodds_[i];
-  l = std::clamp(l + delta, static_cast<float>(params_.logodds_min), static_cast<float>(params_.logodds_max));
+  const auto lmin = static_cast<float>(params_.logodds_min);
+  l = std::clamp(l + delta, lmin, static_cast<float>(params_.logodds_max));
+  const std::uint64_t bit = 1ull << (i & 63);
+  clamped_[i >> 6] = l <= lmin ? clamped_[i >> 6] | bit : clamped_[i >> 6] & ~bit;
   const Cell s = l > params_.occupied_threshold ? Cell::Occupied : (l < params_.free_threshold ? Cell::Free : Cell::Unknown);
   const auto before = static_cast<Cell>(state_[i]);
   if (s != before) {
@@ -80,14 +85,14 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
   // beam of this scan hits it does not matter either, since the hits are applied after this pass);
   // any other cell is updated once per scan and never when a beam of this scan ends in it.
   const auto miss = static_cast<float>(params_.logodds_miss);
-  const auto lmin = static_cast<float>(params_.logodds_min);
   std::uint32_t* const stamp = stamp_.data();
-  const float* const lo = logodds_.data();
+  const std::uint64_t* const clamped = clamped_.data();
   const int ix0 = static_cast<int>(std::floor(ox)), iy0 = static_cast<int>(std::floor(oy));
   const bool origin_in = ix0 >= 0 && iy0 >= 0 && ix0 < w && iy0 < h;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   auto visit = [&](int idx) {
-    if (lo[idx] > lmin && stamp[idx] < free_mark) {  // neither hit nor updated in this scan
+    const auto u = static_cast<std::uint32_t>(idx);
+    if (!((clamped[u >> 6] >> (u & 63)) & 1) && stamp[idx] < free_mark) {  // neither hit nor updated in this scan
       stamp[idx] = free_mark;
       update(idx, miss, changes);
     }

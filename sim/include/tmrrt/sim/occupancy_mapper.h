@@ -40,6 +40,7 @@ class OccupancyMapper {
   std::vector<float> logodds_;
   std::vector<std::int8_t> state_;
   std::vector<std::uint32_t> stamp_;  ///< scan id of the last update of a cell
+  std::vector<std::uint64_t> clamped_;  ///< bit per cell: log-odds at the free clamp (a miss is a no-op)
   std::vector<int> hits_;
   std::vector<double> cos_, sin_;  ///< beam directions of the last scan layout at yaw 0
   struct FastBeam {
