@@ -31,6 +31,12 @@ OccupancyMapper::OccupancyMapper(const map2d::GridInfo& info, const MappingParam
   stamp_.assign(n, 0);
   const bool clamped = 0.f <= static_cast<float>(params_.logodds_min);
   clamped_.assign((n + 63) / 64, clamped ? ~0ull : 0ull);
+  constexpr int kB = 1 << kBlockBits;
+  bw_ = (info_.width + kB - 1) / kB;
+  open_.assign(static_cast<std::size_t>(bw_) * ((info_.height + kB - 1) / kB), 0);
+  if (!clamped)
+    for (int y = 0; y < info_.height; ++y)
+      for (int x = 0; x < info_.width; ++x) ++open_[static_cast<std::size_t>(y >> kBlockBits) * bw_ + (x >> kBlockBits)];
 }
 
 void OccupancyMapper::update(int index, float delta, std::vector<CellChange>& changes) {
@@ -39,7 +45,13 @@ void OccupancyMapper::update(int index, float delta, std::vector<CellChange>& ch
   const auto lmin = static_cast<float>(params_.logodds_min);
   l = std::clamp(l + delta, lmin, static_cast<float>(params_.logodds_max));
   const std::uint64_t bit = 1ull << (i & 63);
-  clamped_[i >> 6] = l <= lmin ? clamped_[i >> 6] | bit : clamped_[i >> 6] & ~bit;
+  const bool was = (clamped_[i >> 6] & bit) != 0, is = l <= lmin;
+  if (was != is) {
+    clamped_[i >> 6] ^= bit;
+    auto& o = open_[static_cast<std::size_t>((index / info_.width) >> kBlockBits) * bw_ +
+                    ((index % info_.width) >> kBlockBits)];
+    o = static_cast<std::uint8_t>(is ? o - 1 : o + 1);
+  }
   const Cell s = l > params_.occupied_threshold ? Cell::Occupied : (l < params_.free_threshold ? Cell::Free : Cell::Unknown);
   const auto before = static_cast<Cell>(state_[i]);
   if (s != before) {
@@ -97,6 +109,9 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
       update(idx, miss, changes);
     }
   };
+  constexpr int kB = 1 << kBlockBits;
+  const std::uint8_t* const open = open_.data();
+  const int bw = bw_;
   // Beams whose cells all lie on the grid are traversed on row-major indices without bounds checks
   // (the cells crossed lie in the box of the end cells, give or take a tie: 1-cell slack), several
   // at a time so that their stepping (a branch-free select per cell) overlaps.
@@ -122,18 +137,51 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
       });
       continue;
     }
-    fast_.push_back({ca, sa, len, stop});
+    // Walk the 8 x 8 blocks along the beam while they are all at the free clamp (nothing to do
+    // there; the hit cell's block counts as work): the cell traversal starts half a cell before
+    // the first block with work, or not at all when the beam ends first.
+    const int sbx = ca > 0 ? 1 : -1, sby = sa > 0 ? 1 : -1;
+    int bx = ix0 >> kBlockBits, by = iy0 >> kBlockBits;
+    const int stop_block = stop >= 0 ? ((stop / w) >> kBlockBits) * bw + ((stop % w) >> kBlockBits) : -1;
+    const double tdx = ca != 0. ? std::abs(1. / ca) : kInf, tdy = sa != 0. ? std::abs(1. / sa) : kInf;
+    double tbx = ca != 0. ? (ca > 0 ? ((bx + 1) * kB - ox) : (ox - bx * kB)) * tdx : kInf;
+    double tby = sa != 0. ? (sa > 0 ? ((by + 1) * kB - oy) : (oy - by * kB)) * tdy : kInf;
+    const double dtbx = kB * tdx, dtby = kB * tdy;
+    double tb = 0.;  // where the beam enters block (bx, by)
+    for (;;) {
+      const int block = by * bw + bx;
+      if (open[block] != 0 || block == stop_block) break;
+      if (tbx < tby) {
+        tb = tbx;
+        tbx += dtbx;
+        bx += sbx;
+      } else {
+        tb = tby;
+        tby += dtby;
+        by += sby;
+      }
+      if (!(tb <= len)) break;
+    }
+    if (!(tb <= len)) continue;  // the beam ends in blocks with nothing to do
+    if (tb < 1.) {
+      fast_.push_back({ca, sa, len, stop, ix0, iy0});
+    } else {
+      const double t0 = tb - 0.5;
+      fast_.push_back({ca, sa, len, stop, static_cast<int>(std::floor(ox + t0 * ca)),
+                       static_cast<int>(std::floor(oy + t0 * sa))});
+    }
   }
   // Amanatides-Woo state of a beam in flight: the next cell to visit (idx, already known to be
   // before the beam's end) and the ray parameters of the next x and y boundaries.
-  const int idx0 = iy0 * w + ix0;
+  // From the origin's cell this is traverseGrid's start; from a later cell the boundary
+  // parameters are computed from its coordinates.
   auto setup = [&](const FastBeam& f, double& tx, double& ty, double& tdx, double& tdy, int& sx, int& sy) {
     sx = f.ca > 0 ? 1 : -1;
     sy = f.sa > 0 ? w : -w;
     tdx = f.ca != 0. ? std::abs(1. / f.ca) : kInf;
     tdy = f.sa != 0. ? std::abs(1. / f.sa) : kInf;
-    tx = f.ca != 0. ? ((f.ca > 0 ? (ix0 + 1 - ox) : (ox - ix0)) * tdx) : kInf;
-    ty = f.sa != 0. ? ((f.sa > 0 ? (iy0 + 1 - oy) : (oy - iy0)) * tdy) : kInf;
+    tx = f.ca != 0. ? ((f.ca > 0 ? (f.ix + 1 - ox) : (ox - f.ix)) * tdx) : kInf;
+    ty = f.sa != 0. ? ((f.sa > 0 ? (f.iy + 1 - oy) : (oy - f.iy)) * tdy) : kInf;
   };
   // The rest of a beam, one cell at a time (as traverseGrid: on a tie the y boundary first).
   auto finish = [&](double tx, double ty, double tdx, double tdy, int sx, int sy, double len, int idx, int stop) {
@@ -153,11 +201,11 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
     }
   };
   std::size_t next = 0;
-  // Next beam with at least one cell to mark (its first cell is the origin's), or false.
+  // Next beam with at least one cell to mark, or null.
   auto fetch = [&]() -> const FastBeam* {
     while (next < fast_.size()) {
       const FastBeam& f = fast_[next++];
-      if (f.len >= 0. && f.stop != idx0) return &f;
+      if (f.len >= 0. && f.stop != f.iy * w + f.ix) return &f;
     }
     return nullptr;
   };
@@ -173,7 +221,7 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
     SX[j] = sx;
     SY[j] = sy;
     LEN[j] = f.len;
-    IDX[j] = idx0;
+    IDX[j] = f.iy * w + f.ix;
     STOP[j] = f.stop;
   };
   const FastBeam* b0 = fetch();
@@ -225,7 +273,7 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
     double tx, ty, tdx, tdy;
     int sx, sy;
     setup(*f, tx, ty, tdx, tdy, sx, sy);
-    finish(tx, ty, tdx, tdy, sx, sy, f->len, idx0, f->stop);
+    finish(tx, ty, tdx, tdy, sx, sy, f->len, f->iy * w + f->ix, f->stop);
   }
   const auto hitv = static_cast<float>(params_.logodds_hit);
   for (int idx : hits_) update(idx, hitv, changes);

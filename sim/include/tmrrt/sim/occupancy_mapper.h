@@ -41,11 +41,15 @@ class OccupancyMapper {
   std::vector<std::int8_t> state_;
   std::vector<std::uint32_t> stamp_;  ///< scan id of the last update of a cell
   std::vector<std::uint64_t> clamped_;  ///< bit per cell: log-odds at the free clamp (a miss is a no-op)
+  static constexpr int kBlockBits = 3;    ///< blocks of open_: 8 x 8 cells
+  int bw_{0};                             ///< blocks per row
+  std::vector<std::uint8_t> open_;        ///< per block: cells not at the free clamp
   std::vector<int> hits_;
   std::vector<double> cos_, sin_;  ///< beam directions of the last scan layout at yaw 0
   struct FastBeam {
     double ca, sa, len;  ///< direction, length [cells]
     int stop;            ///< its hit cell, -1 none
+    int ix, iy;          ///< the cell the traversal starts from (the origin's, or a later one)
   };
   std::vector<FastBeam> fast_;  ///< scratch: beams traversed without bounds checks
   std::uint32_t scan_id_{0};
