@@ -59,6 +59,9 @@ class RayCaster {
     constexpr int kBurst = 6;
     constexpr double kInf = std::numeric_limits<double>::infinity();
     const double inv_res = 1. / world.resolution();
+    const int w = world.width(), h = world.height();
+    const float* const clear = world.clearanceGrid();
+    const std::uint8_t* const blocked_cells = world.blockedGrid();
     const auto un = static_cast<std::size_t>(n);
     t_.assign(un, 0.);
     px_.resize(un);
@@ -79,8 +82,11 @@ class RayCaster {
           continue;
         }
         const double px = ox + t * dxs[r], py = oy + t * dys[r];
-        const double safe =
-            world.clearance(static_cast<int>(std::floor(px)), static_cast<int>(std::floor(py))) * inv_res - M_SQRT2;
+        // World::clearance(floor(px), floor(py)): 0 outside the map.
+        const int cx = floorToInt(px), cy = floorToInt(py);
+        const bool in = static_cast<unsigned>(cx) < static_cast<unsigned>(w) && static_cast<unsigned>(cy) < static_cast<unsigned>(h);
+        const double c = in ? clear[static_cast<std::size_t>(cy + 1) * static_cast<std::size_t>(w + 2) + static_cast<std::size_t>(cx + 1)] : 0.f;
+        const double safe = c * inv_res - M_SQRT2;
         const bool jump = safe >= kNear;
         t_[ur] = t + (jump ? safe : 0.);  // t + 0 is t
         px_[ur] = px;
@@ -99,7 +105,8 @@ class RayCaster {
         double t_end = -1.;
         bool blocked = false;
         traverseGrid(px_[ur], py_[ur], dxs[r], dys[r], max_t - t, [&](int ix, int iy, double tl) {
-          if (world.blocked(ix, iy)) {
+          if (static_cast<unsigned>(ix) >= static_cast<unsigned>(w) || static_cast<unsigned>(iy) >= static_cast<unsigned>(h) ||
+              blocked_cells[static_cast<std::size_t>(iy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(ix)]) {  // World::blocked
             t_end = tl;
             blocked = true;
             return false;

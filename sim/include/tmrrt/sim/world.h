@@ -36,6 +36,11 @@ class World {
     if (!truth_.inBounds(x, y)) return 0.;
     return clearance_[static_cast<std::size_t>(y + 1) * (width() + 2) + (x + 1)];
   }
+  /// The clearance grid behind clearance(): (width + 2) x (height + 2), cell (x, y) at
+  /// (y + 1) * (width + 2) + x + 1; the one-cell border is 0.
+  const float* clearanceGrid() const { return clearance_.data(); }
+  /// Row-major blocked flags of the cells (1 blocked), width x height.
+  const std::uint8_t* blockedGrid() const { return blocked_.data(); }
   /// Does a disc of `radius` [m] centred at world (x, y) overlap a blocked cell (exact)?
   bool discCollides(double x, double y, double radius) const;
 
