@@ -68,10 +68,23 @@ bool NearestFrontierExplorer::pick(std::size_t i, const map2d::Map2D& m, const P
   const int s = start->y * w + start->x;
   queue_.push_back(s);
   seen_[static_cast<std::size_t>(s)] = generation_;
+  // The BFS reads the raster directly; isFrontier's test, without bounds checks off the border.
+  const std::int8_t* const r = m.raster().data();
+  constexpr auto kFree = static_cast<std::int8_t>(Cell::Free), kUnknown = static_cast<std::int8_t>(Cell::Unknown);
+  auto frontier = [&](int x, int y, int i) {
+    if (x < 1 || y < 1 || x >= w - 1 || y >= h - 1) return isFrontier(m, x, y);
+    int unknown = (r[i - w - 1] == kUnknown) + (r[i - w] == kUnknown) + (r[i - w + 1] == kUnknown) +
+                  (r[i - 1] == kUnknown) + (r[i + 1] == kUnknown) + (r[i + w - 1] == kUnknown) +
+                  (r[i + w] == kUnknown) + (r[i + w + 1] == kUnknown);
+    return unknown >= params_.min_unknown_neighbours;
+  };
   static constexpr int kDx[4] = {1, -1, 0, 0}, kDy[4] = {0, 0, 1, -1};
+  std::uint32_t* const seen = seen_.data();
   for (std::size_t k = 0; k < queue_.size(); ++k) {
-    const int x = queue_[k] % w, y = queue_[k] / w;
-    if (isFrontier(m, x, y) && acceptable(x, y)) {
+    const int i = queue_[k];
+    const int x = i % w, y = i / w;
+    // Every queued cell is free (the start only if it is: isFrontier checks it).
+    if ((k > 0 || r[i] == kFree) && frontier(x, y, i) && acceptable(x, y)) {
       const auto c = m.cellToWorld(x, y);
       goal = {c.x(), c.y(), std::atan2(c.y() - pose.y, c.x() - pose.x)};
       return true;
@@ -79,10 +92,10 @@ bool NearestFrontierExplorer::pick(std::size_t i, const map2d::Map2D& m, const P
     for (int d = 0; d < 4; ++d) {
       const int nx = x + kDx[d], ny = y + kDy[d];
       if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-      const auto ni = static_cast<std::size_t>(ny) * w + nx;
-      if (seen_[ni] == generation_ || m.cellUnchecked(nx, ny) != Cell::Free) continue;
-      seen_[ni] = generation_;
-      queue_.push_back(static_cast<int>(ni));
+      const int ni = ny * w + nx;
+      if (seen[ni] == generation_ || r[ni] != kFree) continue;
+      seen[ni] = generation_;
+      queue_.push_back(ni);
     }
   }
   return false;
