@@ -83,8 +83,8 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
     if (!scan.hit[i]) continue;
     const double ca = cy * cos_[i] - sy * sin_[i], sa = sy * cos_[i] + cy * sin_[i];
     const double r = scan.ranges[i] / res + kHitDepth;  // past the cell boundary: inside the hit cell
-    const int ix = static_cast<int>(std::floor(ox + r * ca));
-    const int iy = static_cast<int>(std::floor(oy + r * sa));
+    const int ix = floorToInt(ox + r * ca);
+    const int iy = floorToInt(oy + r * sa);
     if (ix < 0 || iy < 0 || ix >= w || iy >= h) continue;
     const int idx = iy * w + ix;
     if (stamp_[static_cast<std::size_t>(idx)] != hit_mark) {
@@ -99,7 +99,7 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
   const auto miss = static_cast<float>(params_.logodds_miss);
   std::uint32_t* const stamp = stamp_.data();
   const std::uint64_t* const clamped = clamped_.data();
-  const int ix0 = static_cast<int>(std::floor(ox)), iy0 = static_cast<int>(std::floor(oy));
+  const int ix0 = floorToInt(ox), iy0 = floorToInt(oy);
   const bool origin_in = ix0 >= 0 && iy0 >= 0 && ix0 < w && iy0 < h;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   auto visit = [&](int idx) {
@@ -121,11 +121,11 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
     const double ca = cy * cos_[i] - sy * sin_[i], sa = sy * cos_[i] + cy * sin_[i];
     int stop = -1;  // the hit cell of this beam, never marked free
     if (scan.hit[i]) {
-      const int ex = static_cast<int>(std::floor(ox + (len + kHitDepth) * ca));
-      const int ey = static_cast<int>(std::floor(oy + (len + kHitDepth) * sa));
+      const int ex = floorToInt(ox + (len + kHitDepth) * ca);
+      const int ey = floorToInt(oy + (len + kHitDepth) * sa);
       stop = (ex >= 0 && ey >= 0 && ex < w && ey < h) ? ey * w + ex : -2;
     }
-    const int fx = static_cast<int>(std::floor(ox + len * ca)), fy = static_cast<int>(std::floor(oy + len * sa));
+    const int fx = floorToInt(ox + len * ca), fy = floorToInt(oy + len * sa);
     if (!origin_in || fx < 1 || fy < 1 || fx >= w - 1 || fy >= h - 1 || stop == -2) {
       // Slow path near the grid's edge.
       const int ex = stop >= 0 ? stop % w : -1, ey = stop >= 0 ? stop / w : -1;
@@ -167,8 +167,8 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
       fast_.push_back({ca, sa, len, stop, ix0, iy0});
     } else {
       const double t0 = tb - 0.5;
-      fast_.push_back({ca, sa, len, stop, static_cast<int>(std::floor(ox + t0 * ca)),
-                       static_cast<int>(std::floor(oy + t0 * sa))});
+      fast_.push_back({ca, sa, len, stop, floorToInt(ox + t0 * ca),
+                       floorToInt(oy + t0 * sa)});
     }
   }
   // Amanatides-Woo state of a beam in flight: the next cell to visit (idx, already known to be
