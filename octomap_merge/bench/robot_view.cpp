@@ -92,9 +92,8 @@ cv::Mat visibleMask(const GroundTruth& gt, const std::vector<Eigen::Vector2d>& p
         const int y = static_cast<int>(std::floor((q.y() - gt.grid.origin_y) / res));
         if (x < 0 || y < 0 || x >= gt.grid.width || y >= gt.grid.height) break;
         const std::uint8_t s = gt.state.at<std::uint8_t>(y, x);
-        if (s == kStateUnknown) break;
         vis.at<std::uint8_t>(y, x) = 255;
-        if (s == kStateOccupied) break;
+        if (s != kStateFree) break;  // occupied or (opaque) unknown: the beam's hit
       }
     }
   }
@@ -105,6 +104,7 @@ map2d::Map2D robotMap(const GroundTruth& gt, const cv::Mat& visible, const Pose2
                       double resolution) {
   cv::Mat seen(gt.state.size(), CV_8U, cv::Scalar(kStateUnknown));
   gt.state.copyTo(seen, visible);
+  seen.setTo(cv::Scalar(kStateOccupied), visible & (gt.state == kStateUnknown));
   std::vector<cv::Point> pts;
   cv::findNonZero(visible, pts);
   if (pts.empty()) return map2d::Map2D(map2d::GridInfo{0, 0, resolution, 0., 0.});

@@ -35,12 +35,15 @@ std::vector<Eigen::Vector2d> randomWalk(const GroundTruth& gt, Eigen::Vector2d s
 std::vector<Eigen::Vector2d> densify(const std::vector<Eigen::Vector2d>& path, double spacing_m);
 
 /// Cells seen from the poses (CV_8U 255 = seen): `beams` rays of `range_m` [m] per pose; a ray
-/// stops at the first occupied (seen) or unknown (not seen) cell.
+/// stops at the first occupied or unknown cell, which it sees. As in the simulator (sim/World,
+/// sim/Lidar), unknown ground truth (e.g. the grey outside the walls of a SLAM-built map such as
+/// willow-full) is opaque: the beam returns a hit there.
 cv::Mat visibleMask(const GroundTruth& gt, const std::vector<Eigen::Vector2d>& poses, double range_m,
                     int beams);
 
 /// The robot's map: the seen ground-truth cells resampled into the robot's frame, where
-/// `gt_from_robot` is the pose of the robot map frame in the ground-truth frame.
+/// `gt_from_robot` is the pose of the robot map frame in the ground-truth frame. A seen unknown
+/// ground-truth cell is a beam's hit and is mapped occupied (as the simulator's mapper does).
 map2d::Map2D robotMap(const GroundTruth& gt, const cv::Mat& visible, const Pose2D& gt_from_robot,
                       double resolution);
 
