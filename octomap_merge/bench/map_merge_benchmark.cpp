@@ -3,7 +3,17 @@
 // maps with a range of overlaps. Prints one JSON object. Single-threaded OpenCV (one core).
 //
 //   build/bin/map_merge_benchmark [--maps-dir DIR] [--repeats N] [--pairs-per-bucket N]
-//                                 [--seed S] [--feature orb|akaze|both]
+//                                 [--seed S] [--feature orb|akaze|both] [--no-map-search]
+//                                 [--min-margin M] [--free-weight W] [--conflict-weight W]
+//                                 [--refine-candidates N] [--verbose] [--dump-dir DIR]
+//                                 [--only I,J,...]
+//
+// The estimation figures include, at overlap >= 30 %, the causes of the failures (the refined
+// candidates are compared with the truth: none near it, a wrong one scored higher, or the near
+// one was refused) and how many pairs are ambiguous by construction (a candidate far from the
+// truth scores >= (1 - min_margin) x the truth's score, so the margin rule refuses them even
+// when the search is perfect). --verbose prints every pair to stderr, --dump-dir writes overlay
+// PNGs of the failures, --only estimates just those pair numbers (debugging; figures partial).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -302,15 +312,24 @@ struct EstimateFigures {
   int fail_no_candidate_truth_wins{0};  ///< ... and the truth, refined, outscores the best (search miss)
   int fail_outscored{0};         ///< a candidate near the truth, but a wrong one scored >= it
   int fail_refused{0};           ///< the best candidate is near the truth but was refused
+  // Ambiguous by construction (overlap >= 30 %): a candidate farther than 0.5 m or 5 deg from the
+  // truth scores at least (1 - min_margin) x the refined truth's score (the margin rule must then
+  // refuse even a perfect search), or at least 0.9 x with no structural conflict ("equal").
+  int ambiguous_margin{0}, ambiguous_equal{0};
 };
 
 EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationParams& ep, bool verbose,
-                         const std::string& dump_dir) {
+                         const std::string& dump_dir, const std::vector<int>& only) {
   EstimateFigures f;
   const int nb = static_cast<int>(kBucketEdges.size()) - 1;
   f.b_pairs.assign(nb, 0);
   f.b_acc = f.b_succ = f.b_wrong = f.b_pairs;
-  for (const Pair& p : pairs) {
+  for (std::size_t index = 0; index < pairs.size(); ++index) {
+    const Pair& p = pairs[index];
+    if (!only.empty() && std::find(only.begin(), only.end(), static_cast<int>(index)) == only.end()) {
+      ++f.pairs;  // keeps the pair numbers of the full run
+      continue;
+    }
     const auto t0 = Clock::now();
     const om::TransformEstimate e = om::estimateTransform(p.a, p.b, ep);
     f.time_ms.push_back(ms(t0, Clock::now()));
@@ -335,26 +354,48 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
       std::cerr << "pair " << f.pairs - 1 << " " << p.map << " overlap " << num(p.overlap, 2) << " acc " << e.accepted << " err "
                 << num(em, 3) << " m " << num(ed, 2) << " deg inl " << e.quality.inliers << "/"
                 << e.quality.matches << " conf " << num(e.quality.confidence, 2) << " agr "
-                << num(e.quality.agreement, 3) << " ov " << e.quality.overlap_cells << " hits " << e.quality.wall_hits << " sec " << e.quality.second_inliers << " score " << num(e.quality.score, 0) << "/" << num(e.quality.second_score, 0) << " feat " << e.quality.from_features << " "
+                << num(e.quality.agreement, 3) << " ov " << e.quality.overlap_cells << " hits " << e.quality.wall_hits << " sec " << e.quality.second_inliers << " score " << num(e.quality.score, 0) << "/" << num(e.quality.second_score, 0) << " feat " << e.quality.from_features << " ovf " << num(e.quality.overlap_fraction, 2) << " sc " << e.quality.structural_conflicts << " jk " << num(e.quality.jackknife_deg, 2) << " " << num(e.quality.jackknife_m, 3) << " ls " << num(e.quality.fit_sd_deg, 3) << " " << num(e.quality.fit_sd_m, 4) << " "
                 << e.reason << "\n";
+    if (big && ep.map_search && diag.probe_result && diag.probe_result->score > 0.) {
+      const double st = diag.probe_result->score;
+      for (const auto& c : diag.candidates) {
+        const double dm =
+            (c.reference_from_moving.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm();
+        const double dd =
+            std::abs(om::Pose2D::wrapAngle(c.reference_from_moving.yaw - p.a_from_b.yaw));
+        if (dm <= 0.5 && dd <= 5. * M_PI / 180.) continue;
+        const bool am = c.score >= (1. - ep.min_margin) * st;
+        const bool ae = c.score >= 0.9 * st && c.structural_conflicts == 0;
+        f.ambiguous_margin += am;
+        f.ambiguous_equal += ae;
+        if (verbose && am) std::cerr << "  ambiguous" << (ae ? " (equal)" : "") << "\n";
+        break;  // candidates are sorted by score: the first far one is the strongest rival
+      }
+    }
+    if (verbose && diag.probe_result) {
+      const auto& t = diag.probe_result->reference_from_moving;
+      std::cerr << "  truth refined to "
+                << num((t.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm(), 3) << " m "
+                << num(om::Pose2D::wrapAngle(t.yaw - p.a_from_b.yaw) * 180. / M_PI, 2) << " deg\n";
+    }
     const bool ok = e.accepted && em <= 0.2 && ed <= 2.0;
-    if (big && !ok && ep.map_search) {
+    if ((big || e.accepted) && !ok && ep.map_search) {
       std::string cause;
       if (!diag.candidates.empty() && near(diag.candidates.front().reference_from_moving)) {
-        ++f.fail_refused;
+        f.fail_refused += big;
         cause = "refused";
       } else {
         bool any = false;
         for (const auto& c : diag.candidates) any = any || near(c.reference_from_moving);
         if (any) {
-          ++f.fail_outscored;
+          f.fail_outscored += big;
           cause = "outscored";
         } else {
-          ++f.fail_no_candidate;
+          f.fail_no_candidate += big;
           cause = "no_candidate";
           if (diag.probe_result && !diag.candidates.empty() &&
               diag.probe_result->score > diag.candidates.front().score) {
-            ++f.fail_no_candidate_truth_wins;
+            f.fail_no_candidate_truth_wins += big;
             cause += "(truth wins)";
           }
         }
@@ -373,9 +414,14 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
       if (verbose) {
         auto terms = [](const om::EstimateDiagnostics::Scored& c) {
           return "ov " + std::to_string(c.overlap) + " fa " + std::to_string(c.free_agree) +
-                 " wh " + std::to_string(c.wall_hits) + " wc " + std::to_string(c.wall_conflicts);
+                 " wh " + std::to_string(c.wall_hits) + " wc " + std::to_string(c.wall_conflicts) + " sc " + std::to_string(c.structural_conflicts);
         };
-        if (diag.probe_result) std::cerr << "  truth " << terms(*diag.probe_result) << "\n";
+        if (diag.probe_result) {
+          const auto& t = diag.probe_result->reference_from_moving;
+          std::cerr << "  truth " << terms(*diag.probe_result) << " refined to "
+                    << num((t.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm(), 3) << " m "
+                    << num(om::Pose2D::wrapAngle(t.yaw - p.a_from_b.yaw) * 180. / M_PI, 2) << " deg\n";
+        }
         for (const auto& c : diag.candidates)
           if (!near(c.reference_from_moving)) {
             std::cerr << "  rival " << num(c.score, 1) << " " << terms(c) << "\n";
@@ -427,6 +473,10 @@ std::string estimateJson(const EstimateFigures& f, const std::string& indent) {
     << indent << "\"failures_overlap_ge_30\": {\"no_candidate\": " << f.fail_no_candidate
     << ", \"no_candidate_truth_scores_higher\": " << f.fail_no_candidate_truth_wins
     << ", \"outscored\": " << f.fail_outscored << ", \"refused\": " << f.fail_refused << "},\n"
+    << indent << "\"ambiguous_overlap_ge_30\": {\"margin\": " << f.ambiguous_margin
+    << ", \"equal\": " << f.ambiguous_equal << "},\n"
+    << indent << "\"success_rate_cap\": "
+    << num(f.pairs30 ? 1. - static_cast<double>(f.ambiguous_margin) / f.pairs30 : NAN, 3) << ",\n"
     << indent << "\"overlap_buckets\": [";
   for (std::size_t b = 0; b + 1 < kBucketEdges.size(); ++b)
     o << (b ? ", " : "") << "{\"overlap\": [" << num(kBucketEdges[b], 2) << ", "
@@ -446,6 +496,8 @@ int main(int argc, char** argv) {
   std::string feature = "both";
   bool verbose = false, map_search = true;
   std::string dump_dir;
+  std::vector<int> only;  // debugging: estimate only these pair numbers (figures then partial)
+  om::EstimationParams ep;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -460,6 +512,14 @@ int main(int argc, char** argv) {
     else if (a == "--verbose") verbose = true;
     else if (a == "--dump-dir") dump_dir = next();  // overlay PNGs of the failures (>= 30 %)
     else if (a == "--no-map-search") map_search = false;  // the feature-only estimator
+    else if (a == "--only") {
+      std::stringstream ss(next());
+      for (std::string t; std::getline(ss, t, ',');) only.push_back(std::stoi(t));
+    }
+    else if (a == "--free-weight") ep.free_weight = std::stod(next());
+    else if (a == "--conflict-weight") ep.conflict_weight = std::stod(next());
+    else if (a == "--min-margin") ep.min_margin = std::stod(next());
+    else if (a == "--refine-candidates") ep.refine_candidates = std::stoi(next());
     else { std::cerr << "unknown option " << a << "\n"; return 2; }
   }
   if (repeats < 1 || per_bucket < 1 || (feature != "orb" && feature != "akaze" && feature != "both")) {
@@ -506,16 +566,16 @@ int main(int argc, char** argv) {
               << "  \"overlap_definition\": \"|A and B seen cells| / min(|A|, |B|)\",\n"
               << "  \"success_criterion\": \"accepted and error <= 0.2 m (at the moving map's centroid) and <= 2 deg\",\n";
     const bool orb = feature != "akaze", akaze = feature != "orb";
-    om::EstimationParams ep;
     ep.map_search = map_search;
+    ep.validate();
     std::cout << "  \"map_search\": " << (map_search ? "true" : "false") << ",\n";
     if (orb) {
-      const EstimateFigures f = evaluate(pairs, ep, verbose, dump_dir);
+      const EstimateFigures f = evaluate(pairs, ep, verbose, dump_dir, only);
       std::cout << "  \"feature\": \"orb\",\n" << estimateJson(f, "  ") << (akaze ? ",\n" : "\n");
     }
     if (akaze) {
       ep.feature = om::FeatureType::Akaze;
-      const EstimateFigures f = evaluate(pairs, ep, verbose, dump_dir);
+      const EstimateFigures f = evaluate(pairs, ep, verbose, dump_dir, only);
       std::cout << "  \"akaze\": {\n" << estimateJson(f, "    ") << "\n  }\n";
     }
     std::cout << "}\n";

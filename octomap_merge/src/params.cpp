@@ -41,6 +41,8 @@ void EstimationParams::validate(const std::string& prefix) const {
   if (!(max_scale_deviation >= 0. && max_scale_deviation < 1.))
     fail(prefix, "max_scale_deviation", "must be in [0, 1)");
   if (min_overlap_cells < 0) fail(prefix, "min_overlap_cells", "must be >= 0");
+  if (!(min_overlap_fraction >= 0. && min_overlap_fraction <= 1.))
+    fail(prefix, "min_overlap_fraction", "must be in [0, 1]");
   if (!(min_agreement >= 0. && min_agreement <= 1.)) fail(prefix, "min_agreement", "must be in [0, 1]");
   if (!(max_ambiguity >= 0. && max_ambiguity <= 1.)) fail(prefix, "max_ambiguity", "must be in [0, 1]");
   if (min_wall_hits < 0) fail(prefix, "min_wall_hits", "must be >= 0");
@@ -57,6 +59,13 @@ void EstimationParams::validate(const std::string& prefix) const {
   if (!(distinct_m > 0.) || !std::isfinite(distinct_m))
     fail(prefix, "distinct_m", "must be finite and > 0");
   if (!(distinct_deg > 0. && distinct_deg <= 180.)) fail(prefix, "distinct_deg", "must be in (0, 180]");
+  if (!(free_weight >= 0. && free_weight <= 1.)) fail(prefix, "free_weight", "must be in [0, 1]");
+  if (!(max_conflict_fraction >= 0. && max_conflict_fraction <= 1.))
+    fail(prefix, "max_conflict_fraction", "must be in [0, 1]");
+  if (!(max_jackknife_deg > 0.) || !std::isfinite(max_jackknife_deg))
+    fail(prefix, "max_jackknife_deg", "must be finite and > 0");
+  if (!(conflict_weight >= 0. && conflict_weight <= 100.))
+    fail(prefix, "conflict_weight", "must be in [0, 100]");
 }
 
 void MergeParams::validate() const {

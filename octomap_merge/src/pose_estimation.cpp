@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -296,88 +297,101 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
   }
 
   // Map search: candidates from the features and the rotation sweep, refined and scored on the maps.
-  const detail::MapScorer scorer(ref_c.state, mov_c.state);
+  const detail::MapScorer scorer(ref_c.state, mov_c.state, params.free_weight,
+                                 params.conflict_weight);
   if (scorer.empty()) {
     est.reason = "moving map has no wall cell";
     return est;
   }
   const Eigen::Vector2d cm(scorer.centroid().x, scorer.centroid().y);
-  std::vector<detail::Candidate> cands =
-      detail::rotationSweep(ref_c.state, mov_c.state, scorer.centroid(), params,
-                            params.refine_candidates);
+  // Pose <-> pixel candidate: ref_px = R (mov_px - cm) + u, tp = u - R cm.
+  auto poseOf = [&](const detail::Candidate& c) {
+    const Eigen::Matrix2d rc = Eigen::Rotation2Dd(c.theta).toRotationMatrix();
+    return toPose(rc, Eigen::Vector2d(c.u.x, c.u.y) - rc * cm);
+  };
+  auto candidateOf = [&](const Pose2D& pose) {
+    // tp = (t - O_ref + R O_mov) / res - half + R half (the inverse of toPose).
+    const Eigen::Matrix2d rp = Eigen::Rotation2Dd(pose.yaw).toRotationMatrix();
+    const Eigen::Vector2d tp =
+        (Eigen::Vector2d(pose.x, pose.y) - o_ref + rp * o_mov) / res - half + rp * half;
+    const Eigen::Vector2d u = rp * cm + tp;
+    detail::Candidate c;
+    c.theta = pose.yaw;
+    c.u = cv::Point2d(u.x(), u.y());
+    return c;
+  };
+  std::optional<detail::Candidate> feature;
   if (fit.reason.empty() && std::abs(q.scale - 1.) <= params.max_scale_deviation) {
     detail::Candidate c;
     c.theta = std::atan2(fit.r(1, 0), fit.r(0, 0));
     const Eigen::Vector2d u = fit.r * cm + fit.tp;
     c.u = cv::Point2d(u.x(), u.y());
     c.from_features = true;
-    cands.push_back(c);
+    feature = c;
   }
-  std::vector<detail::Candidate> refined;
-  for (const auto& c : cands) refined.push_back(scorer.refine(c));
-  q.candidates = static_cast<int>(refined.size());
-  if (refined.empty()) {
+  std::optional<detail::Candidate> probe;
+  if (diag && diag->probe) probe = candidateOf(*diag->probe);
+  const detail::SearchResult sr =
+      detail::searchTransform(scorer, ref_c.state, mov_c.state, params, feature,
+                              params.distinct_m / res, params.distinct_deg * M_PI / 180., probe);
+  q.candidates = static_cast<int>(sr.refined.size());
+  if (sr.refined.empty()) {
     est.reason = "no candidate transform";
     return est;
   }
-  std::sort(refined.begin(), refined.end(),
-            [](const detail::Candidate& a, const detail::Candidate& b) { return a.score > b.score; });
-  const detail::Candidate& best = refined.front();
-  auto poseOf = [&](const detail::Candidate& c) {
-    const Eigen::Matrix2d rc = Eigen::Rotation2Dd(c.theta).toRotationMatrix();
-    return toPose(rc, Eigen::Vector2d(c.u.x, c.u.y) - rc * cm);
-  };
+  const detail::Candidate& best = sr.refined.front();
   if (diag) {
-    diag->candidates.clear();
     auto scored = [&](const detail::Candidate& c) {
-      const detail::MatchTerms t = scorer.evaluate(c.theta, c.u);
+      const detail::MatchTerms& t = c.terms;
       return EstimateDiagnostics::Scored{poseOf(c), c.score, c.from_features, t.overlap,
-                                         t.free_agree, t.wall_hits, t.wall_conflicts};
+                                         t.free_agree, t.wall_hits, t.wall_conflicts,
+                                         t.structural_conflicts};
     };
-    for (const auto& c : refined) diag->candidates.push_back(scored(c));
+    diag->candidates.clear();
+    for (const auto& c : sr.refined) diag->candidates.push_back(scored(c));
     diag->probe_result.reset();
-    if (diag->probe) {
-      // Pose -> pixel candidate: tp = (t - O_ref + R O_mov) / res - half + R half, u = R cm + tp.
-      const Eigen::Matrix2d rp = Eigen::Rotation2Dd(diag->probe->yaw).toRotationMatrix();
-      const Eigen::Vector2d t(diag->probe->x, diag->probe->y);
-      const Eigen::Vector2d tp = (t - o_ref + rp * o_mov) / res - half + rp * half;
-      const Eigen::Vector2d u = rp * cm + tp;
-      detail::Candidate pc;
-      pc.theta = diag->probe->yaw;
-      pc.u = cv::Point2d(u.x(), u.y());
-      pc = scorer.refine(pc);
-      diag->probe_result = scored(pc);
-    }
+    if (sr.probe) diag->probe_result = scored(*sr.probe);
   }
-  double second = 0.;
-  const double dist_cells = params.distinct_m / res, dist_rad = params.distinct_deg * M_PI / 180.;
-  for (std::size_t i = 1; i < refined.size(); ++i) {
-    const double da = std::abs(Pose2D::wrapAngle(refined[i].theta - best.theta));
-    if (da > dist_rad || cv::norm(refined[i].u - best.u) > dist_cells) {
-      second = std::max(second, refined[i].score);
-    }
-  }
+  const double second = sr.second;
   q.score = best.score;
   q.second_score = second;
   q.from_features = best.from_features;
   q.confidence = best.score > 0. ? 1. - std::max(0., second) / best.score : 0.;
-  const Eigen::Matrix2d r = Eigen::Rotation2Dd(best.theta).toRotationMatrix();
-  const Eigen::Vector2d ub(best.u.x, best.u.y);
-  est.reference_from_moving = toPose(r, ub - r * cm);
+  q.jackknife_deg = sr.jackknife.valid ? sr.jackknife.theta * 180. / M_PI : 180.;
+  q.jackknife_m = sr.jackknife.valid ? sr.jackknife.position * res : 1e3;
+  q.fit_sd_deg = sr.fit.valid ? sr.fit.theta * 180. / M_PI : 180.;
+  q.fit_sd_m = sr.fit.valid ? sr.fit.position * res : 1e3;
+  q.structural_conflicts = best.terms.structural_conflicts;
+  {
+    const int kr = cv::countNonZero(ref_c.state), km = cv::countNonZero(mov_c.state);
+    q.overlap_fraction = static_cast<double>(best.terms.overlap) / std::max(1, std::min(kr, km));
+  }
+  est.reference_from_moving = poseOf(best);
   checkAgreement(ref_c.state, ref_c.grid, mov_c.state, mov_c.grid, est.reference_from_moving, q);
   if (best.score <= 0.)
     est.reason = "best map score " + fmt(best.score) + " <= 0";
   else if (q.overlap_cells < params.min_overlap_cells)
     est.reason = "overlap " + std::to_string(q.overlap_cells) + " cells < min_overlap_cells " +
                  std::to_string(params.min_overlap_cells);
+  else if (q.overlap_fraction < params.min_overlap_fraction)
+    est.reason = "overlap fraction " + fmt(q.overlap_fraction) + " < min_overlap_fraction " +
+                 fmt(params.min_overlap_fraction);
   else if (q.wall_hits < params.min_wall_hits)
     est.reason = "wall hits " + std::to_string(q.wall_hits) + " < min_wall_hits " +
                  std::to_string(params.min_wall_hits);
   else if (q.agreement < params.min_agreement)
     est.reason = "wall agreement " + fmt(q.agreement) + " < min_agreement " + fmt(params.min_agreement);
+  else if (q.structural_conflicts > params.max_conflict_fraction * 0.5 * best.terms.wall_hits)
+    est.reason = "inconsistent: " + std::to_string(q.structural_conflicts) +
+                 " wall cells across free space (> max_conflict_fraction " +
+                 fmt(params.max_conflict_fraction) + " x " + std::to_string(best.terms.wall_hits / 2) +
+                 " matched wall cells)";
   else if (q.confidence < params.min_margin)
     est.reason = "ambiguous: margin 1 - " + fmt(second) + " / " + fmt(best.score) + " = " +
                  fmt(q.confidence) + " < min_margin " + fmt(params.min_margin);
+  else if (q.jackknife_deg > params.max_jackknife_deg)
+    est.reason = "imprecise: jackknife angle sd " + fmt(q.jackknife_deg) + " deg > max_jackknife_deg " +
+                 fmt(params.max_jackknife_deg);
   est.accepted = est.reason.empty();
   return est;
 }

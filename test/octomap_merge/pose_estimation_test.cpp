@@ -1,11 +1,13 @@
 #include "tmrrt/octomap_merge/pose_estimation.h"
 
 #include <memory>
+#include <random>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
 #include "robot_view.h"
+#include "test_maps.h"
 #include "tmrrt/map2d/map_io.h"
 #include "tmrrt/octomap_merge/map_merger.h"
 #include "tmrrt/octomap_merge/warp.h"
@@ -76,6 +78,83 @@ TEST(PoseEstimation, RefusesMapsWithoutOverlap) {
   const TransformEstimate z = estimateTransform(a, Map2D(map2d::GridInfo{50, 50, 0.1, 0., 0.}), {});
   EXPECT_FALSE(z.accepted);
   EXPECT_NE(z.reason.find("no known cell"), std::string::npos);
+}
+
+/// A room that is symmetric under a 180-degree turn about its centre (doors and pillars in
+/// symmetric places), optionally with one extra asymmetric box; 0.05 m cells.
+bench::GroundTruth symmetricRoom(bool asymmetric_box) {
+  const int w = 240, h = 140;
+  cv::Mat s(h, w, CV_8U, cv::Scalar(kStateUnknown));
+  const cv::Scalar free(kStateFree), wall(kStateOccupied);
+  cv::rectangle(s, {10, 10}, {w - 11, h - 11}, free, cv::FILLED);
+  cv::rectangle(s, {10, 10}, {w - 11, h - 11}, wall, 1);
+  cv::line(s, {60, 10}, {80, 10}, free, 1);                   // door, bottom left
+  cv::line(s, {w - 61, h - 11}, {w - 81, h - 11}, free, 1);   // its mirror, top right
+  cv::rectangle(s, {50, 40}, {70, 55}, wall, cv::FILLED);     // pillar
+  cv::rectangle(s, {w - 51, h - 41}, {w - 71, h - 56}, wall, cv::FILLED);  // its mirror
+  cv::rectangle(s, {110, 60}, {130, 80}, wall, cv::FILLED);   // centre block
+  if (asymmetric_box) cv::rectangle(s, {170, 25}, {180, 45}, wall, cv::FILLED);
+  return bench::makeGroundTruth("room", testing::fromState(s, map2d::GridInfo{w, h, 0.05, 0., 0.}));
+}
+
+// Two robots that both saw the whole of a 180-degree symmetric room: the true transform and the
+// turned one explain the maps equally, so the estimate must be refused as ambiguous (never a
+// guess); one asymmetric box breaks the tie and the estimate is then accepted and right.
+TEST(PoseEstimation, RefusesASymmetricRoomAcceptsOnceTheSymmetryIsBroken) {
+  const Pose2D gt_from_a{1.0, -2.0, 0.3}, gt_from_b{-3.0, 1.5, -1.1};
+  const Pose2D truth = gt_from_a.inverse() * gt_from_b;
+  for (const bool asym : {false, true}) {
+    SCOPED_TRACE(asym ? "asymmetric" : "symmetric");
+    const bench::GroundTruth gt = symmetricRoom(asym);
+    const cv::Mat all = gt.state != kStateUnknown;
+    const Map2D a = bench::robotMap(gt, all, gt_from_a, 0.05);
+    const Map2D b = bench::robotMap(gt, all, gt_from_b, 0.05);
+    const TransformEstimate e = estimateTransform(a, b, EstimationParams{});
+    if (!asym) {
+      EXPECT_FALSE(e.accepted);
+      EXPECT_NE(e.reason.find("ambiguous"), std::string::npos) << e.reason;
+      continue;
+    }
+    ASSERT_TRUE(e.accepted) << e.reason;
+    const Eigen::Vector2d c = b.cellToWorld(b.width() / 2, b.height() / 2);
+    EXPECT_LT((e.reference_from_moving.apply(c) - truth.apply(c)).norm(), 0.05);
+    EXPECT_LT(std::abs(Pose2D::wrapAngle(e.reference_from_moving.yaw - truth.yaw)), 0.5 * M_PI / 180.);
+  }
+}
+
+// Simulated robot maps as in map_merge_benchmark (random walks, 360-beam 4 m ray casts, each map in
+// its own random frame) on map_b, overlap >= 30 %: every accepted estimate must be right (within
+// 0.2 m and 2 deg), and the estimator must not simply refuse them all.
+TEST(PoseEstimation, SimulatedRobotMapsAreRightOrRefused) {
+  const bench::GroundTruth gt = bench::makeGroundTruth(
+      "map_b", map2d::loadMap(std::string(TMRRT_SOURCE_DIR) + "/maps/map_b.yaml"));
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> uyaw(-M_PI, M_PI), ut(-20., 20.);
+  int pairs = 0, accepted = 0;
+  for (int attempt = 0; attempt < 200 && pairs < 6; ++attempt) {
+    const auto wa = bench::randomWalk(gt, bench::randomFreePoint(gt, 0.35, rng), 40, 0.5, 0.35, rng);
+    const auto wb = bench::randomWalk(gt, wa[std::uniform_int_distribution<std::size_t>(0, wa.size() - 1)(rng)],
+                                      40, 0.5, 0.35, rng);
+    const cv::Mat va = bench::visibleMask(gt, bench::densify(wa, 0.1), 4.0, 360);
+    const cv::Mat vb = bench::visibleMask(gt, bench::densify(wb, 0.1), 4.0, 360);
+    const double overlap = cv::countNonZero(va & vb) /
+                           static_cast<double>(std::min(cv::countNonZero(va), cv::countNonZero(vb)));
+    if (overlap < 0.3) continue;
+    ++pairs;
+    const Pose2D gt_from_a{ut(rng), ut(rng), uyaw(rng)}, gt_from_b{ut(rng), ut(rng), uyaw(rng)};
+    const Map2D a = bench::robotMap(gt, va, gt_from_a, 0.05);
+    const Map2D b = bench::robotMap(gt, vb, gt_from_b, 0.05);
+    const TransformEstimate e = estimateTransform(a, b, EstimationParams{});
+    if (!e.accepted) continue;
+    ++accepted;
+    const Pose2D truth = gt_from_a.inverse() * gt_from_b;
+    const Eigen::Vector2d c = b.cellToWorld(b.width() / 2, b.height() / 2);
+    EXPECT_LT((e.reference_from_moving.apply(c) - truth.apply(c)).norm(), 0.2) << "pair " << pairs;
+    EXPECT_LT(std::abs(Pose2D::wrapAngle(e.reference_from_moving.yaw - truth.yaw)), 2. * M_PI / 180.)
+        << "pair " << pairs;
+  }
+  EXPECT_EQ(pairs, 6);
+  EXPECT_GE(accepted, 5);  // all 6 are accepted with the defaults
 }
 
 TEST(PoseEstimation, MergerMixesKnownAndEstimatedPoses) {

@@ -33,13 +33,17 @@ enum class FeatureType { Orb, Akaze };
 /// estimateAffinePartial2D, rigid refit) and from a rotation sweep (every `sweep_step_deg`, the
 /// translation of each angle by FFT cross-correlation of coarse wall / free images, `coarse_factor`
 /// cells per coarse cell). The best `refine_candidates` are refined by a local search on the full
-/// grid and scored: score = moving walls on (within 1 cell of) reference walls - 2 x moving walls
-/// on reference free space - 2 x moving free space (away from its walls) on reference walls.
-/// Accepted when: score > 0, overlap >= min_overlap_cells, wall_hits >= min_wall_hits, agreement
-/// >= min_agreement and confidence = 1 - second / best score >= min_margin, where second is the
-/// best refined candidate farther than `distinct_m` / `distinct_deg` from the best (repeated or
-/// mirrored rooms make it close to the best). The feature thresholds (min_inliers,
-/// min_confidence, min_inlier_ratio, max_ambiguity) then do not apply.
+/// grid, polished by ICP of the walls, and scored on the overlay of the two maps, counted both
+/// ways: score = wall_hits / 2 (walls within 1 cell of a wall of the other map) + free_weight x
+/// free cells on free cells - conflict_weight x structural conflicts (wall cells on the other
+/// map's free space more than 2 cells from its walls, in groups of >= 4 cells). Accepted when:
+/// score > 0, overlap >= min_overlap_cells and >= min_overlap_fraction of the smaller map,
+/// wall_hits >= min_wall_hits, agreement >= min_agreement, structural conflicts <=
+/// max_conflict_fraction x matched wall cells, confidence = 1 - second / best score >=
+/// min_margin, where second is the best refined candidate farther than `distinct_m` /
+/// `distinct_deg` from the best (repeated or mirrored rooms make it close to the best), and the
+/// block-jackknife spread of the fitted angle <= max_jackknife_deg. The feature thresholds
+/// (min_inliers, min_confidence, min_inlier_ratio, max_ambiguity) then do not apply.
 ///
 /// Without `map_search` (the feature-only estimator): accepted when all of: inliers >=
 /// min_inliers, confidence = inliers / (8 + 0.3 matches) >= min_confidence, inlier_ratio >=
@@ -60,6 +64,8 @@ struct EstimationParams {
   double min_inlier_ratio{0.1};      ///< inliers / matches, [0, 1]
   double max_scale_deviation{0.05};  ///< accepted |scale - 1| of the RANSAC similarity
   int min_overlap_cells{500};        ///< known cells of both maps that coincide after the fit
+  /// map_search: overlap_cells / known cells of the smaller map, [0, 1]
+  double min_overlap_fraction{0.15};
   double min_agreement{0.93};        ///< wall agreement after the fit, [0, 1]
   /// Refuse when the best other transform (RANSAC on the remaining matches) has more than this
   /// fraction of the inliers: repeated structure makes the match ambiguous. [0, 1]
@@ -76,6 +82,16 @@ struct EstimationParams {
   double min_margin{0.4};            ///< map_search: 1 - second / best score, [0, 1]
   double distinct_m{0.5};            ///< [m] a candidate this far from the best is "another" one
   double distinct_deg{5.0};          ///< [deg] or this far in angle
+  double free_weight{0.05};          ///< map score per free cell on free space (a wall hit is 1)
+  double conflict_weight{20.0};      ///< map score penalty per wall cell on the other's free space
+  /// map_search: refuse when the best placement puts more structural conflict cells (walls across
+  /// the other map's free space, in groups of >= 4 cells) than this fraction of its matched wall
+  /// cells (wall_hits / 2): the true placement has none, up to noise (e.g. a door seen open and
+  /// shut). [0, 1]
+  double max_conflict_fraction{0.01};
+  /// map_search: refuse when the block-jackknife standard deviation of the fitted angle exceeds
+  /// this [deg] (too little wall structure in the overlap to fix the angle to ~2 deg)
+  double max_jackknife_deg{0.35};
 
   void validate(const std::string& prefix = "estimation") const;
 };

@@ -38,6 +38,12 @@ struct EstimateQuality {
   double score{0.};         ///< map score of the accepted / best candidate [cells]
   double second_score{0.};  ///< best score of a distinct other candidate [cells]
   int candidates{0};        ///< candidates refined and scored
+  double overlap_fraction{0.};  ///< overlap_cells / known cells of the smaller map
+  int structural_conflicts{0};  ///< conflict cells in groups of >= 4 (a wall across free space)
+  double jackknife_deg{0.};  ///< block-jackknife standard deviation of the fitted angle [deg]
+  double jackknife_m{0.};    ///< ... of the fitted position [m]
+  double fit_sd_deg{0.};     ///< least-squares standard deviation of the angle (cells independent)
+  double fit_sd_m{0.};       ///< ... of the position [m]
   bool from_features{false};  ///< the best candidate came from the feature match
 };
 
@@ -57,6 +63,7 @@ struct EstimateDiagnostics {
     double score{0.};  ///< map score [cells]
     bool from_features{false};
     int overlap{0}, free_agree{0}, wall_hits{0}, wall_conflicts{0};  ///< exact overlay counts
+    int structural_conflicts{0};
   };
   std::vector<Scored> candidates;     ///< out: the refined candidates, best score first
   std::optional<Pose2D> probe;        ///< in: a transform to refine and score like a candidate
