@@ -6,6 +6,7 @@
 
 #include "tmrrt/assigner/exploration_system.h"
 #include "tmrrt/explore/fault_schedule.h"
+#include "tmrrt/explore/pipeline_render.h"
 #include "tmrrt/sim/simulation.h"
 
 namespace tmrrt::explore {
@@ -92,6 +93,8 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, bool stop_at_99,
   result.timeouts = system.counters().timeouts;
   result.invalid_left = system.invalidFrontiers().size();
   if (!spec.png.empty()) sim.render(spec.png);
+  if (!spec.pipeline_png.empty() && !system.cleanedMap().empty())
+    renderPipelineState(system, spec.pipeline_png);
   return result;
 }
 

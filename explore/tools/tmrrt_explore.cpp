@@ -50,7 +50,8 @@ const char* kUsage =
     "  --poses known|estimate  robots' initial poses given, or estimated by map matching\n"
     "  --faults SPEC        fault schedule, e.g. drop:2@120,mute:1@60-90 (see README)\n"
     "  --video              also write DIR/run_<seed>.avi\n"
-    "  --no-png             no picture per run\n";
+    "  --no-png             no pictures per run (run_<seed>.png: the episode; run_<seed>_pipeline.png:\n"
+    "                       the cleaned merged map with the frontiers, invalid list and goals at the end)\n";
 
 [[noreturn]] void usageError(const std::string& message) {
   std::cerr << "tmrrt_explore: " << message << "\n" << kUsage;
@@ -190,7 +191,10 @@ int main(int argc, char** argv) {
       EpisodeSpec spec = base;
       spec.seed = seed + k;
       const std::string stem = out + "/run_" + std::to_string(spec.seed);
-      if (png) spec.png = stem + ".png";
+      if (png) {
+        spec.png = stem + ".png";
+        spec.pipeline_png = stem + "_pipeline.png";
+      }
       if (video) spec.video = stem + ".avi";
       const auto t0 = std::chrono::steady_clock::now();
       try {
@@ -225,6 +229,6 @@ int main(int argc, char** argv) {
   std::ofstream(out + "/summary.json") << tmrrt::explore::summaryJson(info, results);
   std::ofstream(out + "/coverage.csv") << tmrrt::explore::coverageCsv(results);
   tmrrt::explore::printTable(std::cout, info, results);
-  std::cout << "wrote " << out << "/summary.json, coverage.csv" << (png ? ", run_<seed>.png" : "") << "\n";
+  std::cout << "wrote " << out << "/summary.json, coverage.csv" << (png ? ", run_<seed>.png, run_<seed>_pipeline.png" : "") << "\n";
   return status;
 }

@@ -25,6 +25,7 @@ struct EpisodeSpec {
   std::uint64_t seed{1};
   std::string faults;              ///< fault schedule (see fault_schedule.h); "" = none
   std::string png;                 ///< picture of the end of the episode ("" = none)
+  std::string pipeline_png;        ///< the pipeline's view at the end (pipeline_render.h; "" = none)
   std::string video;               ///< video of the episode ("" = none)
   double video_period{2.};         ///< [s] of simulated time per frame
 };
