@@ -190,12 +190,16 @@ MapSpec office(double side, double res) {
     const double x = side / 2. + ((k / 2) - 4.5) * 1.0;
     if (x > 1.0 && x < side - 1.0) s.close.push_back({x, y0 + ((k % 2) ? 0.5 : -0.5), 0.});
   }
-  // Far: spread along the corridors in turn; a position within 1 m of an earlier one in the same
-  // corridor is skipped (small offices hold fewer than 20 far starts; more robots get
-  // programmatic starts).
-  for (std::size_t k = 0; k < 400 && s.far.size() < 20; ++k) {
-    const double yc = corridors[k % corridors.size()];
-    const double x = 1.5 + std::fmod(static_cast<double>(k / corridors.size()) * 7.3 + 3., side - 3.);
+  // Far: spread over the whole map - ceil(20 / corridors) robots per corridor, evenly along it,
+  // staggered by a quarter of the spacing between neighbouring corridors; robot k of the set is in
+  // corridor k % corridors, so the first n starts of the set are spread too. A position within 1 m
+  // of an earlier one in the same corridor is skipped (small offices hold fewer than 20 far
+  // starts; more robots get programmatic starts).
+  const std::size_t per = (20 + corridors.size() - 1) / corridors.size();
+  for (std::size_t k = 0; k < per * corridors.size() && s.far.size() < 20; ++k) {
+    const std::size_t i = k % corridors.size(), j = k / corridors.size();
+    const double yc = corridors[i];
+    const double x = 1.5 + (side - 3.) * (static_cast<double>(j) + (i % 2 ? 0.75 : 0.25)) / per;
     bool clear = true;
     for (const Start& o : s.far) clear = clear && (o.y != yc || std::abs(o.x - x) >= 1.0);
     if (clear) s.far.push_back({x, yc, 0.});
