@@ -2,18 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
+#include <stdexcept>
 
 namespace tmrrt::sim {
 
 namespace {
-/// Heap key: costs are finite and >= 0, so their float bits order like the floats; the low word
-/// breaks ties by the smaller cell index.
-inline std::uint64_t makeKey(float f, int index) {
-  std::uint32_t bits;
-  std::memcpy(&bits, &f, sizeof bits);
-  return (static_cast<std::uint64_t>(bits) << 32) | static_cast<std::uint32_t>(index);
-}
 constexpr std::uint64_t kSentinel = ~0ull;
 constexpr std::uint32_t kClosed = 8;
 }  // namespace
@@ -61,47 +54,78 @@ std::uint64_t GridPlanner::pop() {
 bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>& path) {
   path.clear();
   expanded_ = 0;
+  const auto n = static_cast<std::size_t>(cm.planWidth()) * cm.planHeight();
+  if (start < 0 || goal < 0 || static_cast<std::size_t>(start) >= n || static_cast<std::size_t>(goal) >= n) return false;
+  if (cm.planCost(goal) >= Costmap::kLethal) return false;
+  for (std::uint64_t scale = kCostScale; scale >= 1; scale /= 8) {
+    const int r = search(cm, start, goal, scale, path);
+    if (r >= 0) return r == 1;
+    path.clear();
+  }
+  throw std::overflow_error("GridPlanner: path costs do not fit in the 64-bit key even at scale 1 (navigator costs too large)");
+}
+
+int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t scale, std::vector<int>& path) {
+  expanded_ = 0;
   const int w = cm.planWidth(), h = cm.planHeight();
   const auto n = static_cast<std::size_t>(w) * h;
-  if (start < 0 || goal < 0 || static_cast<std::size_t>(start) >= n || static_cast<std::size_t>(goal) >= n) return false;
   const float* const cost = cm.planCosts();
-  if (cost[goal] >= Costmap::kLethal) return false;
   if (nodes_.size() != n || generation_ >= 0x0ffffffeu) {
-    nodes_.assign(n, {0.f, 0u});
+    nodes_.assign(n, {0u, 0u});
     generation_ = 0;
   }
   ++generation_;
   const std::uint32_t gen = generation_ << 4;
   NodeState* const nodes = nodes_.data();
   const int gx = goal % w, gy = goal / w;
-  constexpr float kDiag = 1.41421356f;
+  constexpr float kSqrt2 = 1.41421356f;
+  const auto dscale = static_cast<double>(scale);
+  const auto diag = static_cast<double>(kSqrt2) * dscale;  // exact for a power-of-two scale
+  const auto hdiag = static_cast<std::uint64_t>(std::floor(diag - dscale));
   auto heuristic = [&](int x, int y) {
-    const int dx = std::abs(x - gx), dy = std::abs(y - gy);
-    return static_cast<float>(std::max(dx, dy)) + (kDiag - 1.f) * static_cast<float>(std::min(dx, dy));
+    const auto dx = static_cast<std::uint64_t>(std::abs(x - gx)), dy = static_cast<std::uint64_t>(std::abs(y - gy));
+    return scale * std::max(dx, dy) + hdiag * std::min(dx, dy);
   };
+  // Keys: f above the index bits.
+  int ib = 1;
+  while ((std::size_t{1} << ib) < n) ++ib;
+  const std::uint64_t kMax = ~0ull >> ib;
   std::fill(heap_.begin(), heap_.begin() + static_cast<std::ptrdiff_t>(std::min(heap_.size(), heap_size_)), kSentinel);
   heap_size_ = 0;
-  nodes[start] = {0.f, gen};
-  push(makeKey(heuristic(start % w, start / w), start));
+  nodes[start] = {0u, gen};
+  const std::uint64_t h0 = heuristic(start % w, start / w);
+  if (h0 > kMax) return -1;
+  push(h0 << ib | static_cast<std::uint32_t>(start));
   static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   const int off[8] = {1, -1, w, -w, w + 1, -w + 1, w - 1, -w - 1};
-  // Relax neighbour k of cell ci (at cx, cy) with entry cost c.
-  auto relax = [&](int ci, int cx, int cy, float gc, int k, float c) {
+  bool overflow = false;
+  // Relax neighbour k of cell ci (at cx, cy) with entry cost c (a planning cost, not lethal).
+  auto relax = [&](int ci, int cx, int cy, std::uint64_t gc, int k, float c) {
     const int ni = ci + off[k];
     NodeState& s = nodes[ni];
     const bool seen = (s.mark & ~7u & ~kClosed) == gen;
     if (seen && (s.mark & kClosed)) return;
-    const float ng = gc + c * (k >= 4 ? kDiag : 1.f);
+    const double step = static_cast<double>(c) * (k >= 4 ? diag : dscale);
+    if (!(step < 0x1p62)) {  // a huge (finite) cost: the sum below must not wrap
+      overflow = true;
+      return;
+    }
+    const std::uint64_t ng = gc + static_cast<std::uint64_t>(step + 0.5);  // step >= 1: rounds to nearest
     if (!seen || ng < s.g) {
+      const std::uint64_t f = ng + heuristic(cx + kDx[k], cy + kDy[k]);
+      if (f > kMax) {
+        overflow = true;
+        return;
+      }
       s.mark = gen | static_cast<std::uint32_t>(k);
       s.g = ng;
-      push(makeKey(ng + heuristic(cx + kDx[k], cy + kDy[k]), ni));
+      push(f << ib | static_cast<std::uint32_t>(ni));
     }
   };
-  while (heap_size_ > 0) {
+  while (heap_size_ > 0 && !overflow) {
     const std::uint64_t key = pop();
-    const int ci = static_cast<int>(static_cast<std::uint32_t>(key));
+    const int ci = static_cast<int>(key & ((std::uint64_t{1} << ib) - 1));
     NodeState& cs = nodes[ci];
     if (cs.mark & kClosed) continue;  // a stale entry (every entry is of this generation)
     cs.mark |= kClosed;
@@ -110,10 +134,10 @@ bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>&
       for (int i = goal; i != start; i -= off[nodes[i].mark & 7u]) path.push_back(i);
       path.push_back(start);
       std::reverse(path.begin(), path.end());
-      return true;
+      return 1;
     }
     const int cx = ci % w, cy = ci / w;
-    const float gc = cs.g;
+    const std::uint64_t gc = cs.g;
     if (cx > 0 && cy > 0 && cx < w - 1 && cy < h - 1) {
       // Interior cell: every neighbour is on the grid.
       const float c0 = cost[ci + 1], c1 = cost[ci - 1], c2 = cost[ci + w], c3 = cost[ci - w];
@@ -140,7 +164,7 @@ bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>&
       relax(ci, cx, cy, gc, k, c);
     }
   }
-  return false;
+  return overflow ? -1 : 0;
 }
 
 }  // namespace tmrrt::sim

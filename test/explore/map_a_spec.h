@@ -1,7 +1,9 @@
 // The episode the end-to-end tests run: 3 robots on map_a, config/sim.yaml, 900 s cap.
 #pragma once
 
+#include <map>
 #include <string>
+#include <tuple>
 
 #include "tmrrt/assigner/pipeline_config.h"
 #include "tmrrt/explore/episode.h"
@@ -19,6 +21,22 @@ inline EpisodeSpec mapASpec(std::uint64_t seed, const std::string& faults = "") 
   spec.seed = seed;
   spec.faults = faults;
   return spec;
+}
+
+/// The episode of mapASpec(seed, faults), with pipeline.invalid_ttl = `invalid_ttl` [s] when it is
+/// >= 0, run to the system's "done" once per test process and shared by the tests that need the
+/// same episode (one costs ~1 s, about a minute under ASan).
+inline const EpisodeResult& mapAEpisode(std::uint64_t seed, const std::string& faults = "",
+                                        double invalid_ttl = -1.) {
+  static std::map<std::tuple<std::uint64_t, std::string, double>, EpisodeResult> done;
+  const auto key = std::make_tuple(seed, faults, invalid_ttl);
+  auto it = done.find(key);
+  if (it == done.end()) {
+    EpisodeSpec spec = mapASpec(seed, faults);
+    if (invalid_ttl >= 0.) spec.config.pipeline.invalid_ttl = invalid_ttl;
+    it = done.emplace(key, runEpisode(spec)).first;
+  }
+  return it->second;
 }
 
 }  // namespace tmrrt::explore

@@ -10,12 +10,22 @@ namespace tmrrt::sim {
 
 /// \brief A* over planning cells; the cost of a move is its length [cells] times the cost of the
 /// cell entered; diagonal moves may not cut a lethal corner. The start cell may be lethal (a robot
-/// pressed against an obstacle can still leave); a lethal goal has no path. The open list is a
-/// 4-ary min-heap of 64-bit keys (f's float bits, then the cell index: the order (f, index) of a
-/// comparison-based heap, so the expansions do not depend on the heap's layout). Buffers are reused
-/// between calls (a generation stamp avoids clearing them).
+/// pressed against an obstacle can still leave); a lethal goal has no path.
+///
+/// Costs are summed exactly, in fixed point at 1 / kCostScale = 2^-23 (the resolution of the float
+/// cost model: a straight move into a cell of cost c costs c * 2^23, a diagonal one
+/// round(c * sqrt2f * 2^23) with sqrt2f = 1.41421356f, exact for integer costs), and the octile
+/// heuristic 2^23 * max(dx, dy) + floor((sqrt2f - 1) * 2^23) * min(dx, dy) is consistent with them.
+/// Exact sums make paths of equal cost tie exactly, so A* expands the cells with f below the
+/// optimum and few at it (summed in float, rounding noise of a few ulps made it expand most of the
+/// plateau of optimal paths too: 2838 instead of 618 cells per plan on 3_map_b). Should f not fit
+/// in the 64-bit key beside the cell index, the search is repeated at 1/8 of the scale. The open
+/// list is a 4-ary min-heap of keys (f, then the cell index). Buffers are reused between calls (a
+/// generation stamp avoids clearing them).
 class GridPlanner {
  public:
+  static constexpr std::uint64_t kCostScale = std::uint64_t{1} << 23;
+
   /// Fills `path` with planning-cell indices from start to goal; false when no path exists.
   bool plan(const Costmap& costmap, int start, int goal, std::vector<int>& path);
   /// Cells expanded by the last plan() call.
@@ -25,9 +35,11 @@ class GridPlanner {
   /// Per planning cell: cost so far and a stamp: generation << 4 | closed << 3 | the move (0-7)
   /// that reached the cell from its parent.
   struct NodeState {
-    float g;
+    std::uint64_t g;
     std::uint32_t mark;
   };
+  /// One A* search at fixed-point `scale`: 1 found, 0 no path, -1 a cost sum overflowed.
+  int search(const Costmap& costmap, int start, int goal, std::uint64_t scale, std::vector<int>& path);
   void push(std::uint64_t key);
   std::uint64_t pop();
 
