@@ -70,6 +70,16 @@ class RayCaster {
     near_.resize(un);
     for (int i = 0; i < n; ++i) live_[static_cast<std::size_t>(i)] = i;
     std::size_t nlive = un;
+    // The first wave's jump is the same for every ray (all start at the origin, t = 0): one
+    // clearance read for all of them. When it is too short, the general loop sends them to bursts.
+    {
+      const int cx = floorToInt(ox), cy = floorToInt(oy);
+      const bool in = static_cast<unsigned>(cx) < static_cast<unsigned>(w) && static_cast<unsigned>(cy) < static_cast<unsigned>(h);
+      const double c = in ? clear[static_cast<std::size_t>(cy + 1) * static_cast<std::size_t>(w + 2) + static_cast<std::size_t>(cx + 1)] : 0.f;
+      const double safe = c * inv_res - M_SQRT2;
+      if (0. <= max_t && safe >= kNear)
+        for (std::size_t k = 0; k < un; ++k) t_[k] = 0. + safe;
+    }
     while (nlive > 0) {
       // Jumps: rays still farther than kNear from any wall advance; the others go to a burst.
       std::size_t keep = 0, nnear = 0;
@@ -155,15 +165,20 @@ void Lidar::scan(const World& world, const Pose2D& pose, const std::vector<Disc>
   const double ox = (pose.x - world.info().origin_x) / res;
   const double oy = (pose.y - world.info().origin_y) / res;
   const double max_t = params_.range_max / res;
+  // Per-thread scratch, reused from scan to scan.
+  thread_local std::vector<Disc> near;
+  thread_local std::vector<double> dxs, dys, t_hits;
+  near.clear();
   // Discs that can intersect a beam within range.
-  std::vector<Disc> near;
   for (const auto& d : others) {
     const double dx = d.x - pose.x, dy = d.y - pose.y;
     if (std::hypot(dx, dy) < params_.range_max + d.radius) near.push_back(d);
   }
   const double cy = std::cos(pose.yaw), sy = std::sin(pose.yaw);
   std::normal_distribution<double> noise(0., params_.range_noise_std);
-  std::vector<double> dxs(static_cast<std::size_t>(n)), dys(dxs.size()), t_hits(dxs.size());
+  dxs.resize(static_cast<std::size_t>(n));
+  dys.resize(dxs.size());
+  t_hits.resize(dxs.size());
   for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
     dxs[k] = cy * cos_[k] - sy * sin_[k];
     dys[k] = sy * cos_[k] + cy * sin_[k];

@@ -78,10 +78,17 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
     }
   }
   const double cy = std::cos(pose.yaw), sy = std::sin(pose.yaw);
+  // Beam directions in the map frame, for both passes.
+  ca_.resize(n);
+  sa_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    ca_[i] = cy * cos_[i] - sy * sin_[i];
+    sa_[i] = sy * cos_[i] + cy * sin_[i];
+  }
   // Pass 1: hit cells.
   for (std::size_t i = 0; i < n; ++i) {
     if (!scan.hit[i]) continue;
-    const double ca = cy * cos_[i] - sy * sin_[i], sa = sy * cos_[i] + cy * sin_[i];
+    const double ca = ca_[i], sa = sa_[i];
     const double r = scan.ranges[i] / res + kHitDepth;  // past the cell boundary: inside the hit cell
     const int ix = floorToInt(ox + r * ca);
     const int iy = floorToInt(oy + r * sa);
@@ -118,7 +125,7 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
   fast_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const double len = scan.ranges[i] / res;
-    const double ca = cy * cos_[i] - sy * sin_[i], sa = sy * cos_[i] + cy * sin_[i];
+    const double ca = ca_[i], sa = sa_[i];
     int stop = -1;  // the hit cell of this beam, never marked free
     if (scan.hit[i]) {
       const int ex = floorToInt(ox + (len + kHitDepth) * ca);
@@ -164,11 +171,10 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
     }
     if (!(tb <= len)) continue;  // the beam ends in blocks with nothing to do
     if (tb < 1.) {
-      fast_.push_back({ca, sa, len, stop, ix0, iy0});
+      fast_.push_back({ca, sa, tdx, tdy, len, stop, ix0, iy0});
     } else {
       const double t0 = tb - 0.5;
-      fast_.push_back({ca, sa, len, stop, floorToInt(ox + t0 * ca),
-                       floorToInt(oy + t0 * sa)});
+      fast_.push_back({ca, sa, tdx, tdy, len, stop, floorToInt(ox + t0 * ca), floorToInt(oy + t0 * sa)});
     }
   }
   // Amanatides-Woo state of a beam in flight: the next cell to visit (idx, already known to be
@@ -178,8 +184,8 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
   auto setup = [&](const FastBeam& f, double& tx, double& ty, double& tdx, double& tdy, int& sx, int& sy) {
     sx = f.ca > 0 ? 1 : -1;
     sy = f.sa > 0 ? w : -w;
-    tdx = f.ca != 0. ? std::abs(1. / f.ca) : kInf;
-    tdy = f.sa != 0. ? std::abs(1. / f.sa) : kInf;
+    tdx = f.tdx;
+    tdy = f.tdy;
     tx = f.ca != 0. ? ((f.ca > 0 ? (f.ix + 1 - ox) : (ox - f.ix)) * tdx) : kInf;
     ty = f.sa != 0. ? ((f.sa > 0 ? (f.iy + 1 - oy) : (oy - f.iy)) * tdy) : kInf;
   };

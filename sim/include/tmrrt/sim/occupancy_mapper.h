@@ -46,8 +46,11 @@ class OccupancyMapper {
   std::vector<std::uint8_t> open_;        ///< per block: cells not at the free clamp
   std::vector<int> hits_;
   std::vector<double> cos_, sin_;  ///< beam directions of the last scan layout at yaw 0
+  std::vector<double> ca_, sa_;    ///< scratch: beam directions of the current scan (map frame)
   struct FastBeam {
-    double ca, sa, len;  ///< direction, length [cells]
+    double ca, sa;       ///< direction
+    double tdx, tdy;     ///< ray parameter per cell in x and y [cells] (|1 / ca|, |1 / sa|; inf if 0)
+    double len;          ///< length [cells]
     int stop;            ///< its hit cell, -1 none
     int ix, iy;          ///< the cell the traversal starts from (the origin's, or a later one)
   };
