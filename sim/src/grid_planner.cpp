@@ -111,7 +111,8 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
       overflow = true;
       return;
     }
-    const std::uint64_t ng = gc + static_cast<std::uint64_t>(step + 0.5);  // step >= 1: rounds to nearest
+    // step >= 1 rounds to nearest; through int64 (step < 2^62): one conversion instruction.
+    const std::uint64_t ng = gc + static_cast<std::uint64_t>(static_cast<std::int64_t>(step + 0.5));
     if (!seen || ng < s.g) {
       const std::uint64_t f = ng + heuristic(cx + kDx[k], cy + kDy[k]);
       if (f > kMax) {

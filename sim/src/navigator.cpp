@@ -13,11 +13,13 @@ void Navigator::finish(GoalStatus s, double now) {
   status_stamp_ = now;
   have_path_ = false;
   path_.clear();
+  path_cells_.clear();
 }
 
 void Navigator::setGoal(const Pose2D& goal, double now) {
   goal_ = goal;
   path_.clear();
+  path_cells_.clear();
   have_path_ = false;
   const bool finite = std::isfinite(goal.x) && std::isfinite(goal.y) && std::isfinite(goal.yaw);
   if (!finite || costmap_.planCellOf(goal.x, goal.y) < 0) {
@@ -51,6 +53,7 @@ bool Navigator::replan(const Pose2D& pose) {
   }
   expanded_ += planner_.expanded();
   path_.clear();
+  path_cells_.clear();
   path_index_ = 0;
   have_path_ = ok;
   if (!ok) return false;
@@ -60,14 +63,16 @@ bool Navigator::replan(const Pose2D& pose) {
     path_.emplace_back(x, y);
   }
   path_.emplace_back(goal_.x, goal_.y);
+  // The path-blocked check reads these at every scan; the grid does not move between replans.
+  for (const auto& q : path_) path_cells_.push_back(costmap_.planCellOf(q.x(), q.y()));
   return true;
 }
 
 void Navigator::checkPathBlocked() {
   if (status_ != GoalStatus::Active || !have_path_) return;
   costmap_.refresh();
-  for (std::size_t i = path_index_; i < path_.size(); ++i) {
-    const int p = costmap_.planCellOf(path_[i].x(), path_[i].y());
+  for (std::size_t i = path_index_; i < path_cells_.size(); ++i) {
+    const int p = path_cells_[i];
     if (p >= 0 && costmap_.planCost(p) >= Costmap::kLethal) {
       replan_now_ = true;
       return;

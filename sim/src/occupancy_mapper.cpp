@@ -85,15 +85,20 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
     ca_[i] = cy * cos_[i] - sy * sin_[i];
     sa_[i] = sy * cos_[i] + cy * sin_[i];
   }
-  // Pass 1: hit cells.
+  // Pass 1: hit cells (stop_: the beam's hit cell, -1 none, -2 off the grid).
+  stop_.assign(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
     if (!scan.hit[i]) continue;
     const double ca = ca_[i], sa = sa_[i];
     const double r = scan.ranges[i] / res + kHitDepth;  // past the cell boundary: inside the hit cell
     const int ix = floorToInt(ox + r * ca);
     const int iy = floorToInt(oy + r * sa);
-    if (ix < 0 || iy < 0 || ix >= w || iy >= h) continue;
+    if (ix < 0 || iy < 0 || ix >= w || iy >= h) {
+      stop_[i] = -2;
+      continue;
+    }
     const int idx = iy * w + ix;
+    stop_[i] = idx;
     if (stamp_[static_cast<std::size_t>(idx)] != hit_mark) {
       stamp_[static_cast<std::size_t>(idx)] = hit_mark;
       hits_.push_back(idx);
@@ -122,16 +127,12 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
   // Beams whose cells all lie on the grid are traversed on row-major indices without bounds checks
   // (the cells crossed lie in the box of the end cells, give or take a tie: 1-cell slack), several
   // at a time so that their stepping (a branch-free select per cell) overlaps.
-  fast_.clear();
+  if (fast_.size() < n) fast_.resize(n);
+  std::size_t nfast = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double len = scan.ranges[i] / res;
     const double ca = ca_[i], sa = sa_[i];
-    int stop = -1;  // the hit cell of this beam, never marked free
-    if (scan.hit[i]) {
-      const int ex = floorToInt(ox + (len + kHitDepth) * ca);
-      const int ey = floorToInt(oy + (len + kHitDepth) * sa);
-      stop = (ex >= 0 && ey >= 0 && ex < w && ey < h) ? ey * w + ex : -2;
-    }
+    const int stop = stop_[i];  // the hit cell of this beam, never marked free
     const int fx = floorToInt(ox + len * ca), fy = floorToInt(oy + len * sa);
     if (!origin_in || fx < 1 || fy < 1 || fx >= w - 1 || fy >= h - 1 || stop == -2) {
       // Slow path near the grid's edge.
@@ -154,27 +155,25 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
     double tbx = ca != 0. ? (ca > 0 ? ((bx + 1) * kB - ox) : (ox - bx * kB)) * tdx : kInf;
     double tby = sa != 0. ? (sa > 0 ? ((by + 1) * kB - oy) : (oy - by * kB)) * tdy : kInf;
     const double dtbx = kB * tdx, dtby = kB * tdy;
-    double tb = 0.;  // where the beam enters block (bx, by)
-    for (;;) {
-      const int block = by * bw + bx;
+    double tb = 0.;  // where the beam enters the current block
+    // The step as selects (on a tie the y boundary first, as the cell traversal), without a branch
+    // on the direction; x + 0. is x.
+    const int dbx = sbx, dby = sby * bw;
+    for (int block = by * bw + bx;;) {
       if (open[block] != 0 || block == stop_block) break;
-      if (tbx < tby) {
-        tb = tbx;
-        tbx += dtbx;
-        bx += sbx;
-      } else {
-        tb = tby;
-        tby += dtby;
-        by += sby;
-      }
+      const bool xs = tbx < tby;
+      tb = xs ? tbx : tby;
+      tbx += xs ? dtbx : 0.;
+      tby += xs ? 0. : dtby;
+      block += xs ? dbx : dby;
       if (!(tb <= len)) break;
     }
     if (!(tb <= len)) continue;  // the beam ends in blocks with nothing to do
     if (tb < 1.) {
-      fast_.push_back({ca, sa, tdx, tdy, len, stop, ix0, iy0});
+      fast_[nfast++] = {ca, sa, tdx, tdy, len, stop, ix0, iy0};
     } else {
       const double t0 = tb - 0.5;
-      fast_.push_back({ca, sa, tdx, tdy, len, stop, floorToInt(ox + t0 * ca), floorToInt(oy + t0 * sa)});
+      fast_[nfast++] = {ca, sa, tdx, tdy, len, stop, floorToInt(ox + t0 * ca), floorToInt(oy + t0 * sa)};
     }
   }
   // Amanatides-Woo state of a beam in flight: the next cell to visit (idx, already known to be
@@ -209,7 +208,7 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
   std::size_t next = 0;
   // Next beam with at least one cell to mark, or null.
   auto fetch = [&]() -> const FastBeam* {
-    while (next < fast_.size()) {
+    while (next < nfast) {
       const FastBeam& f = fast_[next++];
       if (f.len >= 0. && f.stop != f.iy * w + f.ix) return &f;
     }

@@ -57,6 +57,7 @@ class Navigator {
   Pose2D goal_;
   std::vector<int> cells_;
   std::vector<Eigen::Vector2d> path_;
+  std::vector<int> path_cells_;  ///< planning cell of each path point (-1 off the grid)
   std::size_t path_index_{0};
   bool have_path_{false};
   bool replan_now_{false};

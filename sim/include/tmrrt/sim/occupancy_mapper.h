@@ -47,6 +47,7 @@ class OccupancyMapper {
   std::vector<int> hits_;
   std::vector<double> cos_, sin_;  ///< beam directions of the last scan layout at yaw 0
   std::vector<double> ca_, sa_;    ///< scratch: beam directions of the current scan (map frame)
+  std::vector<int> stop_;          ///< scratch: each beam's hit cell (-1 none, -2 off the grid)
   struct FastBeam {
     double ca, sa;       ///< direction
     double tdx, tdy;     ///< ray parameter per cell in x and y [cells] (|1 / ca|, |1 / sa|; inf if 0)
@@ -54,7 +55,7 @@ class OccupancyMapper {
     int stop;            ///< its hit cell, -1 none
     int ix, iy;          ///< the cell the traversal starts from (the origin's, or a later one)
   };
-  std::vector<FastBeam> fast_;  ///< scratch: beams traversed without bounds checks
+  std::vector<FastBeam> fast_;  ///< scratch: beams traversed without bounds checks (the first ones)
   std::uint32_t scan_id_{0};
 };
 
