@@ -5,7 +5,8 @@
 //   build/bin/map_merge_benchmark [--maps-dir DIR] [--repeats N] [--pairs-per-bucket N]
 //                                 [--seed S] [--feature orb|akaze|both] [--no-map-search]
 //                                 [--min-margin M] [--free-weight W] [--conflict-weight W]
-//                                 [--refine-candidates N] [--verbose] [--dump-dir DIR]
+//                                 [--refine-candidates N] [--sweep-step DEG] [--scatter-weight W]
+//                                 [--max-jackknife-deg D] [--verbose] [--dump-dir DIR]
 //                                 [--only I,J,...]
 //
 // The estimation figures include, at overlap >= 30 %, the causes of the failures (the refined
@@ -316,6 +317,11 @@ struct EstimateFigures {
   // truth scores at least (1 - min_margin) x the refined truth's score (the margin rule must then
   // refuse even a perfect search), or at least 0.9 x with no structural conflict ("equal").
   int ambiguous_margin{0}, ambiguous_equal{0};
+  // Determinable (overlap >= 30 %): the truth, refined by the search's own refinement, lands
+  // within the success tolerance, and no candidate farther than 0.5 m or 5 deg from the truth
+  // scores >= 0.9 x the refined truth without structural conflicts (a rival that explains both
+  // maps as well as the truth).
+  int determinable30{0}, success_determinable30{0};
 };
 
 EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationParams& ep, bool verbose,
@@ -356,8 +362,19 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
                 << e.quality.matches << " conf " << num(e.quality.confidence, 2) << " agr "
                 << num(e.quality.agreement, 3) << " ov " << e.quality.overlap_cells << " hits " << e.quality.wall_hits << " sec " << e.quality.second_inliers << " score " << num(e.quality.score, 0) << "/" << num(e.quality.second_score, 0) << " feat " << e.quality.from_features << " ovf " << num(e.quality.overlap_fraction, 2) << " sc " << e.quality.structural_conflicts << " jk " << num(e.quality.jackknife_deg, 2) << " " << num(e.quality.jackknife_m, 3) << " ls " << num(e.quality.fit_sd_deg, 3) << " " << num(e.quality.fit_sd_m, 4) << " "
                 << e.reason << "\n";
+    bool determinable = false;
     if (big && ep.map_search && diag.probe_result && diag.probe_result->score > 0.) {
       const double st = diag.probe_result->score;
+      determinable = near(diag.probe_result->reference_from_moving);
+      for (const auto& c : diag.candidates) {
+        const double dm =
+            (c.reference_from_moving.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm();
+        const double dd =
+            std::abs(om::Pose2D::wrapAngle(c.reference_from_moving.yaw - p.a_from_b.yaw));
+        if ((dm > 0.5 || dd > 5. * M_PI / 180.) && c.score >= 0.9 * st &&
+            c.structural_conflicts == 0)
+          determinable = false;
+      }
       for (const auto& c : diag.candidates) {
         const double dm =
             (c.reference_from_moving.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm();
@@ -379,6 +396,9 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
                 << num(om::Pose2D::wrapAngle(t.yaw - p.a_from_b.yaw) * 180. / M_PI, 2) << " deg\n";
     }
     const bool ok = e.accepted && em <= 0.2 && ed <= 2.0;
+    f.determinable30 += determinable;
+    f.success_determinable30 += determinable && ok;
+    if (verbose && big) std::cerr << "  determinable " << determinable << "\n";
     if ((big || e.accepted) && !ok && ep.map_search) {
       std::string cause;
       if (!diag.candidates.empty() && near(diag.candidates.front().reference_from_moving)) {
@@ -475,6 +495,14 @@ std::string estimateJson(const EstimateFigures& f, const std::string& indent) {
     << ", \"outscored\": " << f.fail_outscored << ", \"refused\": " << f.fail_refused << "},\n"
     << indent << "\"ambiguous_overlap_ge_30\": {\"margin\": " << f.ambiguous_margin
     << ", \"equal\": " << f.ambiguous_equal << "},\n"
+    << indent << "\"pairs_determinable_overlap_ge_30\": " << f.determinable30 << ",\n"
+    << indent << "\"estimate_success_rate_determinable\": "
+    << num(f.determinable30 ? static_cast<double>(f.success_determinable30) / f.determinable30 : NAN, 3)
+    << ",\n"
+    << indent << "\"determinable_definition\": \"overlap >= 30 % and the truth, refined by the "
+       "estimator's own local refinement, within 0.2 m and 2 deg of the truth, and no candidate "
+       "farther than 0.5 m or 5 deg from the truth scoring >= 0.9 x the refined truth without "
+       "structural conflicts\",\n"
     << indent << "\"success_rate_cap\": "
     << num(f.pairs30 ? 1. - static_cast<double>(f.ambiguous_margin) / f.pairs30 : NAN, 3) << ",\n"
     << indent << "\"overlap_buckets\": [";
@@ -520,6 +548,9 @@ int main(int argc, char** argv) {
     else if (a == "--conflict-weight") ep.conflict_weight = std::stod(next());
     else if (a == "--min-margin") ep.min_margin = std::stod(next());
     else if (a == "--refine-candidates") ep.refine_candidates = std::stoi(next());
+    else if (a == "--sweep-step") ep.sweep_step_deg = std::stod(next());
+    else if (a == "--scatter-weight") ep.scatter_weight = std::stod(next());
+    else if (a == "--max-jackknife-deg") ep.max_jackknife_deg = std::stod(next());
     else { std::cerr << "unknown option " << a << "\n"; return 2; }
   }
   if (repeats < 1 || per_bucket < 1 || (feature != "orb" && feature != "akaze" && feature != "both")) {

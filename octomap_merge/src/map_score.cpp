@@ -32,8 +32,8 @@ cv::Mat near5(const cv::Mat& mask) {
 }
 
 MapScorer::MapScorer(const cv::Mat& ref_state, const cv::Mat& mov_state, double free_weight,
-                     double conflict_weight)
-    : free_w_(free_weight), conflict_w_(conflict_weight) {
+                     double conflict_weight, double scatter_weight)
+    : free_w_(free_weight), conflict_w_(conflict_weight), scatter_w_(scatter_weight) {
   const cv::Mat ref_wall = ref_state == kStateOccupied;
   const cv::Mat ref_near = near3(ref_wall);
   label_ = cv::Mat(ref_state.size(), CV_8U, cv::Scalar(0));
@@ -142,7 +142,8 @@ MatchTerms MapScorer::evaluate(double theta, const cv::Point2d& u) const {
 }
 
 double MapScorer::exactScore(const MatchTerms& t) const {
-  return 0.5 * t.wall_hits + free_w_ * t.free_agree - conflict_w_ * t.structural_conflicts;
+  return 0.5 * t.wall_hits + free_w_ * t.free_agree - conflict_w_ * t.structural_conflicts -
+         scatter_w_ * (t.wall_conflicts - t.structural_conflicts);
 }
 
 Candidate MapScorer::refine(Candidate c, bool fixed_angle) const {

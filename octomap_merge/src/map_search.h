@@ -52,11 +52,12 @@ struct Candidate {
 /// -kSearchConflict; a moving free cell more than 2 cells from its own walls (every 3rd row and
 /// column, weighted x 9) on a reference wall -kSearchConflict, on reference free space (as above)
 /// +free_weight. Exact score (`evaluate` + `exactScore`): wall_hits / 2 + free_weight x
-/// free_agree - conflict_weight x structural_conflicts, counted both ways on warped images.
+/// free_agree - conflict_weight x structural_conflicts - scatter_weight x the other conflicts,
+/// counted both ways on warped images.
 class MapScorer {
  public:
   MapScorer(const cv::Mat& ref_state, const cv::Mat& mov_state, double free_weight,
-            double conflict_weight);
+            double conflict_weight, double scatter_weight);
   double score(double theta, const cv::Point2d& u) const;
   /// Local search (coordinate steps in angle and translation, shrinking) from `c`; with
   /// `fixed_angle` in translation only.
@@ -106,7 +107,7 @@ class MapScorer {
   cv::Mat ref_dt_, mov_dt_;  ///< CV_32F [cells] exact distance to the nearest wall of each map
   std::vector<cv::Point2f> wall_, free_;  ///< moving points, relative to c_
   cv::Point2d c_;
-  double free_w_, conflict_w_;
+  double free_w_, conflict_w_, scatter_w_;
 };
 
 /// Rotation sweep: for every angle, the best translations by FFT cross-correlation of coarse

@@ -66,6 +66,8 @@ void EstimationParams::validate(const std::string& prefix) const {
     fail(prefix, "max_jackknife_deg", "must be finite and > 0");
   if (!(conflict_weight >= 0. && conflict_weight <= 100.))
     fail(prefix, "conflict_weight", "must be in [0, 100]");
+  if (!(scatter_weight >= 0. && scatter_weight <= 100.))
+    fail(prefix, "scatter_weight", "must be in [0, 100]");
 }
 
 void MergeParams::validate() const {

@@ -298,7 +298,7 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
 
   // Map search: candidates from the features and the rotation sweep, refined and scored on the maps.
   const detail::MapScorer scorer(ref_c.state, mov_c.state, params.free_weight,
-                                 params.conflict_weight);
+                                 params.conflict_weight, params.scatter_weight);
   if (scorer.empty()) {
     est.reason = "moving map has no wall cell";
     return est;

@@ -17,6 +17,16 @@ namespace {
 
 using map2d::Map2D;
 
+/// The map search with the coarser sweep of earlier defaults (2 deg, 32 refined candidates): half
+/// the cost of the defaults (1 deg, 48), so that the suite stays fast under the sanitizers; the
+/// same code paths. The benchmark measures the defaults.
+EstimationParams fastParams() {
+  EstimationParams p;
+  p.sweep_step_deg = 2.;
+  p.refine_candidates = 32;
+  return p;
+}
+
 const bench::GroundTruth& willow() {
   static const bench::GroundTruth gt = bench::makeGroundTruth(
       "willow-full", map2d::loadMap(std::string(TMRRT_SOURCE_DIR) + "/maps/willow-full.yaml"));
@@ -43,7 +53,7 @@ TEST(PoseEstimation, RecoversKnownTransformOnOverlappingMaps) {
   for (const bool search : {true, false})
   for (FeatureType f : {FeatureType::Orb, FeatureType::Akaze}) {
     SCOPED_TRACE(std::string("map_search ") + (search ? "on" : "off"));
-    EstimationParams p;
+    EstimationParams p = fastParams();
     p.feature = f;
     p.map_search = search;
     const TransformEstimate e = estimateTransform(a, b, p);
@@ -65,7 +75,7 @@ TEST(PoseEstimation, RefusesMapsWithoutOverlap) {
   const Map2D a = window(2., 2., 20., 20., Pose2D{});
   const Map2D b = window(32., 35., 52., 55., Pose2D{1., 2., 1.0});
   for (const bool search : {true, false}) {
-    EstimationParams p;
+    EstimationParams p = fastParams();
     p.map_search = search;
     const TransformEstimate e = estimateTransform(a, b, p);
     EXPECT_FALSE(e.accepted) << "map_search " << search;
@@ -74,6 +84,14 @@ TEST(PoseEstimation, RefusesMapsWithoutOverlap) {
   EstimationParams bad;
   bad.sweep_step_deg = 0.;
   EXPECT_THROW(estimateTransform(a, b, bad), std::invalid_argument);
+  EstimationParams bad_scatter;
+  bad_scatter.scatter_weight = -1.;
+  try {
+    estimateTransform(a, b, bad_scatter);
+    ADD_FAILURE() << "negative scatter_weight accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("scatter_weight"), std::string::npos) << e.what();
+  }
   // Empty maps: refused with a reason, no crash.
   const TransformEstimate z = estimateTransform(a, Map2D(map2d::GridInfo{50, 50, 0.1, 0., 0.}), {});
   EXPECT_FALSE(z.accepted);
@@ -109,7 +127,7 @@ TEST(PoseEstimation, RefusesASymmetricRoomAcceptsOnceTheSymmetryIsBroken) {
     const cv::Mat all = gt.state != kStateUnknown;
     const Map2D a = bench::robotMap(gt, all, gt_from_a, 0.05);
     const Map2D b = bench::robotMap(gt, all, gt_from_b, 0.05);
-    const TransformEstimate e = estimateTransform(a, b, EstimationParams{});
+    const TransformEstimate e = estimateTransform(a, b, fastParams());
     if (!asym) {
       EXPECT_FALSE(e.accepted);
       EXPECT_NE(e.reason.find("ambiguous"), std::string::npos) << e.reason;
@@ -144,7 +162,7 @@ TEST(PoseEstimation, SimulatedRobotMapsAreRightOrRefused) {
     const Pose2D gt_from_a{ut(rng), ut(rng), uyaw(rng)}, gt_from_b{ut(rng), ut(rng), uyaw(rng)};
     const Map2D a = bench::robotMap(gt, va, gt_from_a, 0.05);
     const Map2D b = bench::robotMap(gt, vb, gt_from_b, 0.05);
-    const TransformEstimate e = estimateTransform(a, b, EstimationParams{});
+    const TransformEstimate e = estimateTransform(a, b, fastParams());
     if (!e.accepted) continue;
     ++accepted;
     const Pose2D truth = gt_from_a.inverse() * gt_from_b;
@@ -154,7 +172,7 @@ TEST(PoseEstimation, SimulatedRobotMapsAreRightOrRefused) {
         << "pair " << pairs;
   }
   EXPECT_EQ(pairs, 6);
-  EXPECT_GE(accepted, 5);  // all 6 are accepted with the defaults
+  EXPECT_GE(accepted, 5);  // all 6 are accepted with fastParams()
 }
 
 TEST(PoseEstimation, MergerMixesKnownAndEstimatedPoses) {
@@ -164,6 +182,7 @@ TEST(PoseEstimation, MergerMixesKnownAndEstimatedPoses) {
   auto c = std::make_shared<Map2D>(window(2., 40., 15., 55., Pose2D{3., 3., 2.0}));  // no overlap
   MergeParams p;
   p.resolution = 0.1;
+  p.estimation = fastParams();
   MapMerger merger(p);
   merger.setRobot(0, a, gt_from_a);     // known
   merger.setRobot(1, b, std::nullopt);  // to estimate

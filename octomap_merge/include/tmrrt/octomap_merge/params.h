@@ -36,7 +36,8 @@ enum class FeatureType { Orb, Akaze };
 /// grid, polished by ICP of the walls, and scored on the overlay of the two maps, counted both
 /// ways: score = wall_hits / 2 (walls within 1 cell of a wall of the other map) + free_weight x
 /// free cells on free cells - conflict_weight x structural conflicts (wall cells on the other
-/// map's free space more than 2 cells from its walls, in groups of >= 4 cells). Accepted when:
+/// map's free space more than 2 cells from its walls, in groups of >= 4 cells) - scatter_weight x
+/// the other (isolated) conflict cells. Accepted when:
 /// score > 0, overlap >= min_overlap_cells and >= min_overlap_fraction of the smaller map,
 /// wall_hits >= min_wall_hits, agreement >= min_agreement, structural conflicts <=
 /// max_conflict_fraction x matched wall cells, confidence = 1 - second / best score >=
@@ -76,14 +77,17 @@ struct EstimationParams {
   bool render_unknown_grey{true};    ///< render unknown grey (else like free)
   double period_s{2.0};              ///< [s] MapMerger: minimum time between two attempts per robot
   bool map_search{true};             ///< candidates (features + rotation sweep) scored on the maps
-  double sweep_step_deg{2.0};        ///< [deg] rotation sweep step, (0, 90]
+  double sweep_step_deg{1.0};        ///< [deg] rotation sweep step, (0, 90]
   int coarse_factor{4};              ///< [cells] per coarse cell of the sweep, [1, 16]
-  int refine_candidates{32};         ///< candidates refined on the full grid, >= 2
+  int refine_candidates{48};         ///< candidates refined on the full grid, >= 2
   double min_margin{0.4};            ///< map_search: 1 - second / best score, [0, 1]
   double distinct_m{0.5};            ///< [m] a candidate this far from the best is "another" one
   double distinct_deg{5.0};          ///< [deg] or this far in angle
   double free_weight{0.05};          ///< map score per free cell on free space (a wall hit is 1)
   double conflict_weight{20.0};      ///< map score penalty per wall cell on the other's free space
+  /// map score penalty per conflict cell outside the structural groups (isolated wall cells on
+  /// the other's free space more than 2 cells from its walls), [0, 100]
+  double scatter_weight{3.0};
   /// map_search: refuse when the best placement puts more structural conflict cells (walls across
   /// the other map's free space, in groups of >= 4 cells) than this fraction of its matched wall
   /// cells (wall_hits / 2): the true placement has none, up to noise (e.g. a door seen open and
