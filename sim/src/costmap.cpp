@@ -47,6 +47,18 @@ void Costmap::stamp(int index, const std::vector<int>& ox, const std::vector<int
                     std::vector<std::uint16_t>& counts, int delta) {
   const int w = info_.width, h = info_.height;
   const int cx = index % w, cy = index / w;
+  const int r = oy.empty() ? 0 : -oy.front();  // the disc's radius [cells]: its first row is y = -r, |x| <= r
+  if (cx >= r && cy >= r && cx + r < w && cy + r < h) {
+    // Interior: every cell of the disc is on the grid.
+    std::uint16_t* const c0 = counts.data() + index;
+    for (std::size_t k = 0; k < ox.size(); ++k) {
+      auto& c = c0[oy[k] * w + ox[k]];
+      const bool before = c > 0;
+      c = static_cast<std::uint16_t>(c + delta);
+      if (before != (c > 0)) markPlanDirty(cx + ox[k], cy + oy[k]);
+    }
+    return;
+  }
   for (std::size_t k = 0; k < ox.size(); ++k) {
     const int x = cx + ox[k], y = cy + oy[k];
     if (x < 0 || y < 0 || x >= w || y >= h) continue;

@@ -66,7 +66,7 @@ bool NearestFrontierExplorer::pick(std::size_t i, const map2d::Map2D& m, const P
   };
   queue_.clear();
   const int s = start->y * w + start->x;
-  queue_.push_back(s);
+  queue_.push_back({s, start->x, start->y});
   seen_[static_cast<std::size_t>(s)] = generation_;
   // The BFS reads the raster directly; isFrontier's test, without bounds checks off the border.
   const std::int8_t* const r = m.raster().data();
@@ -81,8 +81,7 @@ bool NearestFrontierExplorer::pick(std::size_t i, const map2d::Map2D& m, const P
   static constexpr int kDx[4] = {1, -1, 0, 0}, kDy[4] = {0, 0, 1, -1};
   std::uint32_t* const seen = seen_.data();
   for (std::size_t k = 0; k < queue_.size(); ++k) {
-    const int i = queue_[k];
-    const int x = i % w, y = i / w;
+    const auto [i, x, y] = queue_[k];
     // Every queued cell is free (the start only if it is: isFrontier checks it).
     if ((k > 0 || r[i] == kFree) && frontier(x, y, i) && acceptable(x, y)) {
       const auto c = m.cellToWorld(x, y);
@@ -95,7 +94,7 @@ bool NearestFrontierExplorer::pick(std::size_t i, const map2d::Map2D& m, const P
       const int ni = ny * w + nx;
       if (seen[ni] == generation_ || r[ni] != kFree) continue;
       seen[ni] = generation_;
-      queue_.push_back(ni);
+      queue_.push_back({ni, nx, ny});
     }
   }
   return false;

@@ -43,7 +43,10 @@ class NearestFrontierExplorer {
   assigner::RobotInterface& robots_;
   FrontierExplorerParams params_;
   std::vector<RobotState> state_;
-  std::vector<int> queue_;
+  struct Queued {
+    int index, x, y;  ///< a BFS cell: raster index and coordinates
+  };
+  std::vector<Queued> queue_;
   std::vector<std::uint32_t> seen_;
   std::uint32_t generation_{0};
   bool done_{false};
