@@ -11,7 +11,9 @@ double castRay(const World& world, double ox, double oy, double dx, double dy, d
   // Sphere tracing on the truth's clearance: from a point in cell c, no blocked cell is closer than
   // clearance(c) - sqrt(2) cells (both cells' half diagonals), so the ray may jump that far. Within
   // kNear cells of a wall the exact traversal takes over for kBurst cells, then jumping resumes.
-  constexpr double kNear = 2.;   // [cells] jump only when the safe distance is at least this
+  // (Any safe jump keeps the result exact; kNear only trades waves for burst steps: 1 cell was
+  // faster than 2 or 0.5 on 3_map_b.)
+  constexpr double kNear = 1.;   // [cells] jump only when the safe distance is at least this
   constexpr int kBurst = 6;      // [cells] exact traversal steps before trying to jump again
   const double inv_res = 1. / world.resolution();
   double t = 0.;
@@ -55,7 +57,7 @@ class RayCaster {
  public:
   void cast(const World& world, double ox, double oy, const double* dxs, const double* dys, int n, double max_t,
             double* out) {
-    constexpr double kNear = 2.;
+    constexpr double kNear = 1.;
     constexpr int kBurst = 6;
     constexpr double kInf = std::numeric_limits<double>::infinity();
     const double inv_res = 1. / world.resolution();
