@@ -2,8 +2,9 @@
 // number of robots and the map area.
 //
 // For each scenario (robots x generated office map) a child process runs the simulator with the
-// TM-RRT pipeline (config/sim.yaml, "far" starts: a corridor packed with robots that see each
-// other is cut into strips the map cleanup removes) for a warm-up, then times every stage of the next cycles
+// TM-RRT pipeline (config/sim.yaml, "far" starts spread over the map; a corridor packed with
+// robots that see each other is cut into strips the map cleanup removes) for a warm-up, then
+// times every stage of the next cycles
 // separately on the wall clock: merge (+ cleanup), detection (global + local RRTs), filter,
 // assignment. A "full cycle" is one in which a merge ran. Peak memory is the child's maximum
 // resident set size. Prints a table and a JSON object; target: a full cycle for 20 robots on
