@@ -51,6 +51,14 @@ cv::Mat renderFrame(const Simulation& sim, const RenderOptions& opt) {
       else if (free) c = cv::Vec3b(255, 255, 255);
       base.at<cv::Vec3b>(h - 1 - y, x) = c;
     }
+  // Observable cells no robot has mapped free yet (what the coverage still misses): light orange.
+  const CoverageTracker& cov = sim.coverage();
+  for (std::size_t k = 0; k < cov.cells().size(); ++k) {
+    if (cov.covered(k)) continue;
+    const int idx = cov.cells()[k];
+    cv::Vec3b& c = base.at<cv::Vec3b>(h - 1 - idx / w, idx % w);
+    if (c != cv::Vec3b(30, 30, 30)) c = cv::Vec3b(120, 190, 255);
+  }
   cv::Mat img;
   cv::resize(base, img, cv::Size(w * scale, h * scale), 0, 0, cv::INTER_NEAREST);
   const auto& info = world.info();
