@@ -142,7 +142,12 @@ SearchResult searchTransform(const MapScorer& scorer, const cv::Mat& ref_state,
   const Candidate& best = out.refined.front();
   for (std::size_t i = 1; i < out.refined.size(); ++i) {
     const Candidate& c = out.refined[i];
-    if (angleDiff(c.theta, best.theta) > distinct_rad || cv::norm(c.u - best.u) > distinct_cells)
+    // A rival that puts walls across the other map's free space (more structural conflict cells
+    // than the acceptance allows the best) is not another explanation of the two maps.
+    const bool consistent =
+        c.terms.structural_conflicts <= p.max_conflict_fraction * 0.5 * c.terms.wall_hits;
+    if (consistent &&
+        (angleDiff(c.theta, best.theta) > distinct_rad || cv::norm(c.u - best.u) > distinct_cells))
       out.second = std::max(out.second, c.score);
   }
   if (best.score > 0.) {

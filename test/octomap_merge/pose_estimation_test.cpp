@@ -98,9 +98,13 @@ TEST(PoseEstimation, RefusesMapsWithoutOverlap) {
   EXPECT_NE(z.reason.find("no known cell"), std::string::npos);
 }
 
+/// What breaks the symmetry of symmetricRoom().
+enum class Asymmetry { None, Box, Bar };
+
 /// A room that is symmetric under a 180-degree turn about its centre (doors and pillars in
-/// symmetric places), optionally with one extra asymmetric box; 0.05 m cells.
-bench::GroundTruth symmetricRoom(bool asymmetric_box) {
+/// symmetric places), optionally with one extra asymmetric box (10 x 20 cells) or a thin bar (a
+/// 1-cell line of 12 cells); 0.05 m cells.
+bench::GroundTruth symmetricRoom(Asymmetry asym) {
   const int w = 240, h = 140;
   cv::Mat s(h, w, CV_8U, cv::Scalar(kStateUnknown));
   const cv::Scalar free(kStateFree), wall(kStateOccupied);
@@ -111,24 +115,28 @@ bench::GroundTruth symmetricRoom(bool asymmetric_box) {
   cv::rectangle(s, {50, 40}, {70, 55}, wall, cv::FILLED);     // pillar
   cv::rectangle(s, {w - 51, h - 41}, {w - 71, h - 56}, wall, cv::FILLED);  // its mirror
   cv::rectangle(s, {110, 60}, {130, 80}, wall, cv::FILLED);   // centre block
-  if (asymmetric_box) cv::rectangle(s, {170, 25}, {180, 45}, wall, cv::FILLED);
+  if (asym == Asymmetry::Box) cv::rectangle(s, {170, 25}, {180, 45}, wall, cv::FILLED);
+  if (asym == Asymmetry::Bar) cv::line(s, {170, 25}, {170, 36}, wall, 1);
   return bench::makeGroundTruth("room", testing::fromState(s, map2d::GridInfo{w, h, 0.05, 0., 0.}));
 }
 
 // Two robots that both saw the whole of a 180-degree symmetric room: the true transform and the
 // turned one explain the maps equally, so the estimate must be refused as ambiguous (never a
-// guess); one asymmetric box breaks the tie and the estimate is then accepted and right.
+// guess); one asymmetric box breaks the tie and the estimate is then accepted and right. So does
+// a thin bar: the turned placement then scores within the margin of the truth (the bar costs it
+// only ~24 conflict cells), but it puts the bar across the other map's free space (structural
+// conflicts), so it is no rival explanation and the margin rule ignores it.
 TEST(PoseEstimation, RefusesASymmetricRoomAcceptsOnceTheSymmetryIsBroken) {
   const Pose2D gt_from_a{1.0, -2.0, 0.3}, gt_from_b{-3.0, 1.5, -1.1};
   const Pose2D truth = gt_from_a.inverse() * gt_from_b;
-  for (const bool asym : {false, true}) {
-    SCOPED_TRACE(asym ? "asymmetric" : "symmetric");
+  for (const Asymmetry asym : {Asymmetry::None, Asymmetry::Box, Asymmetry::Bar}) {
+    SCOPED_TRACE(asym == Asymmetry::None ? "symmetric" : asym == Asymmetry::Box ? "box" : "bar");
     const bench::GroundTruth gt = symmetricRoom(asym);
     const cv::Mat all = gt.state != kStateUnknown;
     const Map2D a = bench::robotMap(gt, all, gt_from_a, 0.05);
     const Map2D b = bench::robotMap(gt, all, gt_from_b, 0.05);
     const TransformEstimate e = estimateTransform(a, b, fastParams());
-    if (!asym) {
+    if (asym == Asymmetry::None) {
       EXPECT_FALSE(e.accepted);
       EXPECT_NE(e.reason.find("ambiguous"), std::string::npos) << e.reason;
       continue;
