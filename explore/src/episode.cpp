@@ -1,6 +1,9 @@
 #include "tmrrt/explore/episode.h"
 
+#include <cmath>
+#include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include <yaml-cpp/yaml.h>
 
@@ -33,6 +36,30 @@ void splitConfig(const std::string& yaml, const std::string& file, assigner::Pip
     config = assigner::pipelineConfigFromYamlString(yaml, file);
   }
 }
+
+namespace {
+
+/// One line per aborted goal, world frame: time_s, robot (1-based), goal_x_m, goal_y_m, cause,
+/// robot_x_m, robot_y_m, distance_m (robot to goal at the abort).
+void writeAborts(const sim::Simulation& sim, const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  f << "time_s,robot,goal_x_m,goal_y_m,cause,robot_x_m,robot_y_m,distance_m\n";
+  f.precision(3);
+  f << std::fixed;
+  for (std::size_t i = 0; i < sim.robotCount(); ++i) {
+    const sim::SimRobot& r = sim.robot(i);
+    for (const sim::AbortRecord& a : r.aborts) {
+      const sim::Pose2D g = sim::compose(r.start, a.goal);
+      f << a.time << "," << i + 1 << "," << g.x << "," << g.y << "," << sim::toString(a.cause) << ","
+        << a.truth.x << "," << a.truth.y << "," << std::hypot(g.x - a.truth.x, g.y - a.truth.y)
+        << "\n";
+    }
+  }
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace
 
 EpisodeResult runEpisode(const EpisodeSpec& spec, bool stop_at_99,
                          const std::function<void(double)>& on_cycle) {
@@ -93,6 +120,7 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, bool stop_at_99,
   result.timeouts = system.counters().timeouts;
   result.invalid_left = system.invalidFrontiers().size();
   if (!spec.png.empty()) sim.render(spec.png);
+  if (!spec.aborts_csv.empty()) writeAborts(sim, spec.aborts_csv);
   if (!spec.pipeline_png.empty() && !system.cleanedMap().empty())
     renderPipelineState(system, spec.pipeline_png);
   return result;

@@ -70,6 +70,10 @@ const Metric kMetrics[] = {
     {"goals", "goals sent", "", [](const EpisodeResult& r) { return static_cast<double>(r.goals); }},
     {"aborted", "goals aborted", "",
      [](const EpisodeResult& r) { return static_cast<double>(r.aborted); }},
+    {"aborted_no_plan", "  of which no plan", "",
+     [](const EpisodeResult& r) { return static_cast<double>(r.metrics.goals_aborted_no_plan); }},
+    {"aborted_no_progress", "  of which no progress", "",
+     [](const EpisodeResult& r) { return static_cast<double>(r.metrics.goals_aborted_no_progress); }},
     {"timeouts", "goal timeouts", "",
      [](const EpisodeResult& r) { return static_cast<double>(r.timeouts); }},
     {"t99_over_bound", "T_99 / lower bound", "",
@@ -80,7 +84,8 @@ const Metric kMetrics[] = {
 /// The table's rows, by summary.json key.
 const char* const kTableOrder[] = {"t90_s",    "t99_s",   "done_s", "t99_over_bound",
                                    "distance_per_robot_m", "total_distance_m", "coverage",
-                                   "overlap",  "goals",   "aborted", "timeouts"};
+                                   "overlap",  "goals",   "aborted", "aborted_no_plan",
+                                   "aborted_no_progress", "timeouts"};
 
 std::vector<double> column(const std::vector<EpisodeResult>& runs, const Metric& m) {
   std::vector<double> v;
@@ -145,7 +150,10 @@ std::string summaryJson(const BatchInfo& info, const std::vector<EpisodeResult>&
     for (std::size_t i = 0; i < m.distance.size(); ++i) o << (i ? ", " : "") << num(m.distance[i]);
     o << "], \"total_distance_m\": " << num(m.total_distance) << ", \"coverage\": " << num(m.coverage)
       << ", \"overlap\": " << num(m.overlap) << ", \"goals\": " << r.goals
-      << ", \"aborted\": " << r.aborted << ", \"timeouts\": " << r.timeouts
+      << ", \"aborted\": " << r.aborted
+      << ", \"aborted_no_plan\": " << m.goals_aborted_no_plan
+      << ", \"aborted_no_progress\": " << m.goals_aborted_no_progress
+      << ", \"timeouts\": " << r.timeouts
       << ", \"lower_bound_s\": " << num(m.lower_bound)
       << ", \"t99_over_bound\": " << event(m.t99_over_bound) << ", \"wall_s\": " << num(r.wall_s)
       << ", \"events\": [";

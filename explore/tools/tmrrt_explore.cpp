@@ -51,7 +51,8 @@ const char* kUsage =
     "  --faults SPEC        fault schedule, e.g. drop:2@120,mute:1@60-90 (see README)\n"
     "  --video              also write DIR/run_<seed>.avi\n"
     "  --no-png             no pictures per run (run_<seed>.png: the episode; run_<seed>_pipeline.png:\n"
-    "                       the cleaned merged map with the frontiers, invalid list and goals at the end)\n";
+    "                       the cleaned merged map with the frontiers, invalid list and goals at the end)\n"
+    "                       and no run_<seed>_aborts.csv (every aborted goal, world frame, and why)\n";
 
 [[noreturn]] void usageError(const std::string& message) {
   std::cerr << "tmrrt_explore: " << message << "\n" << kUsage;
@@ -194,6 +195,7 @@ int main(int argc, char** argv) {
       if (png) {
         spec.png = stem + ".png";
         spec.pipeline_png = stem + "_pipeline.png";
+        spec.aborts_csv = stem + "_aborts.csv";
       }
       if (video) spec.video = stem + ".avi";
       const auto t0 = std::chrono::steady_clock::now();
@@ -229,6 +231,6 @@ int main(int argc, char** argv) {
   std::ofstream(out + "/summary.json") << tmrrt::explore::summaryJson(info, results);
   std::ofstream(out + "/coverage.csv") << tmrrt::explore::coverageCsv(results);
   tmrrt::explore::printTable(std::cout, info, results);
-  std::cout << "wrote " << out << "/summary.json, coverage.csv" << (png ? ", run_<seed>.png, run_<seed>_pipeline.png" : "") << "\n";
+  std::cout << "wrote " << out << "/summary.json, coverage.csv" << (png ? ", run_<seed>.png, run_<seed>_pipeline.png, run_<seed>_aborts.csv" : "") << "\n";
   return status;
 }

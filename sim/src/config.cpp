@@ -187,6 +187,7 @@ SimConfig parseConfig(const YAML::Node& node) {
     s.get("yield_distance", n.yield_distance);
     s.get("yield_speed", n.yield_speed);
     s.get("yield_time", n.yield_time);
+    s.get("slide_on_contact", n.slide_on_contact);
     s.refuseUnknown();
   }
   {

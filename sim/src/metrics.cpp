@@ -24,7 +24,10 @@ std::string EpisodeMetrics::toJson(bool with_curve) const {
     << ", \"robot_coverage\": " << list(robot_coverage) << ", \"distance\": " << list(distance)
     << ", \"total_distance\": " << num(total_distance) << ", \"overlap\": " << num(overlap)
     << ", \"goals_sent\": " << goals_sent << ", \"goals_succeeded\": " << goals_succeeded
-    << ", \"goals_aborted\": " << goals_aborted << ", \"goals_rejected\": " << goals_rejected
+    << ", \"goals_aborted\": " << goals_aborted
+    << ", \"goals_aborted_no_plan\": " << goals_aborted_no_plan
+    << ", \"goals_aborted_no_progress\": " << goals_aborted_no_progress
+    << ", \"goals_rejected\": " << goals_rejected
     << ", \"goals_preempted\": " << goals_preempted << ", \"goals_timed_out\": " << goals_timed_out
     << ", \"stuck\": " << (stuck ? "true" : "false") << ", \"observable_cells\": " << observable_cells
     << ", \"lower_bound\": " << num(lower_bound) << ", \"t99_over_bound\": " << num(t99_over_bound);

@@ -8,8 +8,19 @@ namespace tmrrt::sim {
 Navigator::Navigator(const NavigatorParams& nav, const RobotParams& robot, Costmap& costmap)
     : nav_(nav), robot_(robot), costmap_(costmap) {}
 
-void Navigator::finish(GoalStatus s, double now) {
+const char* toString(AbortCause c) {
+  switch (c) {
+    case AbortCause::None: return "none";
+    case AbortCause::NoPlan: return "no_plan";
+    case AbortCause::NoProgress: return "no_progress";
+    case AbortCause::Fault: return "fault";
+  }
+  return "?";
+}
+
+void Navigator::finish(GoalStatus s, double now, AbortCause cause) {
   status_ = s;
+  abort_cause_ = cause;
   status_stamp_ = now;
   have_path_ = false;
   path_.clear();
@@ -35,7 +46,7 @@ void Navigator::cancel(double now) {
 }
 
 void Navigator::abort(double now) {
-  if (isBusy(status_)) finish(GoalStatus::Aborted, now);
+  if (isBusy(status_)) finish(GoalStatus::Aborted, now, AbortCause::Fault);
 }
 
 bool Navigator::replan(const Pose2D& pose) {
@@ -100,7 +111,7 @@ Twist Navigator::update(const Pose2D& pose, double now) {
     progress_pos_ = p;
     progress_time_ = now;
   } else if (now - progress_time_ >= nav_.progress_timeout) {
-    finish(GoalStatus::Aborted, now);
+    finish(GoalStatus::Aborted, now, AbortCause::NoProgress);
     return {};
   }
   if (replan_now_ || now >= next_plan_) {
@@ -111,7 +122,7 @@ Twist Navigator::update(const Pose2D& pose, double now) {
     } else {
       if (fail_since_ < 0.) fail_since_ = now;
       if (now - fail_since_ >= nav_.planner_patience) {
-        finish(GoalStatus::Aborted, now);
+        finish(GoalStatus::Aborted, now, AbortCause::NoPlan);
         return {};
       }
     }

@@ -80,6 +80,13 @@ cv::Mat renderFrame(const Simulation& sim, const RenderOptions& opt) {
         const Pose2D gw = compose(rb.start, g);
         cv::drawMarker(img, px(gw.x, gw.y), col, cv::MARKER_TILTED_CROSS, 3 * rad / 2, std::max(1, scale / 2));
       }
+    if (opt.draw_goals)  // aborted goals: a square (no plan) or a diamond (no progress, fault)
+      for (const auto& a : rb.aborts) {
+        const Pose2D gw = compose(rb.start, a.goal);
+        cv::drawMarker(img, px(gw.x, gw.y), col,
+                       a.cause == AbortCause::NoPlan ? cv::MARKER_SQUARE : cv::MARKER_DIAMOND,
+                       2 * rad, std::max(1, scale / 2));
+      }
     cv::circle(img, px(rb.start.x, rb.start.y), rad, col, std::max(1, scale / 2), cv::LINE_AA);
     const cv::Point e = px(rb.truth.x, rb.truth.y);
     cv::circle(img, e, rad, col, cv::FILLED, cv::LINE_AA);

@@ -73,6 +73,29 @@ bool Simulation::yieldsTo(const SimRobot& r) const {
   return false;
 }
 
+Twist Simulation::slideAlongContact(const SimRobot& r, const Twist& cmd, double dt) const {
+  constexpr double kSlack = 0.02;  // contact distance beyond the radius [m]
+  constexpr double kAway = 0.3;    // share of the wall normal in the slide direction
+  const auto o = world_->nearestObstacle(r.truth.x, r.truth.y, config_.robot.radius + kSlack);
+  Twist slide{0., cmd.w};
+  if (o) {
+    Eigen::Vector2d n(r.truth.x - o->x(), r.truth.y - o->y());
+    const Eigen::Vector2d d(std::cos(r.truth.yaw), std::sin(r.truth.yaw));
+    if (n.norm() > 1e-9) {
+      n.normalize();
+      const double into = d.dot(n);
+      const Eigen::Vector2d t = into < 0. ? Eigen::Vector2d(d - into * n + kAway * n) : d;
+      const double err = wrapAngle(std::atan2(t.y(), t.x()) - r.truth.yaw);
+      slide.w = std::clamp(config_.navigator.heading_gain * err, -config_.robot.max_angular,
+                           config_.robot.max_angular);
+      slide.v = std::abs(err) < 0.5 ? cmd.v * std::cos(err) : 0.;
+    }
+  }
+  Twist lim = limitTwist(slide, r.twist, config_.robot, dt, r.faults.speed_factor);
+  if (r.faults.stopped) lim = {};
+  return lim;
+}
+
 bool Simulation::poseCollides(std::size_t i, double px, double py) const {
   const double r = config_.robot.radius;
   if (world_->discCollides(px, py, r)) return true;
@@ -107,7 +130,10 @@ void Simulation::noteStatus(SimRobot& r, GoalStatus before) {
   const GoalStatus now = r.navigator.status();
   if (now != before) {
     if (now == GoalStatus::Succeeded) ++goals_succeeded_;
-    if (now == GoalStatus::Aborted) ++goals_aborted_;
+    if (now == GoalStatus::Aborted) {
+      ++goals_aborted_;
+      r.aborts.push_back({time(), r.navigator.goal(), r.navigator.abortCause(), r.truth});
+    }
   }
   if (!r.faults.status_muted) {
     r.reported_status = now;
@@ -129,7 +155,13 @@ void Simulation::step() {
     Twist lim = limitTwist(cmd, r.twist, config_.robot, dt, r.faults.speed_factor);
     if (r.faults.stopped) lim = {};
     Pose2D next = integrateUnicycle(r.truth, lim, dt);
-    const bool hits = poseCollides(r.index, next.x, next.y);
+    bool hits = poseCollides(r.index, next.x, next.y);
+    if (hits && lim.v > 0. && config_.navigator.slide_on_contact &&
+        world_->discCollides(next.x, next.y, config_.robot.radius)) {
+      lim = slideAlongContact(r, cmd, dt);
+      next = integrateUnicycle(r.truth, lim, dt);
+      hits = poseCollides(r.index, next.x, next.y);
+    }
     if (now >= r.yield_until && r.navigator.status() == GoalStatus::Active &&
         (hits || !r.navigator.hasPath()) && yieldsTo(r))
       r.yield_until = now + config_.navigator.yield_time;
@@ -180,6 +212,7 @@ void Simulation::sendGoal(std::size_t i, const Pose2D& goal) {
   if (r.faults.abort_goals && isBusy(r.navigator.status())) {
     r.navigator.abort(time());
     ++goals_aborted_;
+    r.aborts.push_back({time(), goal, AbortCause::Fault, r.truth});
   }
   if (!r.faults.status_muted) {
     r.reported_status = r.navigator.status();
@@ -284,6 +317,11 @@ EpisodeMetrics Simulation::metrics() const {
   m.goals_sent = goals_sent_;
   m.goals_succeeded = goals_succeeded_;
   m.goals_aborted = goals_aborted_;
+  for (const auto& r : robots_)
+    for (const AbortRecord& a : r->aborts) {
+      m.goals_aborted_no_plan += a.cause == AbortCause::NoPlan;
+      m.goals_aborted_no_progress += a.cause == AbortCause::NoProgress;
+    }
   m.goals_rejected = goals_rejected_;
   m.goals_preempted = goals_preempted_;
   m.goals_timed_out = goals_timed_out_;

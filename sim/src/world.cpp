@@ -56,6 +56,29 @@ bool World::discCollides(double x, double y, double radius) const {
   return false;
 }
 
+std::optional<Eigen::Vector2d> World::nearestObstacle(double x, double y, double max_distance) const {
+  const double res = resolution();
+  const auto c = truth_.worldToCellUnchecked(x, y);
+  if (clearance(c.x, c.y) - res * std::sqrt(2.) >= max_distance) return std::nullopt;
+  const double ox = info().origin_x, oy = info().origin_y;
+  const int r = static_cast<int>(std::ceil(max_distance / res)) + 1;
+  double best = max_distance * max_distance;
+  std::optional<Eigen::Vector2d> out;
+  for (int iy = c.y - r; iy <= c.y + r; ++iy) {
+    for (int ix = c.x - r; ix <= c.x + r; ++ix) {
+      if (!blocked(ix, iy)) continue;
+      const double x0 = ox + ix * res, y0 = oy + iy * res;
+      const double px = std::clamp(x, x0, x0 + res), py = std::clamp(y, y0, y0 + res);
+      const double d2 = (px - x) * (px - x) + (py - y) * (py - y);
+      if (d2 <= best) {
+        best = d2;
+        out = Eigen::Vector2d(px, py);
+      }
+    }
+  }
+  return out;
+}
+
 std::shared_ptr<const World> loadWorld(const std::string& yaml_path) {
   const std::string name = std::filesystem::path(yaml_path).stem().string();
   return std::make_shared<const World>(map2d::loadMap(yaml_path), name);

@@ -12,26 +12,44 @@
 namespace tmrrt::explore {
 namespace {
 
-// The pipeline does not finish map_a on every seed: over seeds 1-10 it declared itself done short
-// of 99 % on 2 seeds with the simulator's float-summing planner (97.7-97.9 %) and on 4 with the
-// exactly summing one (97.7-98.9 %), so which single seed passes depends on the simulator's
-// trajectories, not on the pipeline. Every one of those 20 episodes ended by itself (done, not
-// stuck) above 97 % (lowest 97.68 %) with every robot moving. So: each of seeds 1-3 ends by
-// itself above 97 % with all robots taking part, and the best of them explores map_a completely.
+// With the paper's configuration (config/sim.yaml: tmrrt's memory refuses frontiers for good, the
+// invalid list is permanent) the pipeline does not finish map_a on every seed: over seeds 1-10 it
+// declared itself done short of 99 % on 5 seeds (97.68-98.91 %; which seeds depends on the
+// simulator's trajectories), always by itself and above 97 % with every robot moving. With
+// tmrrt.memory_fallback (the memory only holds frontiers off while open ones remain) and the
+// invalid list forgotten after 60 s - the configuration the ROS test uses - all of seeds 1-10 reach
+// 100 % and end done (1-25 aborts).
+EpisodeSpec completeSpec(std::uint64_t seed) {
+  EpisodeSpec spec = mapASpec(seed);
+  spec.config.exploration.tmrrt.memory_fallback = true;
+  spec.config.pipeline.invalid_ttl = 60.;
+  return spec;
+}
+
+void expectEndedByItselfWithEveryRobot(const EpisodeResult& r) {
+  EXPECT_FALSE(r.stuck);
+  EXPECT_GT(r.done_s, 0.);  // the system declared itself done
+  EXPECT_GT(r.goals, 3u);
+  ASSERT_EQ(r.metrics.distance.size(), 3u);
+  for (double d : r.metrics.distance) EXPECT_GT(d, 1.);  // every robot took part
+}
+
 TEST(Episode, ThreeRobotsExploreMapACompletely) {
-  double best = 0.;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const EpisodeResult r = runEpisode(completeSpec(seed));
+    EXPECT_GE(r.metrics.coverage, 0.99);
+    expectEndedByItselfWithEveryRobot(r);
+  }
+}
+
+TEST(Episode, PaperConfigurationEndsByItselfNearlyComplete) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const EpisodeResult& r = mapAEpisode(seed);
     EXPECT_GE(r.metrics.coverage, 0.97);
-    EXPECT_FALSE(r.stuck);
-    EXPECT_GT(r.done_s, 0.);  // the system declared itself done
-    EXPECT_GT(r.goals, 3u);
-    ASSERT_EQ(r.metrics.distance.size(), 3u);
-    for (double d : r.metrics.distance) EXPECT_GT(d, 1.);  // every robot took part
-    best = std::max(best, r.metrics.coverage);
+    expectEndedByItselfWithEveryRobot(r);
   }
-  EXPECT_GE(best, 0.99) << "none of seeds 1-3 explored map_a completely";
 }
 
 TEST(Episode, SameSeedSameResult) {

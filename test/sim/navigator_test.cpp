@@ -50,7 +50,11 @@ TEST(Navigator, AbortsAnUnreachableGoal) {
   io.sendGoal(0, {7.0, 0.0, 0.});  // world (8.5, 1.5): inside the sealed room
   const auto status = runUntilDone(sim, 200.);
   EXPECT_EQ(status, GoalStatus::Aborted);
+  EXPECT_EQ(sim.robot(0).navigator.abortCause(), AbortCause::NoPlan);
   EXPECT_EQ(sim.metrics().goals_aborted, 1u);
+  EXPECT_EQ(sim.metrics().goals_aborted_no_plan, 1u);
+  ASSERT_EQ(sim.robot(0).aborts.size(), 1u);
+  EXPECT_NEAR(sim.robot(0).aborts[0].goal.x, 7.0, 1e-9);
 }
 
 TEST(Navigator, AbortsAGoalInsideAWall) {
@@ -71,6 +75,8 @@ TEST(Navigator, AbortsWithoutProgress) {
   io.sendGoal(0, {1.0, 1.0, 0.});
   const auto status = runUntilDone(sim, 60.);
   EXPECT_EQ(status, GoalStatus::Aborted);
+  EXPECT_EQ(sim.robot(0).navigator.abortCause(), AbortCause::NoProgress);
+  EXPECT_EQ(sim.metrics().goals_aborted_no_progress, 1u);
   EXPECT_NEAR(io.goalStatus(0).stamp, sim.config().navigator.progress_timeout, 0.2);
 }
 
@@ -93,4 +99,23 @@ TEST(Navigator, CancelPreemptsAndRejectsBadGoals) {
   EXPECT_EQ(m.goals_sent, 3u);
   EXPECT_EQ(m.goals_preempted, 1u);
   EXPECT_EQ(m.goals_rejected, 2u);
+}
+
+// A robot pressed against a wall corner that its path cuts (pure pursuit cuts inside corners):
+// the corner of the block (world (3.0, 2.5)) touches the robot's disc up-right of it, and the goal
+// lies past the corner along the block's top. Sliding along the contact gets it there; without it
+// the robot pushes into the corner until the navigator gives up for lack of progress.
+GoalStatus cornerEpisode(bool slide) {
+  SimConfig c = config();
+  const double r = c.robot.radius + 0.001;
+  c.starts = {{3.0 - r * std::cos(0.79), 2.5 + r * std::sin(0.79), 0.22}};
+  c.navigator.slide_on_contact = slide;
+  Simulation sim(world(), c);
+  sim.interface().sendGoal(0, {1.5, 0.1, 0.});  // map frame: world ~(4.36, 2.99), past the corner
+  return runUntilDone(sim, 60.);
+}
+
+TEST(Navigator, SlidesAlongAWallCornerItTouches) {
+  EXPECT_EQ(cornerEpisode(true), GoalStatus::Succeeded);
+  EXPECT_EQ(cornerEpisode(false), GoalStatus::Aborted);
 }

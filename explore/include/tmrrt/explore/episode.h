@@ -26,6 +26,7 @@ struct EpisodeSpec {
   std::string faults;              ///< fault schedule (see fault_schedule.h); "" = none
   std::string png;                 ///< picture of the end of the episode ("" = none)
   std::string pipeline_png;        ///< the pipeline's view at the end (pipeline_render.h; "" = none)
+  std::string aborts_csv;          ///< every aborted goal: time, robot, goal, cause ("" = none)
   std::string video;               ///< video of the episode ("" = none)
   double video_period{2.};         ///< [s] of simulated time per frame
 };

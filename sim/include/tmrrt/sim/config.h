@@ -64,6 +64,10 @@ struct NavigatorParams {
   double yield_distance{1.0};
   double yield_speed{0.1};
   double yield_time{2.0};
+  /// A step that would touch a wall turns the robot to slide along it (what a local planner
+  /// scoring its trajectories against the obstacles would do) instead of pressing on; off, the
+  /// robot stops there and turns towards its path, and can stay wedged on a corner it cut.
+  bool slide_on_contact{true};
 };
 
 /// \brief Localisation noise: the pose the robot believes drifts from the truth as a random walk.

@@ -18,6 +18,8 @@ struct EpisodeMetrics {
   double overlap{0.};                  ///< sum of robot coverages - 1 (Explore-Bench)
   std::size_t goals_sent{0}, goals_succeeded{0}, goals_aborted{0}, goals_rejected{0}, goals_preempted{0};
   std::size_t goals_timed_out{0};      ///< reported by the exploration system
+  /// Of goals_aborted: no plan for the planner's patience / no progress; the rest are faults.
+  std::size_t goals_aborted_no_plan{0}, goals_aborted_no_progress{0};
   bool stuck{false};                   ///< time cap reached without 99 %
   std::size_t observable_cells{0};
   double lower_bound{0.};              ///< [s] earliest time every observable cell could be seen

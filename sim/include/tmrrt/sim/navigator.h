@@ -15,6 +15,15 @@ namespace tmrrt::sim {
 
 using assigner::GoalStatus;
 
+/// Why the navigator aborted its last goal.
+enum class AbortCause {
+  None,        ///< the last goal was not aborted
+  NoPlan,      ///< no plan to the goal for planner_patience (goal unreachable on the costmap)
+  NoProgress,  ///< a plan, but the robot did not move progress_distance within progress_timeout
+  Fault,       ///< abort() from outside (a fault schedule)
+};
+const char* toString(AbortCause c);
+
 /// \brief move_base-like navigator. A new goal is PENDING until the next update(), then ACTIVE; it
 /// ends SUCCEEDED within goal_tolerance (xy only), ABORTED when no plan was found for
 /// planner_patience or the robot did not move progress_distance within progress_timeout,
@@ -34,6 +43,8 @@ class Navigator {
   void checkPathBlocked();
 
   GoalStatus status() const { return status_; }
+  /// Why the last goal was aborted (None unless status() is ABORTED).
+  AbortCause abortCause() const { return abort_cause_; }
   /// A plan to the current goal exists (false while planning fails).
   bool hasPath() const { return have_path_; }
   double statusStamp() const { return status_stamp_; }
@@ -44,7 +55,7 @@ class Navigator {
   std::size_t expanded() const { return expanded_; }
 
  private:
-  void finish(GoalStatus s, double now);
+  void finish(GoalStatus s, double now, AbortCause cause = AbortCause::None);
   bool replan(const Pose2D& pose);
   Twist follow(const Pose2D& pose);
 
@@ -53,6 +64,7 @@ class Navigator {
   Costmap& costmap_;
   GridPlanner planner_;
   GoalStatus status_{GoalStatus::NoGoal};
+  AbortCause abort_cause_{AbortCause::None};
   double status_stamp_{-1.};
   Pose2D goal_;
   std::vector<int> cells_;

@@ -33,6 +33,14 @@ struct RobotFaults {
   bool abort_goals{false};
 };
 
+/// \brief One aborted goal: when, where (map frame), why, and where the robot was (world frame).
+struct AbortRecord {
+  double time{0.};  ///< [s]
+  Pose2D goal;      ///< map frame
+  AbortCause cause{AbortCause::None};
+  Pose2D truth;     ///< the robot's true pose at the abort, world frame
+};
+
 /// \brief A robot's state. Its map frame is its start pose; `truth` is in the world frame and
 /// `believed()` (what the navigator and the mapper use) in the map frame, off by the localisation drift.
 class SimRobot {
@@ -61,6 +69,7 @@ class SimRobot {
   std::vector<CellChange> changes;   ///< scratch of the last integration
   std::vector<Eigen::Vector2d> trace;  ///< world-frame path samples
   std::vector<Pose2D> goals;         ///< goals received (map frame)
+  std::vector<AbortRecord> aborts;   ///< goals the navigator aborted, in order
   double distance{0.};               ///< travelled [m]
   double yield_until{-1.};           ///< [s] backing off to let a robot with right of way pass
   RobotFaults faults;

@@ -5,8 +5,11 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "tmrrt/map2d/map2d.h"
 #include "tmrrt/sim/config.h"
@@ -43,6 +46,9 @@ class World {
   const std::uint8_t* blockedGrid() const { return blocked_.data(); }
   /// Does a disc of `radius` [m] centred at world (x, y) overlap a blocked cell (exact)?
   bool discCollides(double x, double y, double radius) const;
+  /// The point of the blocked cells nearest to world (x, y) if one is within `max_distance` [m]
+  /// (a bumper / proximity reading), else nullopt.
+  std::optional<Eigen::Vector2d> nearestObstacle(double x, double y, double max_distance) const;
 
  private:
   std::string name_;
