@@ -22,6 +22,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -313,6 +314,7 @@ struct EstimateFigures {
   int fail_no_candidate_truth_wins{0};  ///< ... and the truth, refined, outscores the best (search miss)
   int fail_outscored{0};         ///< a candidate near the truth, but a wrong one scored >= it
   int fail_refused{0};           ///< the best candidate is near the truth but was refused
+  std::map<std::string, int> refused_by;  ///< ... by which acceptance rule (the reason's first words)
   // Ambiguous by construction (overlap >= 30 %): a candidate farther than 0.5 m or 5 deg from the
   // truth scores at least (1 - min_margin) x the refined truth's score (the margin rule must then
   // refuse even a perfect search), or at least 0.9 x with no structural conflict ("equal").
@@ -360,7 +362,7 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
       std::cerr << "pair " << f.pairs - 1 << " " << p.map << " overlap " << num(p.overlap, 2) << " acc " << e.accepted << " err "
                 << num(em, 3) << " m " << num(ed, 2) << " deg inl " << e.quality.inliers << "/"
                 << e.quality.matches << " conf " << num(e.quality.confidence, 2) << " agr "
-                << num(e.quality.agreement, 3) << " ov " << e.quality.overlap_cells << " hits " << e.quality.wall_hits << " sec " << e.quality.second_inliers << " score " << num(e.quality.score, 0) << "/" << num(e.quality.second_score, 0) << " feat " << e.quality.from_features << " ovf " << num(e.quality.overlap_fraction, 2) << " sc " << e.quality.structural_conflicts << " jk " << num(e.quality.jackknife_deg, 2) << " " << num(e.quality.jackknife_m, 3) << " ls " << num(e.quality.fit_sd_deg, 3) << " " << num(e.quality.fit_sd_m, 4) << " "
+                << num(e.quality.agreement, 3) << " ov " << e.quality.overlap_cells << " hits " << e.quality.wall_hits << " sec " << e.quality.second_inliers << " score " << num(e.quality.score, 0) << "/" << num(e.quality.second_score, 0) << " feat " << e.quality.from_features << " ovf " << num(e.quality.overlap_fraction, 2) << " sc " << e.quality.structural_conflicts << " jk " << num(e.quality.jackknife_deg, 2) << " " << num(e.quality.jackknife_m, 3) << " far " << num(e.quality.jackknife_far_m, 3) << " ls " << num(e.quality.fit_sd_deg, 3) << " " << num(e.quality.fit_sd_m, 4) << " "
                 << e.reason << "\n";
     bool determinable = false;
     if (big && ep.map_search && diag.probe_result && diag.probe_result->score > 0.) {
@@ -403,6 +405,13 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
       std::string cause;
       if (!diag.candidates.empty() && near(diag.candidates.front().reference_from_moving)) {
         f.fail_refused += big;
+        if (big) {
+          const std::string r = e.reason;
+          const std::size_t cut = std::min(r.find(':'), r.find_first_of("0123456789"));
+          std::string rule = r.substr(0, cut);
+          while (!rule.empty() && rule.back() == ' ') rule.pop_back();
+          ++f.refused_by[rule];
+        }
         cause = "refused";
       } else {
         bool any = false;
@@ -456,6 +465,20 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
           std::cerr << " [" << num(c.score, 1) << " " << num(dm, 2) << "m " << num(dd, 1) << "d]";
         }
         std::cerr << "\n";
+        // The candidate closest to the truth (search diagnostics: did the sweep come near it?).
+        double best_d = 1e9;
+        const om::EstimateDiagnostics::Scored* closest = nullptr;
+        for (const auto& c : diag.candidates) {
+          const double dm = (c.reference_from_moving.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm();
+          const double dd = std::abs(om::Pose2D::wrapAngle(c.reference_from_moving.yaw - p.a_from_b.yaw)) * 180. / M_PI;
+          if (dm + 0.1 * dd < best_d) { best_d = dm + 0.1 * dd; closest = &c; }
+        }
+        if (closest) {
+          const auto& t = closest->reference_from_moving;
+          std::cerr << "  closest candidate " << num((t.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm(), 2)
+                    << " m " << num(om::Pose2D::wrapAngle(t.yaw - p.a_from_b.yaw) * 180. / M_PI, 1)
+                    << " deg score " << num(closest->score, 1) << " of " << diag.candidates.size() << "\n";
+        }
       }
     }
     if (!e.accepted) continue;
@@ -492,7 +515,11 @@ std::string estimateJson(const EstimateFigures& f, const std::string& indent) {
     << indent << "\"estimate_ms\": " << num(median(f.time_ms), 2) << ",\n"
     << indent << "\"failures_overlap_ge_30\": {\"no_candidate\": " << f.fail_no_candidate
     << ", \"no_candidate_truth_scores_higher\": " << f.fail_no_candidate_truth_wins
-    << ", \"outscored\": " << f.fail_outscored << ", \"refused\": " << f.fail_refused << "},\n"
+    << ", \"outscored\": " << f.fail_outscored << ", \"refused\": " << f.fail_refused << "},\n";
+  o << indent << "\"refused_by_rule_overlap_ge_30\": {";
+  for (auto it = f.refused_by.begin(); it != f.refused_by.end(); ++it)
+    o << (it == f.refused_by.begin() ? "" : ", ") << "\"" << it->first << "\": " << it->second;
+  o << "},\n"
     << indent << "\"ambiguous_overlap_ge_30\": {\"margin\": " << f.ambiguous_margin
     << ", \"equal\": " << f.ambiguous_equal << "},\n"
     << indent << "\"pairs_determinable_overlap_ge_30\": " << f.determinable30 << ",\n"

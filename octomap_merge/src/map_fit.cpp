@@ -47,10 +47,12 @@ void MapScorer::matchWalls(const Candidate& c, float tau, PointPairs& pr) const 
   if (ref_wall_pts_.empty()) return;
   const int w = ref_dist_.cols, h = ref_dist_.rows;
   const double cs = std::cos(c.theta), sn = std::sin(c.theta);
-  for (const auto& p : wall_) {
+  for (std::size_t i = 0; i < wall_.size(); ++i) {
+    const cv::Point2f& p = wall_[i];
     const double qx = cs * p.x - sn * p.y + c.u.x, qy = sn * p.x + cs * p.y + c.u.y;
     const int x = cvRound(qx), y = cvRound(qy);
     if (x < 0 || y < 0 || x >= w || y >= h || ref_dist_.at<float>(y, x) > tau) continue;
+    if (oppositeSide(i, static_cast<float>(cs), static_cast<float>(sn), x, y)) continue;
     const cv::Point& r = ref_wall_pts_[ref_label_.at<int>(y, x) - 1];
     pr.emplace_back(cv::Point2d(p.x, p.y), cv::Point2d(r.x, r.y));
   }
@@ -183,6 +185,20 @@ MapScorer::Spread MapScorer::jackknife(const Candidate& c, int blocks) const {
   }
   out.theta = std::sqrt((k - 1.) / k * vt);
   out.position = std::sqrt((k - 1.) / k * vu);
+  // Each corner q (relative to c_) lands at R(th) q + u: its spread over the leave-one-out fits.
+  for (const cv::Point2d& q : corners_) {
+    std::vector<cv::Point2d> at(k);
+    cv::Point2d m(0., 0.);
+    for (int i = 0; i < k; ++i) {
+      const double t = th0 + ths[i], cs = std::cos(t), sn = std::sin(t);
+      at[i] = cv::Point2d(cs * q.x - sn * q.y, sn * q.x + cs * q.y) + u0 + us[i];
+      m += at[i];
+    }
+    m /= k;
+    double v = 0.;
+    for (const auto& a : at) v += (a - m).dot(a - m);
+    out.far = std::max(out.far, std::sqrt((k - 1.) / k * v));
+  }
   out.valid = true;
   return out;
 }

@@ -31,6 +31,19 @@ cv::Mat near5(const cv::Mat& mask) {
   return out;
 }
 
+void freeSide(const cv::Mat& state, cv::Mat& nx, cv::Mat& ny) {
+  cv::Mat f, b;
+  cv::Mat(state == kStateFree).convertTo(f, CV_32F, 1. / 255.);
+  cv::GaussianBlur(f, b, cv::Size(7, 7), 1.0, 1.0, cv::BORDER_REPLICATE);
+  cv::Sobel(b, nx, CV_32F, 1, 0, 3);
+  cv::Sobel(b, ny, CV_32F, 0, 1, 3);
+  cv::Mat mag;
+  cv::magnitude(nx, ny, mag);
+  cv::max(mag, 1e-3f, mag);  // below: no direction (components ~0 after the division)
+  cv::divide(nx, mag, nx);
+  cv::divide(ny, mag, ny);
+}
+
 MapScorer::MapScorer(const cv::Mat& ref_state, const cv::Mat& mov_state, double free_weight,
                      double conflict_weight, double scatter_weight)
     : free_w_(free_weight), conflict_w_(conflict_weight), scatter_w_(scatter_weight) {
@@ -61,6 +74,21 @@ MapScorer::MapScorer(const cv::Mat& ref_state, const cv::Mat& mov_state, double 
   for (const auto& p : pts) s += cv::Point2d(p.x, p.y);
   c_ = s / static_cast<double>(pts.size());
   for (const auto& p : pts) wall_.emplace_back(p.x - c_.x, p.y - c_.y);
+  freeSide(ref_state, ref_side_x_, ref_side_y_);
+  {
+    cv::Mat mx, my;
+    freeSide(mov_state, mx, my);
+    for (const auto& p : pts) wall_side_.emplace_back(mx.at<float>(p), my.at<float>(p));
+  }
+  {
+    std::vector<cv::Point> known;
+    cv::findNonZero(mov_state != kStateUnknown, known);
+    const cv::Rect box = cv::boundingRect(known);
+    for (const cv::Point2d q : {cv::Point2d(box.x, box.y), cv::Point2d(box.x + box.width, box.y),
+                                cv::Point2d(box.x, box.y + box.height),
+                                cv::Point2d(box.x + box.width, box.y + box.height)})
+      corners_.push_back(q - c_);
+  }
   for (int y = 0; y < mov_far_free.rows; y += kFreeStride) {
     const std::uint8_t* row = mov_far_free.ptr<std::uint8_t>(y);
     for (int x = 0; x < mov_far_free.cols; x += kFreeStride)
@@ -73,10 +101,12 @@ double MapScorer::score(double theta, const cv::Point2d& u) const {
   const float ux = static_cast<float>(u.x), uy = static_cast<float>(u.y);
   const int w = label_.cols, h = label_.rows;
   int hits = 0, near = 0, wall_conf = 0, free_conf = 0, free_ok = 0;
-  for (const auto& p : wall_) {
+  for (std::size_t i = 0; i < wall_.size(); ++i) {
+    const cv::Point2f& p = wall_[i];
     const int x = cvRound(c * p.x - s * p.y + ux), y = cvRound(s * p.x + c * p.y + uy);
     if (x < 0 || y < 0 || x >= w || y >= h) continue;
     const std::uint8_t l = label_.ptr<std::uint8_t>(y)[x];
+    if ((l == kOnWall || l == kNear) && oppositeSide(i, c, s, x, y)) continue;
     hits += l == kOnWall;
     near += l == kNear;
     wall_conf += l == kFarFree;
@@ -124,8 +154,12 @@ MatchTerms MapScorer::evaluate(double theta, const cv::Point2d& u) const {
   const cv::Mat mov_far_free = (mov == kStateFree) & ~near5(mov_wall);
   t.overlap = cv::countNonZero((ref != kStateUnknown) & (mov != kStateUnknown));
   t.free_agree = cv::countNonZero(ref_far_free & mov_far_free);
-  t.wall_hits =
-      cv::countNonZero(mov_wall & ref_near3_(roi)) + cv::countNonZero(ref_wall & near3(mov_wall));
+  // Hits only where both maps see the wall from the same side.
+  cv::Mat mx, my;
+  freeSide(mov, mx, my);
+  const cv::Mat same = (ref_side_x_(roi).mul(mx) + ref_side_y_(roi).mul(my)) >= kOppositeSides;
+  t.wall_hits = cv::countNonZero(mov_wall & ref_near3_(roi) & same) +
+                cv::countNonZero(ref_wall & near3(mov_wall) & same);
   const cv::Mat c1 = mov_wall & ref_far_free, c2 = ref_wall & mov_far_free;
   t.wall_conflicts = cv::countNonZero(c1) + cv::countNonZero(c2);
   // Structural conflicts: a wall across free space (a line of cells), not an isolated speck that
@@ -146,12 +180,32 @@ double MapScorer::exactScore(const MatchTerms& t) const {
          scatter_w_ * (t.wall_conflicts - t.structural_conflicts);
 }
 
+cv::Point2d MapScorer::matchedCentroid(const Candidate& c) const {
+  const double cs = std::cos(c.theta), sn = std::sin(c.theta);
+  cv::Point2d s(0., 0.);
+  int n = 0;
+  for (const auto& p : wall_) {
+    const int x = cvRound(cs * p.x - sn * p.y + c.u.x), y = cvRound(sn * p.x + cs * p.y + c.u.y);
+    if (x < 0 || y < 0 || x >= label_.cols || y >= label_.rows) continue;
+    const std::uint8_t l = label_.ptr<std::uint8_t>(y)[x];
+    if (l == kOnWall || l == kNear) {
+      s += cv::Point2d(p.x, p.y);
+      ++n;
+    }
+  }
+  return n > 0 ? s / n : cv::Point2d(0., 0.);
+}
+
 Candidate MapScorer::refine(Candidate c, bool fixed_angle) const {
   c.score = score(c.theta, c.u);
   const double deg = M_PI / 180.;
   const double astep[] = {1. * deg, 0.5 * deg, 0.25 * deg, 0.1 * deg};
   const double tstep[] = {2., 1., 0.5, 0.25};
   for (int level = 0; level < 4; ++level) {
+    // Angle moves turn about the matched walls' centroid (moving frame, relative to c_), which
+    // then stays in place: a turn about the moving map's own centroid would shift an overlap far
+    // from it, and no single coordinate step would improve the score.
+    const cv::Point2d q = matchedCentroid(c);
     for (int it = 0; it < 40; ++it) {
       Candidate best = c;
       const double da = astep[level], dt = tstep[level];
@@ -159,7 +213,12 @@ Candidate MapScorer::refine(Candidate c, bool fixed_angle) const {
                                   {0, -dt, 0}, {0, 0, dt},  {0, 0, -dt}};
       for (const auto& m : moves) {
         if (fixed_angle && m[0] != 0.) continue;
-        const cv::Point2d u = c.u + cv::Point2d(m[1], m[2]);
+        cv::Point2d u = c.u + cv::Point2d(m[1], m[2]);
+        if (m[0] != 0.) {  // u' = u + (R(theta) - R(theta + da)) q
+          const double c0 = std::cos(c.theta), s0 = std::sin(c.theta);
+          const double c1 = std::cos(c.theta + m[0]), s1 = std::sin(c.theta + m[0]);
+          u += cv::Point2d((c0 - c1) * q.x - (s0 - s1) * q.y, (s0 - s1) * q.x + (c0 - c1) * q.y);
+        }
         const double sc = score(c.theta + m[0], u);
         if (sc > best.score) {
           best = c;

@@ -26,11 +26,22 @@ cv::Mat near3(const cv::Mat& mask);
 /// against a wall (two resamplings of rotated grids move a wall by up to ~1.5 cells).
 cv::Mat near5(const cv::Mat& mask);
 
+/// The free side of walls: the unit direction towards free space (gradient of the blurred free
+/// mask, sigma 1 cell), (0, 0) where no free cell is near; CV_32F x and y components. A wall seen
+/// from the same side in two maps has agreeing directions; a thick wall seen from its two sides
+/// (a room and the corridor behind it) has opposite ones.
+void freeSide(const cv::Mat& state, cv::Mat& nx, cv::Mat& ny);
+/// Opposite free sides: the dot product of two freeSide() directions below this is a wall face
+/// matched onto the other face of a wall, not a wall hit.
+constexpr float kOppositeSides = -0.5f;
+
 /// \brief Cell counts of two maps overlaid at a transform (exact, warped images, both ways).
 struct MatchTerms {
   int overlap{0};     ///< cells known in both
   int free_agree{0};  ///< free in both, more than 2 cells from a wall of either
-  int wall_hits{0};   ///< wall cells of either map within 1 cell of a wall of the other
+  /// wall cells of either map within 1 cell of a wall of the other, seen from the same side
+  /// (freeSide() directions not opposite)
+  int wall_hits{0};
   int wall_conflicts{
       0};  ///< wall cells of either map on the other's free space > 2 cells from its walls
   int structural_conflicts{0};  ///< the conflict cells in 8-connected groups of >= 4 cells
@@ -62,6 +73,9 @@ class MapScorer {
   /// Local search (coordinate steps in angle and translation, shrinking) from `c`; with
   /// `fixed_angle` in translation only.
   Candidate refine(Candidate c, bool fixed_angle = false) const;
+  /// The centroid of the moving walls that land on or next to a reference wall at `c` (moving
+  /// frame, relative to centroid()); (0, 0) when none does.
+  cv::Point2d matchedCentroid(const Candidate& c) const;
   /// Sub-cell polish: ICP of the moving walls onto their nearest reference walls (within 3 then 2
   /// cells; nearest walls from the reference's distance transform), closed-form rigid fits.
   Candidate polish(Candidate c) const;
@@ -78,6 +92,9 @@ class MapScorer {
     bool valid{false};
     double theta{0.};     ///< [rad]
     double position{0.};  ///< [cells] of u (where the moving walls' centroid lands)
+    /// [cells] jackknife only: the largest position spread of a corner of the moving map's known
+    /// cells (the fit's uncertainty where its angle error has the longest lever)
+    double far{0.};
   };
   /// The ICP fit at `c` (walls matched within 2 cells) repeated without each of `blocks` angular
   /// sectors of the matched walls around their centroid; the jackknife spread of angle and
@@ -92,6 +109,14 @@ class MapScorer {
   bool empty() const { return wall_.empty(); }
 
  private:
+  /// Whether moving wall point `i`, turned by (cos, sin) = (`c`, `s`) and landing on reference
+  /// cell (`x`, `y`), faces the other way than the reference's free side there.
+  bool oppositeSide(std::size_t i, float c, float s, int x, int y) const {
+    const cv::Point2f& n = wall_side_[i];
+    return (c * n.x - s * n.y) * ref_side_x_.ptr<float>(y)[x] +
+               (s * n.x + c * n.y) * ref_side_y_.ptr<float>(y)[x] <
+           kOppositeSides;
+  }
   /// Normal equations of the chamfer residuals at `c`; returns the number of residuals.
   int chamferSystem(const Candidate& c, cv::Matx33d& a, cv::Vec3d& b, double& rss) const;
   void matchWalls(const Candidate& c, float tau,
@@ -106,7 +131,10 @@ class MapScorer {
   std::vector<cv::Point> ref_wall_pts_;  ///< reference wall cells in raster order
   cv::Mat ref_dt_, mov_dt_;  ///< CV_32F [cells] exact distance to the nearest wall of each map
   std::vector<cv::Point2f> wall_, free_;  ///< moving points, relative to c_
+  std::vector<cv::Point2f> wall_side_;    ///< freeSide() of each moving wall point
+  cv::Mat ref_side_x_, ref_side_y_;       ///< freeSide() of the reference
   cv::Point2d c_;
+  std::vector<cv::Point2d> corners_;  ///< corners of the moving known cells' box, relative to c_
   double free_w_, conflict_w_, scatter_w_;
 };
 

@@ -148,6 +148,48 @@ TEST(PoseEstimation, RefusesASymmetricRoomAcceptsOnceTheSymmetryIsBroken) {
   }
 }
 
+/// A room and a corridor separated by a thick wall (0.4 m, like willow-full's walls) with one
+/// door; each robot sees only the faces of the walls (the beams stop at the first wall cell).
+bench::GroundTruth roomAndCorridor() {
+  const int w = 260, h = 150;
+  cv::Mat s(h, w, CV_8U, cv::Scalar(kStateUnknown));
+  const cv::Scalar free(kStateFree), wall(kStateOccupied);
+  cv::rectangle(s, {10, 10}, {250, 139}, wall, cv::FILLED);
+  cv::rectangle(s, {20, 20}, {140, 95}, free, cv::FILLED);   // room
+  cv::rectangle(s, {20, 104}, {240, 128}, free, cv::FILLED);  // corridor, behind 8 wall cells
+  cv::rectangle(s, {60, 96}, {75, 103}, free, cv::FILLED);    // door
+  cv::rectangle(s, {100, 45}, {112, 52}, wall, cv::FILLED);   // a cupboard in the room
+  return bench::makeGroundTruth("room", testing::fromState(s, map2d::GridInfo{w, h, 0.05, 0., 0.}));
+}
+
+// One robot walked the corridor, the other the room; they share the views through the door. The
+// room's long wall face and the corridor's face of the same thick wall are parallel, 0.4 m apart:
+// the placement that puts them onto each other matched ~220 wall cells before wall cells had to
+// be seen from the same side in both maps (a wall hit needs agreeing free sides); now it matches
+// almost none, and the estimate is right.
+TEST(PoseEstimation, WallFacesSeenFromOppositeSidesDoNotMatch) {
+  const bench::GroundTruth gt = roomAndCorridor();
+  std::vector<Eigen::Vector2d> pa, pb;
+  for (double x = 1.6; x <= 11.6; x += 0.1) pa.emplace_back(x, 5.8);  // corridor centre line
+  for (double x = 1.6; x <= 6.4; x += 0.1) pb.emplace_back(x, 2.6);   // across the room
+  const cv::Mat va = bench::visibleMask(gt, pa, 4.0, 360), vb = bench::visibleMask(gt, pb, 4.0, 360);
+  const Pose2D gt_from_a{1.0, -2.0, 0.3}, gt_from_b{-3.0, 1.5, -1.1};
+  const Pose2D truth = gt_from_a.inverse() * gt_from_b;
+  const Map2D a = bench::robotMap(gt, va, gt_from_a, 0.05);
+  const Map2D b = bench::robotMap(gt, vb, gt_from_b, 0.05);
+  // The face-to-face placement: B moved by 0.45 m towards the corridor (world +y), refined and
+  // scored by the estimator like a candidate.
+  EstimateDiagnostics diag;
+  diag.probe = gt_from_a.inverse() * Pose2D{0., 0.45, 0.} * gt_from_b;
+  const TransformEstimate e = estimateTransform(a, b, fastParams(), &diag);
+  ASSERT_TRUE(diag.probe_result.has_value());
+  EXPECT_LT(diag.probe_result->wall_hits, 50);
+  ASSERT_TRUE(e.accepted) << e.reason;
+  const Eigen::Vector2d c = b.cellToWorld(b.width() / 2, b.height() / 2);
+  EXPECT_LT((e.reference_from_moving.apply(c) - truth.apply(c)).norm(), 0.1);
+  EXPECT_LT(std::abs(Pose2D::wrapAngle(e.reference_from_moving.yaw - truth.yaw)), M_PI / 180.);
+}
+
 // Simulated robot maps as in map_merge_benchmark (random walks, 360-beam 4 m ray casts, each map in
 // its own random frame) on map_b, overlap >= 30 %: every accepted estimate must be right (within
 // 0.2 m and 2 deg), and the estimator must not simply refuse them all.

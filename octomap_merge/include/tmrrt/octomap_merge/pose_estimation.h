@@ -42,6 +42,9 @@ struct EstimateQuality {
   int structural_conflicts{0};  ///< conflict cells in groups of >= 4 (a wall across free space)
   double jackknife_deg{0.};  ///< block-jackknife standard deviation of the fitted angle [deg]
   double jackknife_m{0.};    ///< ... of the fitted position [m]
+  /// ... of the position of the moving map's far end (largest over the corners of its known
+  /// cells' bounding box) [m]
+  double jackknife_far_m{0.};
   double fit_sd_deg{0.};     ///< least-squares standard deviation of the angle (cells independent)
   double fit_sd_m{0.};       ///< ... of the position [m]
   bool from_features{false};  ///< the best candidate came from the feature match
