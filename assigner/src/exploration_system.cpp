@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
+#include "tmrrt/assigner/map_queries.h"
 #include "tmrrt/assigner/strategy_registry.h"
 #include "tmrrt/octomap_merge/map_merger.h"
 #include "tmrrt/ompl_frontier/rrt_frontier.h"
@@ -66,6 +68,8 @@ void ExplorationSystem::reset() {
   frontiers_.clear();
   invalid_.clear();
   invalid_since_.clear();
+  invalid_life_.clear();
+  invalid_strikes_.clear();
   last_detections_.clear();
   counters_ = {};
   last_merge_ = -1e300;
@@ -222,9 +226,9 @@ std::vector<Decision> ExplorationSystem::assign(double now) {
   // none, as in rrt) decides how long.
   bool any_busy = false;
   for (const RobotState& r : input.robots) any_busy = any_busy || (r.has_pose && r.busy());
-  const std::size_t open = strategy_->openFrontiers(input);
-  if (termination_.update(now, any_busy ? std::max<std::size_t>(open, 1) : open) && done_time_ < 0.)
-    done_time_ = now;
+  std::size_t open = strategy_->openFrontiers(input);
+  if (any_busy || frontierAwaitsRetry()) open = std::max<std::size_t>(open, 1);
+  if (termination_.update(now, open) && done_time_ < 0.) done_time_ = now;
   states_ = std::move(input.robots);
   invalid_ = std::move(input.invalid);
   expireInvalid(now);
@@ -233,18 +237,51 @@ std::vector<Decision> ExplorationSystem::assign(double now) {
 }
 
 void ExplorationSystem::expireInvalid(double now) {
-  invalid_since_.resize(invalid_.size(), now);  // the strategy only appends
   const double ttl = config_.pipeline.invalid_ttl;
+  const double near = config_.exploration.invalid_distance;
+  // The strategy only appends: give each new entry its life.
+  for (std::size_t i = invalid_since_.size(); i < invalid_.size(); ++i) {
+    invalid_since_.push_back(now);
+    double life = std::numeric_limits<double>::infinity();
+    if (ttl > 0.) {
+      int strikes = 1;
+      bool known = false;
+      for (auto& [spot, count] : invalid_strikes_)
+        if ((spot - invalid_[i]).norm() <= near) {
+          strikes = ++count;
+          known = true;
+          break;
+        }
+      if (!known) invalid_strikes_.emplace_back(invalid_[i], 1);
+      if (strikes <= config_.pipeline.invalid_retries + 1) life = std::ldexp(ttl, strikes - 1);
+    }
+    invalid_life_.push_back(life);
+  }
   if (ttl <= 0.) return;
   std::size_t kept = 0;
   for (std::size_t i = 0; i < invalid_.size(); ++i) {
-    if (now - invalid_since_[i] > ttl) continue;
+    if (now - invalid_since_[i] > invalid_life_[i]) continue;
     invalid_[kept] = invalid_[i];
     invalid_since_[kept] = invalid_since_[i];
+    invalid_life_[kept] = invalid_life_[i];
     ++kept;
   }
   invalid_.resize(kept);
   invalid_since_.resize(kept);
+  invalid_life_.resize(kept);
+}
+
+bool ExplorationSystem::frontierAwaitsRetry() const {
+  if (config_.pipeline.invalid_ttl <= 0. || !have_map_) return false;
+  // An entry that will expire and still marks a frontier (the filter's gain test on the cleaned
+  // map; the filter itself drops frontiers near invalid entries, so frontiers_ does not hold it).
+  const auto& f = config_.exploration.filter;
+  const map2d::Map2D& map = cleanedMap();
+  for (std::size_t i = 0; i < invalid_.size(); ++i)
+    if (std::isfinite(invalid_life_[i]) &&
+        informationGain(map, invalid_[i], f.gain_radius) >= f.min_info_gain)
+      return true;
+  return false;
 }
 
 void ExplorationSystem::execute(const std::vector<Decision>& decisions) {

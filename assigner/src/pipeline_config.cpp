@@ -134,6 +134,7 @@ void readPipeline(const YAML::Node& node, PipelineParams& p, const std::string& 
                      {{"known", PoseMode::Known}, {"estimate", PoseMode::Estimate}});
   s.number("robot_timeout", p.robot_timeout);
   s.number("invalid_ttl", p.invalid_ttl);
+  s.integer("invalid_retries", p.invalid_retries);
   s.read(node);
   try {
     p.validate();
@@ -152,6 +153,8 @@ void PipelineParams::validate() const {
   positive("pipeline.robot_timeout", robot_timeout);
   if (!(invalid_ttl >= 0.) || !std::isfinite(invalid_ttl))
     throw ParamError("pipeline.invalid_ttl", "must be finite and >= 0 (0 = never forget)");
+  if (invalid_retries < 0 || invalid_retries > 30)
+    throw ParamError("pipeline.invalid_retries", "must be in [0, 30]");
   if (!(global_iterations_per_s >= 0.) || !std::isfinite(global_iterations_per_s))
     throw ParamError("pipeline.global_iterations_per_s", "must be finite and >= 0");
   if (!(local_iterations_per_s >= 0.) || !std::isfinite(local_iterations_per_s))

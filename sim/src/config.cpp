@@ -108,6 +108,7 @@ void SimConfig::validate() const {
   nonNegative("navigator.yield_distance", navigator.yield_distance);
   nonNegative("navigator.yield_speed", navigator.yield_speed);
   nonNegative("navigator.yield_time", navigator.yield_time);
+  nonNegative("navigator.plan_tolerance", navigator.plan_tolerance);
   nonNegative("localisation_noise.xy_std_per_m", localisation_noise.xy_std_per_m);
   nonNegative("localisation_noise.yaw_std_per_m", localisation_noise.yaw_std_per_m);
   nonNegative("localisation_noise.yaw_std_per_rad", localisation_noise.yaw_std_per_rad);
@@ -165,6 +166,7 @@ SimConfig parseConfig(const YAML::Node& node) {
     s.get("logodds_max", c.mapping.logodds_max);
     s.get("occupied_threshold", c.mapping.occupied_threshold);
     s.get("free_threshold", c.mapping.free_threshold);
+    s.get("filter_robots", c.mapping.filter_robots);
     s.get("publish_rate", c.mapping.publish_rate);
     s.refuseUnknown();
   }
@@ -188,6 +190,7 @@ SimConfig parseConfig(const YAML::Node& node) {
     s.get("yield_speed", n.yield_speed);
     s.get("yield_time", n.yield_time);
     s.get("slide_on_contact", n.slide_on_contact);
+    s.get("plan_tolerance", n.plan_tolerance);
     s.refuseUnknown();
   }
   {

@@ -122,6 +122,40 @@ void Costmap::planCellCentre(int p, double& x, double& y) const {
   y = info_.origin_y + ((p / pw_) + 0.5) * r;
 }
 
+void Costmap::pushTemporaryObstacles(const std::vector<Eigen::Vector2d>& centres, double radius) {
+  popTemporaryObstacles();
+  if (centres.empty()) return;
+  const double res = info_.resolution;
+  const int r = static_cast<int>(std::ceil(radius / res));
+  for (const Eigen::Vector2d& c : centres) {
+    const int cx = static_cast<int>(std::floor((c.x() - info_.origin_x) / res));
+    const int cy = static_cast<int>(std::floor((c.y() - info_.origin_y) / res));
+    std::vector<CellChange> disc;
+    for (int y = cy - r; y <= cy + r; ++y)
+      for (int x = cx - r; x <= cx + r; ++x) {
+        if (x < 0 || y < 0 || x >= info_.width || y >= info_.height) continue;
+        const double px = info_.origin_x + (x + 0.5) * res - c.x(), py = info_.origin_y + (y + 0.5) * res - c.y();
+        if (px * px + py * py > radius * radius) continue;
+        const int i = y * info_.width + x;
+        const auto before = static_cast<Cell>(state_[static_cast<std::size_t>(i)]);
+        if (before != Cell::Occupied) disc.push_back({i, before, Cell::Occupied});
+      }
+    apply(disc);  // one disc at a time: a cell two discs share is changed once
+    temporary_.insert(temporary_.end(), disc.begin(), disc.end());
+  }
+  refresh();
+}
+
+void Costmap::popTemporaryObstacles() {
+  if (temporary_.empty()) return;
+  std::vector<CellChange> undo;
+  undo.reserve(temporary_.size());
+  for (auto it = temporary_.rbegin(); it != temporary_.rend(); ++it) undo.push_back({it->index, it->after, it->before});
+  temporary_.clear();
+  apply(undo);
+  refresh();
+}
+
 bool Costmap::occupiedNear(double x, double y, double radius) const {
   const double res = info_.resolution;
   const int cx = static_cast<int>(std::floor((x - info_.origin_x) / res));

@@ -51,18 +51,46 @@ std::uint64_t GridPlanner::pop() {
   return top;
 }
 
-bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>& path) {
+bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>& path, double tolerance) {
   path.clear();
   expanded_ = 0;
   const auto n = static_cast<std::size_t>(cm.planWidth()) * cm.planHeight();
   if (start < 0 || goal < 0 || static_cast<std::size_t>(start) >= n || static_cast<std::size_t>(goal) >= n) return false;
-  if (cm.planCost(goal) >= Costmap::kLethal) return false;
+  if (cm.planCost(goal) >= Costmap::kLethal && tolerance <= 0.) return false;
   for (std::uint64_t scale = kCostScale; scale >= 1; scale /= 8) {
     const int r = search(cm, start, goal, scale, path);
-    if (r >= 0) return r == 1;
+    if (r == 1) return true;
+    if (r == 0) {
+      // The failed search closed every cell reachable from the start.
+      const std::size_t expanded = expanded_;
+      const int near = tolerance > 0. ? nearestReached(cm, goal, tolerance) : -1;
+      if (near < 0) return false;
+      const bool ok = search(cm, start, near, scale, path) == 1;
+      expanded_ += expanded;
+      return ok;
+    }
     path.clear();
   }
   throw std::overflow_error("GridPlanner: path costs do not fit in the 64-bit key even at scale 1 (navigator costs too large)");
+}
+
+int GridPlanner::nearestReached(const Costmap& cm, int goal, double tolerance) const {
+  const int w = cm.planWidth(), h = cm.planHeight();
+  const int gx = goal % w, gy = goal / w;
+  const int r = static_cast<int>(std::floor(tolerance));
+  const std::uint32_t gen = generation_ << 4;
+  int best = -1;
+  long best_d2 = static_cast<long>(tolerance * tolerance) + 1;
+  for (int y = std::max(0, gy - r); y <= std::min(h - 1, gy + r); ++y)
+    for (int x = std::max(0, gx - r); x <= std::min(w - 1, gx + r); ++x) {
+      const long d2 = static_cast<long>(x - gx) * (x - gx) + static_cast<long>(y - gy) * (y - gy);
+      if (d2 >= best_d2 || static_cast<double>(d2) > tolerance * tolerance) continue;
+      const NodeState& s = nodes_[static_cast<std::size_t>(y) * w + x];
+      if ((s.mark & ~7u & ~kClosed) != gen || !(s.mark & kClosed)) continue;
+      best_d2 = d2;
+      best = y * w + x;
+    }
+  return best;
 }
 
 int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t scale, std::vector<int>& path) {

@@ -191,7 +191,7 @@ void Lidar::scan(const World& world, const Pose2D& pose, const std::vector<Disc>
     const auto k = static_cast<std::size_t>(i);
     const double dx = dxs[k], dy = dys[k];
     double range = params_.range_max;
-    bool hit = false;
+    bool hit = false, on_robot = false;
     const double t_hit = t_hits[k];
     if (t_hit <= max_t) {
       range = t_hit * res;
@@ -208,6 +208,7 @@ void Lidar::scan(const World& world, const Pose2D& pose, const std::vector<Disc>
       if (t > 0. && t < range) {
         range = t;
         hit = true;
+        on_robot = true;
       }
     }
     if (hit && params_.range_noise_std > 0. && rng != nullptr) range += noise(*rng);
@@ -217,7 +218,7 @@ void Lidar::scan(const World& world, const Pose2D& pose, const std::vector<Disc>
       hit = false;
     }
     out.ranges[static_cast<std::size_t>(i)] = static_cast<float>(range);
-    out.hit[static_cast<std::size_t>(i)] = hit;
+    out.hit[static_cast<std::size_t>(i)] = hit ? (on_robot ? kHitRobot : kHitObstacle) : 0;
   }
 }
 

@@ -55,12 +55,18 @@ bool Navigator::replan(const Pose2D& pose) {
   const int g = costmap_.planCellOf(goal_.x, goal_.y);
   // The same costmap gives the same failure from any start in the same component: skip the search
   // (an exact shortcut - a failed search explored the start's whole component).
-  if (!have_path_ && failed_version_ == costmap_.version() && s == failed_start_) return false;
+  if (!have_path_ && failed_version_ == costmap_.version() && s == failed_start_ &&
+      !failed_with_robots_ && visible_robots_.empty())
+    return false;
   ++plans_;
-  const bool ok = planner_.plan(costmap_, s, g, cells_);
+  const std::uint64_t version = costmap_.version();
+  costmap_.pushTemporaryObstacles(visible_robots_, robot_.radius);
+  const bool ok = planner_.plan(costmap_, s, g, cells_, nav_.plan_tolerance / costmap_.planResolution());
+  costmap_.popTemporaryObstacles();
   if (!ok) {
-    failed_version_ = costmap_.version();
+    failed_version_ = version;
     failed_start_ = s;
+    failed_with_robots_ = !visible_robots_.empty();
   }
   expanded_ += planner_.expanded();
   path_.clear();
@@ -73,7 +79,10 @@ bool Navigator::replan(const Pose2D& pose) {
     costmap_.planCellCentre(cells_[i], x, y);
     path_.emplace_back(x, y);
   }
-  path_.emplace_back(goal_.x, goal_.y);
+  // The goal itself, or (plan_tolerance) the centre of the reachable cell nearest to it.
+  target_ = {goal_.x, goal_.y};
+  if (cells_.back() != g) costmap_.planCellCentre(cells_.back(), target_.x(), target_.y());
+  path_.push_back(target_);
   // The path-blocked check reads these at every scan; the grid does not move between replans.
   for (const auto& q : path_) path_cells_.push_back(costmap_.planCellOf(q.x(), q.y()));
   return true;
@@ -103,7 +112,8 @@ Twist Navigator::update(const Pose2D& pose, double now) {
   }
   if (status_ != GoalStatus::Active) return {};
   const Eigen::Vector2d p(pose.x, pose.y);
-  if ((p - Eigen::Vector2d(goal_.x, goal_.y)).norm() <= nav_.goal_tolerance) {
+  if ((p - Eigen::Vector2d(goal_.x, goal_.y)).norm() <= nav_.goal_tolerance ||
+      (have_path_ && (p - target_).norm() <= nav_.goal_tolerance)) {
     finish(GoalStatus::Succeeded, now);
     return {};
   }
@@ -151,7 +161,7 @@ Twist Navigator::follow(const Pose2D& pose) {
   Twist cmd;
   cmd.w = std::clamp(nav_.heading_gain * err, -robot_.max_angular, robot_.max_angular);
   if (std::abs(err) < nav_.rotate_in_place) {
-    const double to_goal = (Eigen::Vector2d(goal_.x, goal_.y) - p).norm();
+    const double to_goal = (target_ - p).norm();
     const double v_stop = std::sqrt(2. * robot_.accel_linear * std::max(0., to_goal - 0.5 * nav_.goal_tolerance));
     cmd.v = std::min({robot_.max_linear * (1. - std::abs(err) / nav_.rotate_in_place) + 0.05, robot_.max_linear, v_stop});
   }

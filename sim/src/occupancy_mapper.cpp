@@ -88,7 +88,9 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
   // Pass 1: hit cells (stop_: the beam's hit cell, -1 none, -2 off the grid).
   stop_.assign(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!scan.hit[i]) continue;
+    // A beam ending on another robot (kHitRobot) marks no hit with filter_robots: the space up to
+    // the robot is free, the robot itself is not a wall of the map.
+    if (!scan.hit[i] || (scan.hit[i] == kHitRobot && params_.filter_robots)) continue;
     const double ca = ca_[i], sa = sa_[i];
     const double r = scan.ranges[i] / res + kHitDepth;  // past the cell boundary: inside the hit cell
     const int ix = floorToInt(ox + r * ca);

@@ -96,6 +96,27 @@ Twist Simulation::slideAlongContact(const SimRobot& r, const Twist& cmd, double 
   return lim;
 }
 
+std::vector<Eigen::Vector2d> Simulation::visibleRobots(const SimRobot& r) const {
+  std::vector<Eigen::Vector2d> out;
+  const auto& info = world_->info();
+  const double res = info.resolution;
+  const Pose2D me = r.believed();
+  const double c = std::cos(me.yaw - r.truth.yaw), s = std::sin(me.yaw - r.truth.yaw);
+  for (const auto& o : robots_) {
+    if (o.get() == &r) continue;
+    const double dx = o->truth.x - r.truth.x, dy = o->truth.y - r.truth.y;
+    const double d = std::hypot(dx, dy);
+    if (d > config_.lidar.range_max + config_.robot.radius || d < 1e-9) continue;
+    // In sight when the wall along the line of centres is farther than the robot's near side.
+    const double t = castRay(*world_, (r.truth.x - info.origin_x) / res, (r.truth.y - info.origin_y) / res,
+                             dx / d, dy / d, (d - config_.robot.radius) / res);
+    if (std::isfinite(t)) continue;
+    // Where this robot believes it is: the offset seen from its true pose, turned into its map frame.
+    out.emplace_back(me.x + c * dx - s * dy, me.y + s * dx + c * dy);
+  }
+  return out;
+}
+
 bool Simulation::poseCollides(std::size_t i, double px, double py) const {
   const double r = config_.robot.radius;
   if (world_->discCollides(px, py, r)) return true;
@@ -112,6 +133,7 @@ void Simulation::sense(SimRobot& r) {
   for (const auto& o : robots_)
     if (o.get() != &r) discs_.push_back({o->truth.x, o->truth.y, config_.robot.radius});
   lidar_.scan(*world_, r.truth, discs_, config_.lidar.range_noise_std > 0. ? &r.rng : nullptr, r.scan);
+  if (config_.mapping.filter_robots) r.navigator.setVisibleRobots(visibleRobots(r));
   r.changes.clear();
   r.mapper.integrate(r.believed(), r.scan, r.changes);
   r.costmap.apply(r.changes);

@@ -12,21 +12,12 @@
 namespace tmrrt::explore {
 namespace {
 
-// With the paper's configuration (config/sim.yaml: tmrrt's memory refuses frontiers for good, the
-// invalid list is permanent) the pipeline does not finish map_a on every seed: over seeds 1-10 it
-// declared itself done short of 99 % on 5 seeds (97.68-98.91 %; which seeds depends on the
-// simulator's trajectories), always by itself and above 97 % with every robot moving. With
-// tmrrt.memory_fallback (the memory only holds frontiers off while open ones remain) and the
-// invalid list forgotten after 60 s - the configuration the ROS test uses - all of seeds 1-10 reach
-// 100 % and end done (1-25 aborts).
-EpisodeSpec completeSpec(std::uint64_t seed) {
-  EpisodeSpec spec = mapASpec(seed);
-  spec.config.exploration.tmrrt.memory_fallback = true;
-  spec.config.pipeline.invalid_ttl = 60.;
-  return spec;
-}
-
-void expectEndedByItselfWithEveryRobot(const EpisodeResult& r) {
+// Over seeds 1-10 both configurations explore map_a completely and end by themselves: the paper's
+// (config/sim.yaml) with 99.90-100 % and 0-2 aborts, the fault-tolerant one (faultTolerantSpec)
+// with 99.996-100 %. (Before the navigator's plan_tolerance, its view of the robots it sees and
+// the slide along walls, the paper's ended short of 99 % on 4-5 of them.)
+void expectCompleteByItselfWithEveryRobot(const EpisodeResult& r) {
+  EXPECT_GE(r.metrics.coverage, 0.99);
   EXPECT_FALSE(r.stuck);
   EXPECT_GT(r.done_s, 0.);  // the system declared itself done
   EXPECT_GT(r.goals, 3u);
@@ -37,18 +28,14 @@ void expectEndedByItselfWithEveryRobot(const EpisodeResult& r) {
 TEST(Episode, ThreeRobotsExploreMapACompletely) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const EpisodeResult r = runEpisode(completeSpec(seed));
-    EXPECT_GE(r.metrics.coverage, 0.99);
-    expectEndedByItselfWithEveryRobot(r);
+    expectCompleteByItselfWithEveryRobot(mapAEpisode(seed));
   }
 }
 
-TEST(Episode, PaperConfigurationEndsByItselfNearlyComplete) {
+TEST(Episode, FaultTolerantRulesExploreMapACompletely) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const EpisodeResult& r = mapAEpisode(seed);
-    EXPECT_GE(r.metrics.coverage, 0.97);
-    expectEndedByItselfWithEveryRobot(r);
+    expectCompleteByItselfWithEveryRobot(faultTolerantEpisode(seed));
   }
 }
 

@@ -11,7 +11,11 @@
 namespace tmrrt::explore {
 namespace {
 
-const EpisodeResult& run(const std::string& faults) { return mapAEpisode(1, faults); }
+// Seed 1 with the fault-tolerant rules (faultTolerantSpec). Over seeds 1-10 every fault kind ends
+// done with >= 99.78 % (kidnap: 9 of 10; seed 3 declared itself done at 86 % with the kidnapped
+// robot's map merged at its old pose); with the paper's permanent invalid list an abort window
+// leaves 58-100 % (its goals' frontiers are refused for good).
+const EpisodeResult& run(const std::string& faults) { return faultTolerantEpisode(1, faults); }
 
 /// Time [s] of the first event containing `text`; -1 if none.
 double eventTime(const EpisodeResult& r, const std::string& text) {
@@ -74,13 +78,36 @@ TEST(Faults, InvalidFrontiersAreForgottenAfterTheirTtl) {
     best = std::max(best, forgotten.metrics.coverage);
     if (compared || forgotten.done_s < kWindowEnd + kTtl) continue;
     compared = true;
-    const EpisodeResult& kept = mapAEpisode(seed, faults);  // seed 1: AbortWindowBlacklistsAndGoesOn's
+    const EpisodeResult& kept = mapAEpisode(seed, faults);  // the paper's permanent list
     EXPECT_GT(kept.aborted, 3u);
     EXPECT_GE(kept.invalid_left, 3u);  // the paper's list only grows
     EXPECT_LT(forgotten.invalid_left, kept.invalid_left);
   }
   EXPECT_TRUE(compared) << "no seed ran past the TTL after the abort window";
   EXPECT_GE(best, 0.97);
+}
+
+// Seed 10, abort window 20-50 s, fault-tolerant rules: without the rule that the system is not done
+// while a frontier is held off by an invalid entry that will expire, it declared itself done at
+// 73.9 s with 56.1 % (every open frontier on the list, none of them permanent); with it, done at
+// 214 s with 100 %.
+TEST(Faults, NotDoneWhileAnInvalidFrontierAwaitsItsRetry) {
+  const EpisodeResult& r = faultTolerantEpisode(10, "abort:3@20-50");
+  EXPECT_GT(r.done_s, 20. + 60.);  // no entry of the window expires before 80 s
+  expectFinished(r);
+  EXPECT_GE(r.metrics.coverage, 0.99);
+}
+
+TEST(Faults, InvalidRetriesAreValidatedWithTheirKey) {
+  for (const char* bad : {"-1", "31", "1.5"}) {
+    try {
+      assigner::pipelineConfigFromYamlString(std::string("pipeline:\n  invalid_retries: ") + bad + "\n", "t.yaml");
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const assigner::ParamError& e) {
+      EXPECT_EQ(e.key(), "pipeline.invalid_retries");
+    }
+  }
+  EXPECT_EQ(assigner::pipelineConfigFromYamlString("pipeline:\n  invalid_retries: 4\n").pipeline.invalid_retries, 4);
 }
 
 TEST(Faults, InvalidTtlIsValidatedWithItsKey) {

@@ -39,4 +39,24 @@ inline const EpisodeResult& mapAEpisode(std::uint64_t seed, const std::string& f
   return it->second;
 }
 
+/// mapASpec with the fault-tolerant rules (what a real fleet runs, and the ROS test): tmrrt's memory
+/// only holds frontiers off while open ones remain (tmrrt.memory_fallback) and an invalid frontier
+/// is forgotten after 60 s (pipeline.invalid_ttl; twice as long after a second failure, for good
+/// after a third: pipeline.invalid_retries 1).
+inline EpisodeSpec faultTolerantSpec(std::uint64_t seed, const std::string& faults = "") {
+  EpisodeSpec spec = mapASpec(seed, faults);
+  spec.config.exploration.tmrrt.memory_fallback = true;
+  spec.config.pipeline.invalid_ttl = 60.;
+  return spec;
+}
+
+/// The episode of faultTolerantSpec(seed, faults), run once per test process and shared.
+inline const EpisodeResult& faultTolerantEpisode(std::uint64_t seed, const std::string& faults = "") {
+  static std::map<std::pair<std::uint64_t, std::string>, EpisodeResult> done;
+  const auto key = std::make_pair(seed, faults);
+  auto it = done.find(key);
+  if (it == done.end()) it = done.emplace(key, runEpisode(faultTolerantSpec(seed, faults))).first;
+  return it->second;
+}
+
 }  // namespace tmrrt::explore

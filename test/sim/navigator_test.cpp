@@ -58,7 +58,9 @@ TEST(Navigator, AbortsAnUnreachableGoal) {
 }
 
 TEST(Navigator, AbortsAGoalInsideAWall) {
-  Simulation sim(world(), config());
+  SimConfig c = config();
+  c.navigator.plan_tolerance = 0.;  // the goal or nothing
+  Simulation sim(world(), c);
   auto& io = sim.interface();
   io.sendGoal(0, {1.75, -0.5, 0.});  // world (3.25, 1.0): inside the block, seen from the start
   const auto status = runUntilDone(sim, 60.);
@@ -66,6 +68,23 @@ TEST(Navigator, AbortsAGoalInsideAWall) {
   // After planner_patience (5 s) of failed plans, without moving.
   EXPECT_NEAR(io.goalStatus(0).stamp, sim.config().navigator.planner_patience, 0.2);
   EXPECT_LT(sim.robot(0).distance, 0.05);
+}
+
+// navfn's default_tolerance: a goal in the block's inflation is replaced by the reachable cell
+// nearest to it within plan_tolerance (0.5 m); one deeper inside than that still fails.
+TEST(Navigator, PlansToTheNearestReachableCellWithinTolerance) {
+  Simulation sim(world(), config());
+  auto& io = sim.interface();
+  io.sendGoal(0, {1.35, 0.5, 0.});  // world (2.85, 2.0): 0.15 m from the block, in its inflation
+  EXPECT_EQ(runUntilDone(sim, 60.), GoalStatus::Succeeded);
+  const auto p = io.pose(0)->pose;
+  const double d = std::hypot(p.x - 1.35, p.y - 0.5);
+  EXPECT_LE(d, sim.config().navigator.plan_tolerance + sim.config().navigator.goal_tolerance);
+  EXPECT_GT(d, 0.1);  // it stopped short of the goal, outside the inflation
+  Simulation sealed(world(), config());
+  sealed.interface().sendGoal(0, {7.0, 0.0, 0.});  // inside the sealed room, 1 m past its wall
+  EXPECT_EQ(runUntilDone(sealed, 200.), GoalStatus::Aborted);
+  EXPECT_EQ(sealed.robot(0).navigator.abortCause(), AbortCause::NoPlan);
 }
 
 TEST(Navigator, AbortsWithoutProgress) {

@@ -149,3 +149,29 @@ TEST(Simulation, InterfaceFramesAndCoverage) {
   sim.render(png);
   EXPECT_TRUE(std::filesystem::exists(png));
 }
+
+// mapping.filter_robots: another robot in sight is avoided by the planner but not written into the
+// map (otherwise a robot stays in the others' maps where it stood, and two robots can lock each
+// other in for good); off, it is mapped as an obstacle.
+TEST(Simulation, RobotsInSightAreAvoidedButNotMapped) {
+  test::Builder b(120, 60);
+  b.room(10, 10, 110, 50);  // free x in [0.5, 5.5), y in [0.5, 2.5)
+  for (bool filter : {true, false}) {
+    SCOPED_TRACE(filter ? "filter_robots" : "no filter");
+    SimConfig c;
+    c.starts = {{1.0, 1.5, 0.}, {3.0, 1.5, M_PI}};
+    c.mapping.filter_robots = filter;
+    Simulation sim(b.world(), c);
+    sim.runFor(2.);
+    const auto& m = sim.robot(0).mapper;
+    const auto& info = m.info();
+    // Robot 1's centre, 2 m ahead of robot 0, in robot 0's map frame; its near side 0.22 m closer.
+    auto state = [&](double x) {
+      const int ix = static_cast<int>(std::floor((x - info.origin_x) / info.resolution));
+      const int iy = static_cast<int>(std::floor((0. - info.origin_y) / info.resolution));
+      return m.state(iy * info.width + ix);
+    };
+    EXPECT_EQ(state(2.0 - 0.23) == tmrrt::map2d::Cell::Occupied, !filter);
+    EXPECT_EQ(state(1.5), tmrrt::map2d::Cell::Free);  // between the two robots
+  }
+}

@@ -130,6 +130,8 @@ class ExplorationSystem {
   void configureStrategy(std::unique_ptr<AssignmentStrategy> strategy);
   void refreshRobots(double now);
   void expireInvalid(double now);
+  /// A frontier is held off only by an invalid entry that will expire (it will be tried again).
+  bool frontierAwaitsRetry() const;
   void execute(const std::vector<Decision>& decisions);
   std::shared_ptr<const map2d::Map2D> cleanedSnapshot() const;
 
@@ -150,6 +152,10 @@ class ExplorationSystem {
   std::vector<Frontier> frontiers_;
   std::vector<Eigen::Vector2d> invalid_;
   std::vector<double> invalid_since_;  ///< [s] when each invalid_ entry was added
+  std::vector<double> invalid_life_;   ///< [s] how long each invalid_ entry lives (inf: for good)
+  /// Spots that were invalid, with how often (pipeline.invalid_retries): a spot failing again
+  /// lives twice as long as the last time.
+  std::vector<std::pair<Eigen::Vector2d, int>> invalid_strikes_;
   std::vector<Eigen::Vector2d> last_detections_;
   ExplorationCounters counters_;
   double last_merge_{-1e300};  ///< [s]

@@ -32,6 +32,10 @@ struct PipelineParams {
   /// a frontier that was unreachable only for a while (a robot in the doorway, a map still
   /// unresolved) can be assigned again. 0 = never (the paper: the invalid list only grows).
   double invalid_ttl{0.0};
+  /// With invalid_ttl > 0: how many times a spot (within invalid_distance) is forgotten and tried
+  /// again; each time it fails again its TTL doubles, after that many retries it stays invalid for
+  /// good. While a frontier is held off only by an entry that will expire, the system is not done.
+  int invalid_retries{1};
 
   void validate() const;  ///< throws ParamError naming the key ("pipeline.merge_rate")
 };

@@ -41,6 +41,10 @@ struct MappingParams {
   double occupied_threshold{0.7};  ///< log-odds above which a cell reads occupied
   double free_threshold{-0.35};  ///< log-odds below which a cell reads free
   double publish_rate{1.};       ///< rate of the Map2D handed out at the interface [Hz]
+  /// Beams that end on another robot mark free space up to it and no obstacle (a laser filter
+  /// that removes the fleet's robots by their poses). Off, robots are mapped as obstacles and
+  /// stay in the maps until seen again: two robots can then lock each other in for good.
+  bool filter_robots{true};
 };
 
 /// \brief move_base-like navigator.
@@ -53,6 +57,9 @@ struct NavigatorParams {
   double planner_frequency{1.};   ///< replanning rate [Hz]
   double planner_patience{5.};    ///< abort after failing to plan for this long [s]
   double goal_tolerance{0.3};     ///< xy goal tolerance [m]
+  /// A goal that cannot be planned to is replaced by the reachable cell nearest to it within this
+  /// distance [m] (navfn / global_planner default_tolerance; 0 = the goal or nothing).
+  double plan_tolerance{0.5};
   double progress_timeout{15.};   ///< abort when not moved progress_distance for this long [s]
   double progress_distance{0.2};  ///< [m]
   double lookahead{0.4};          ///< path-following carrot distance [m]

@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "tmrrt/sim/config.h"
 #include "tmrrt/sim/occupancy_mapper.h"
 
@@ -42,6 +44,12 @@ class Costmap {
   int planCellOf(double x, double y) const;
   /// Map-frame centre of a planning cell [m].
   void planCellCentre(int pindex, double& x, double& y) const;
+  /// Mark discs of `radius` [m] around `centres` (map frame [m]) occupied until
+  /// popTemporaryObstacles(): robots seen now, which the map itself does not hold
+  /// (mapping.filter_robots). Refreshes the planning grid.
+  void pushTemporaryObstacles(const std::vector<Eigen::Vector2d>& centres, double radius);
+  /// Undo pushTemporaryObstacles (the map's own states come back). Refreshes the planning grid.
+  void popTemporaryObstacles();
   /// Is any map cell within `radius` [m] of (x, y) occupied? (goal-in-obstacle test)
   bool occupiedNear(double x, double y, double radius) const;
 
@@ -58,6 +66,7 @@ class Costmap {
   std::vector<int> lethal_dx_, lethal_dy_, caution_dx_, caution_dy_;
   int pw_{0}, ph_{0};
   std::vector<float> pcost_;
+  std::vector<CellChange> temporary_;  ///< the changes pushTemporaryObstacles made
   std::vector<std::uint8_t> pdirty_;
   std::vector<int> pdirty_list_;
   std::uint64_t version_{0};

@@ -27,7 +27,10 @@ class GridPlanner {
   static constexpr std::uint64_t kCostScale = std::uint64_t{1} << 23;
 
   /// Fills `path` with planning-cell indices from start to goal; false when no path exists.
-  bool plan(const Costmap& costmap, int start, int goal, std::vector<int>& path);
+  /// With `tolerance` > 0 [planning cells] and the goal unreachable (lethal, or not connected to
+  /// the start), plans to the reachable cell nearest to the goal within `tolerance` instead, as
+  /// navfn's default_tolerance does; the path's last cell is then that cell.
+  bool plan(const Costmap& costmap, int start, int goal, std::vector<int>& path, double tolerance = 0.);
   /// Cells expanded by the last plan() call.
   std::size_t expanded() const { return expanded_; }
 
@@ -40,6 +43,8 @@ class GridPlanner {
   };
   /// One A* search at fixed-point `scale`: 1 found, 0 no path, -1 a cost sum overflowed.
   int search(const Costmap& costmap, int start, int goal, std::uint64_t scale, std::vector<int>& path);
+  /// The cell closed by the last search nearest to `goal` within `tolerance` [cells], or -1.
+  int nearestReached(const Costmap& costmap, int goal, double tolerance) const;
   void push(std::uint64_t key);
   std::uint64_t pop();
 

@@ -14,8 +14,11 @@ struct Scan {
   double angle_increment{0.};   ///< [rad]
   double range_max{0.};         ///< [m]
   std::vector<float> ranges;    ///< [m]; range_max where nothing was hit
-  std::vector<std::uint8_t> hit;  ///< 1 where the beam ended on an obstacle
+  std::vector<std::uint8_t> hit;  ///< kHitObstacle / kHitRobot where the beam ended, else 0
 };
+
+constexpr std::uint8_t kHitObstacle = 1;  ///< a beam ended on the world
+constexpr std::uint8_t kHitRobot = 2;     ///< a beam ended on another robot
 
 /// \brief Another robot as the LiDAR sees it: a disc.
 struct Disc {

@@ -28,7 +28,9 @@ const char* toString(AbortCause c);
 /// ends SUCCEEDED within goal_tolerance (xy only), ABORTED when no plan was found for
 /// planner_patience or the robot did not move progress_distance within progress_timeout,
 /// PREEMPTED on cancel(), REJECTED when the goal is not finite or lies outside the map. Replans at
-/// planner_frequency and whenever the current path crosses a lethal cell.
+/// planner_frequency and whenever the current path crosses a lethal cell. A goal in an obstacle's
+/// inflation or cut off from the robot is replaced by the reachable planning cell nearest to it
+/// within plan_tolerance (navfn's default_tolerance); reaching that cell succeeds.
 class Navigator {
  public:
   Navigator(const NavigatorParams& nav, const RobotParams& robot, Costmap& costmap);
@@ -39,6 +41,9 @@ class Navigator {
   void abort(double now);
   /// One control step at the robot's believed pose (map frame); returns the velocity command.
   Twist update(const Pose2D& pose, double now);
+  /// Other robots the LiDAR sees now (map frame [m]), avoided by the next plans like the map's
+  /// obstacles (a local costmap's obstacle layer), without entering the map.
+  void setVisibleRobots(std::vector<Eigen::Vector2d> centres) { visible_robots_ = std::move(centres); }
   /// The costmap changed: check the path ahead for lethal cells (replan at the next update).
   void checkPathBlocked();
 
@@ -68,6 +73,9 @@ class Navigator {
   double status_stamp_{-1.};
   Pose2D goal_;
   std::vector<int> cells_;
+  std::vector<Eigen::Vector2d> visible_robots_;
+  bool failed_with_robots_{false};  ///< the last failed plan had robots in the costmap
+  Eigen::Vector2d target_{0., 0.};  ///< where the path ends: the goal or its substitute [m]
   std::vector<Eigen::Vector2d> path_;
   std::vector<int> path_cells_;  ///< planning cell of each path point (-1 off the grid)
   std::size_t path_index_{0};

@@ -100,6 +100,8 @@ class Simulation {
   void sense(SimRobot& r);
   /// A robot with a lower index (right of way) is within navigator.yield_distance of `r`.
   bool yieldsTo(const SimRobot& r) const;
+  /// The other robots in `r`'s LiDAR range and line of sight, in `r`'s map frame [m].
+  std::vector<Eigen::Vector2d> visibleRobots(const SimRobot& r) const;
   /// The velocity of robot `r` whose commanded step `cmd` would touch a wall: turn towards the
   /// wall's tangent (slightly away from it) and go on along it.
   Twist slideAlongContact(const SimRobot& r, const Twist& cmd, double dt) const;
