@@ -1,10 +1,8 @@
-# config/sim.yaml with tmrrt.memory_fallback on and pipeline.invalid_ttl = 60 s, for the ROS
-# end-to-end test of map_a: ROS runs are not deterministic, and with the paper's rules alone about
-# one run in four on map_a ends just below 99 % (frontiers refused by the memory; see README, paper
-# comparison), which would make the coverage >= 0.99 check flaky. memory_fallback alone still
-# ended below 99 % in 2 of 40 simulator seeds (tmrrt_explore --map map_a --runs 40 --set
-# tmrrt.memory_fallback=true: done with every remaining frontier on the permanent invalid list)
-# and in one ROS run (98.75 %); with invalid_ttl 60 s all 40 seeds reach 99 % and end done.
+# config/sim.yaml with the fault-tolerant rules (tmrrt.memory_fallback on, pipeline.invalid_ttl =
+# 60 s, pipeline.invalid_retries 1 by default), for the ROS end-to-end test of map_a: ROS runs are
+# not deterministic, and these rules do not leave a frontier refused for good after one transient
+# failure. In the simulator (tmrrt_explore --map map_a --runs 10 --set tmrrt.memory_fallback=true
+# --set pipeline.invalid_ttl=60) all of seeds 1-10 reach 99.996-100 % and end done.
 # TM-RRT exploration parameters of the paper's simulation (Lau et al., RA-L 2022, Sec. IV-A:
 # "[rp_dist = 18.0 m, k = 8.0, h = 3.0]"; k is t_pm [s/m], h is h_gain). Keys not given keep the
 # defaults of tmrrt::assigner::ExplorationParams (doc/assigner.md lists them all with sources).
