@@ -156,6 +156,37 @@ void Costmap::popTemporaryObstacles() {
   refresh();
 }
 
+void Costmap::openEscape(int start, double radius, float cost) {
+  closeEscape();
+  const int sx = start % pw_, sy = start / pw_;
+  const double pres = info_.resolution * k_;
+  const int r = static_cast<int>(std::ceil(radius / pres));
+  for (int py = std::max(0, sy - r); py <= std::min(ph_ - 1, sy + r); ++py)
+    for (int px = std::max(0, sx - r); px <= std::min(pw_ - 1, sx + r); ++px) {
+      if ((px - sx) * (px - sx) + (py - sy) * (py - sy) > r * r) continue;
+      const int p = py * pw_ + px;
+      if (pcost_[static_cast<std::size_t>(p)] < kLethal) continue;
+      bool occupied = false;
+      for (int y = py * k_; y < std::min(info_.height, (py + 1) * k_) && !occupied; ++y)
+        for (int x = px * k_; x < std::min(info_.width, (px + 1) * k_); ++x)
+          if (state_[static_cast<std::size_t>(y) * info_.width + x] == static_cast<std::int8_t>(Cell::Occupied)) {
+            occupied = true;
+            break;
+          }
+      if (occupied) continue;
+      escape_.emplace_back(p, pcost_[static_cast<std::size_t>(p)]);
+      pcost_[static_cast<std::size_t>(p)] = cost;
+    }
+  if (!escape_.empty()) ++version_;
+}
+
+void Costmap::closeEscape() {
+  if (escape_.empty()) return;
+  for (const auto& [p, c] : escape_) pcost_[static_cast<std::size_t>(p)] = c;
+  escape_.clear();
+  ++version_;
+}
+
 bool Costmap::occupiedNear(double x, double y, double radius) const {
   const double res = info_.resolution;
   const int cx = static_cast<int>(std::floor((x - info_.origin_x) / res));

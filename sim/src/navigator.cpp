@@ -5,6 +5,10 @@
 
 namespace tmrrt::sim {
 
+namespace {
+constexpr double kEscapeExtraCost = 20.;  ///< per cell of inflation crossed while escaping
+}  // namespace
+
 Navigator::Navigator(const NavigatorParams& nav, const RobotParams& robot, Costmap& costmap)
     : nav_(nav), robot_(robot), costmap_(costmap) {}
 
@@ -61,7 +65,16 @@ bool Navigator::replan(const Pose2D& pose) {
   ++plans_;
   const std::uint64_t version = costmap_.version();
   costmap_.pushTemporaryObstacles(visible_robots_, robot_.radius);
-  const bool ok = planner_.plan(costmap_, s, g, cells_, nav_.plan_tolerance / costmap_.planResolution());
+  const double tolerance = nav_.plan_tolerance / costmap_.planResolution();
+  bool ok = planner_.plan(costmap_, s, g, cells_, tolerance);
+  if (!ok && s >= 0) {
+    // Pressed into an obstacle's inflation (by the slide, another robot, or a wall seen late):
+    // cross the inflation around the robot at a high cost, never an occupied cell.
+    costmap_.openEscape(s, robot_.radius + nav_.inflation_margin + costmap_.planResolution(),
+                        static_cast<float>(1. + nav_.caution_cost + kEscapeExtraCost));
+    ok = planner_.plan(costmap_, s, g, cells_, tolerance);
+    costmap_.closeEscape();
+  }
   costmap_.popTemporaryObstacles();
   if (!ok) {
     failed_version_ = version;

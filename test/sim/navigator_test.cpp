@@ -138,3 +138,16 @@ TEST(Navigator, SlidesAlongAWallCornerItTouches) {
   EXPECT_EQ(cornerEpisode(true), GoalStatus::Succeeded);
   EXPECT_EQ(cornerEpisode(false), GoalStatus::Aborted);
 }
+
+// A robot in a niche 0.55 m wide (clearance 0.275 m: it fits, but every cell there is inside the
+// walls' 0.30 m lethal inflation): the plan crosses the inflation around the robot to get out.
+TEST(Navigator, LeavesAnInflatedNicheItStandsIn) {
+  test::Builder b(200, 80);
+  b.room(10, 10, 130, 70).fill(130, 34, 141, 45, tmrrt::map2d::Cell::Free);
+  SimConfig c;
+  c.starts = {{6.775, 1.975, M_PI}};
+  Simulation sim(b.world(), c);
+  sim.runFor(1.);
+  sim.interface().sendGoal(0, {3.0, 0.0, 0.});  // map frame (facing west): world (3.775, 1.975)
+  EXPECT_EQ(runUntilDone(sim, 60.), GoalStatus::Succeeded);
+}

@@ -50,6 +50,11 @@ class Costmap {
   void pushTemporaryObstacles(const std::vector<Eigen::Vector2d>& centres, double radius);
   /// Undo pushTemporaryObstacles (the map's own states come back). Refreshes the planning grid.
   void popTemporaryObstacles();
+  /// Let a plan leave an inflated pocket: lethal planning cells within `radius` [m] of planning
+  /// cell `start` that hold no occupied map cell cost `cost` until closeEscape() (move_base-like
+  /// navigators get out of the inflation they were pushed into; the walls themselves stay lethal).
+  void openEscape(int start, double radius, float cost);
+  void closeEscape();
   /// Is any map cell within `radius` [m] of (x, y) occupied? (goal-in-obstacle test)
   bool occupiedNear(double x, double y, double radius) const;
 
@@ -67,6 +72,7 @@ class Costmap {
   int pw_{0}, ph_{0};
   std::vector<float> pcost_;
   std::vector<CellChange> temporary_;  ///< the changes pushTemporaryObstacles made
+  std::vector<std::pair<int, float>> escape_;  ///< planning cells openEscape changed, old costs
   std::vector<std::uint8_t> pdirty_;
   std::vector<int> pdirty_list_;
   std::uint64_t version_{0};
