@@ -98,27 +98,25 @@ TEST(Faults, NotDoneWhileAnInvalidFrontierAwaitsItsRetry) {
   EXPECT_GE(r.metrics.coverage, 0.99);
 }
 
-TEST(Faults, InvalidRetriesAreValidatedWithTheirKey) {
-  for (const char* bad : {"-1", "31", "1.5"}) {
+/// Each of `bad` for pipeline.`key` is refused with a ParamError naming "pipeline.<key>".
+void expectPipelineKeyRefuses(const std::string& key, std::initializer_list<const char*> bad) {
+  for (const char* value : bad) {
     try {
-      assigner::pipelineConfigFromYamlString(std::string("pipeline:\n  invalid_retries: ") + bad + "\n", "t.yaml");
-      ADD_FAILURE() << bad << " was accepted";
+      assigner::pipelineConfigFromYamlString("pipeline:\n  " + key + ": " + value + "\n", "t.yaml");
+      ADD_FAILURE() << key << ": " << value << " was accepted";
     } catch (const assigner::ParamError& e) {
-      EXPECT_EQ(e.key(), "pipeline.invalid_retries");
+      EXPECT_EQ(e.key(), "pipeline." + key);
     }
   }
+}
+
+TEST(Faults, InvalidRetriesAreValidatedWithTheirKey) {
+  expectPipelineKeyRefuses("invalid_retries", {"-1", "31", "1.5"});
   EXPECT_EQ(assigner::pipelineConfigFromYamlString("pipeline:\n  invalid_retries: 4\n").pipeline.invalid_retries, 4);
 }
 
 TEST(Faults, InvalidTtlIsValidatedWithItsKey) {
-  for (const char* bad : {"-1", ".nan", ".inf"}) {
-    try {
-      assigner::pipelineConfigFromYamlString(std::string("pipeline:\n  invalid_ttl: ") + bad + "\n", "t.yaml");
-      ADD_FAILURE() << bad << " was accepted";
-    } catch (const assigner::ParamError& e) {
-      EXPECT_EQ(e.key(), "pipeline.invalid_ttl");
-    }
-  }
+  expectPipelineKeyRefuses("invalid_ttl", {"-1", ".nan", ".inf"});
   EXPECT_EQ(assigner::pipelineConfigFromYamlString("pipeline:\n  invalid_ttl: 60\n").pipeline.invalid_ttl, 60.);
 }
 
