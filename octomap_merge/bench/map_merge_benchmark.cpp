@@ -362,7 +362,7 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
       std::cerr << "pair " << f.pairs - 1 << " " << p.map << " overlap " << num(p.overlap, 2) << " acc " << e.accepted << " err "
                 << num(em, 3) << " m " << num(ed, 2) << " deg inl " << e.quality.inliers << "/"
                 << e.quality.matches << " conf " << num(e.quality.confidence, 2) << " agr "
-                << num(e.quality.agreement, 3) << " ov " << e.quality.overlap_cells << " hits " << e.quality.wall_hits << " sec " << e.quality.second_inliers << " score " << num(e.quality.score, 0) << "/" << num(e.quality.second_score, 0) << " feat " << e.quality.from_features << " ovf " << num(e.quality.overlap_fraction, 2) << " sc " << e.quality.structural_conflicts << " jk " << num(e.quality.jackknife_deg, 2) << " " << num(e.quality.jackknife_m, 3) << " far " << num(e.quality.jackknife_far_m, 3) << " ls " << num(e.quality.fit_sd_deg, 3) << " " << num(e.quality.fit_sd_m, 4) << " "
+                << num(e.quality.agreement, 3) << " ov " << e.quality.overlap_cells << " hits " << e.quality.wall_hits << " sec " << e.quality.second_inliers << " score " << num(e.quality.score, 0) << "/" << num(e.quality.second_score, 0) << " feat " << e.quality.from_features << " ovf " << num(e.quality.overlap_fraction, 2) << " sc " << e.quality.structural_conflicts << " jk " << num(e.quality.jackknife_deg, 2) << " " << num(e.quality.jackknife_m, 3) << " far " << num(e.quality.jackknife_far_m, 3) << " weak " << num(e.quality.weakest_walls, 1) << " ls " << num(e.quality.fit_sd_deg, 3) << " " << num(e.quality.fit_sd_m, 4) << " "
                 << e.reason << "\n";
     bool determinable = false;
     if (big && ep.map_search && diag.probe_result && diag.probe_result->score > 0.) {
@@ -401,7 +401,7 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
     f.determinable30 += determinable;
     f.success_determinable30 += determinable && ok;
     if (verbose && big) std::cerr << "  determinable " << determinable << "\n";
-    if ((big || e.accepted) && !ok && ep.map_search) {
+    if ((big || e.accepted || !only.empty()) && !ok && ep.map_search) {  // --only: explain every failure
       std::string cause;
       if (!diag.candidates.empty() && near(diag.candidates.front().reference_from_moving)) {
         f.fail_refused += big;

@@ -139,6 +139,25 @@ MapScorer::Spread MapScorer::fitSpread(const Candidate& c) const {
   return out;
 }
 
+double MapScorer::weakestConstraint(const Candidate& c) const {
+  const float cs = static_cast<float>(std::cos(c.theta)), sn = static_cast<float>(std::sin(c.theta));
+  double sxx = 0., sxy = 0., syy = 0.;
+  for (std::size_t i = 0; i < wall_.size(); ++i) {
+    const cv::Point2f& p = wall_[i];
+    const int x = cvRound(cs * p.x - sn * p.y + c.u.x), y = cvRound(sn * p.x + cs * p.y + c.u.y);
+    if (x < 0 || y < 0 || x >= ref_near3_.cols || y >= ref_near3_.rows) continue;
+    if (!ref_near3_.ptr<std::uint8_t>(y)[x] || oppositeSide(i, cs, sn, x, y)) continue;
+    const cv::Point2f& n = wall_side_[i];
+    const double nx = cs * n.x - sn * n.y, ny = sn * n.x + cs * n.y;
+    sxx += nx * nx;
+    sxy += nx * ny;
+    syy += ny * ny;
+  }
+  // Smaller eigenvalue of [[sxx, sxy], [sxy, syy]].
+  const double m = 0.5 * (sxx + syy), d = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
+  return m - d;
+}
+
 MapScorer::Spread MapScorer::jackknife(const Candidate& c, int blocks) const {
   PointPairs pr;
   matchWalls(c, 2.f, pr);

@@ -180,32 +180,12 @@ double MapScorer::exactScore(const MatchTerms& t) const {
          scatter_w_ * (t.wall_conflicts - t.structural_conflicts);
 }
 
-cv::Point2d MapScorer::matchedCentroid(const Candidate& c) const {
-  const double cs = std::cos(c.theta), sn = std::sin(c.theta);
-  cv::Point2d s(0., 0.);
-  int n = 0;
-  for (const auto& p : wall_) {
-    const int x = cvRound(cs * p.x - sn * p.y + c.u.x), y = cvRound(sn * p.x + cs * p.y + c.u.y);
-    if (x < 0 || y < 0 || x >= label_.cols || y >= label_.rows) continue;
-    const std::uint8_t l = label_.ptr<std::uint8_t>(y)[x];
-    if (l == kOnWall || l == kNear) {
-      s += cv::Point2d(p.x, p.y);
-      ++n;
-    }
-  }
-  return n > 0 ? s / n : cv::Point2d(0., 0.);
-}
-
 Candidate MapScorer::refine(Candidate c, bool fixed_angle) const {
   c.score = score(c.theta, c.u);
   const double deg = M_PI / 180.;
   const double astep[] = {1. * deg, 0.5 * deg, 0.25 * deg, 0.1 * deg};
   const double tstep[] = {2., 1., 0.5, 0.25};
   for (int level = 0; level < 4; ++level) {
-    // Angle moves turn about the matched walls' centroid (moving frame, relative to c_), which
-    // then stays in place: a turn about the moving map's own centroid would shift an overlap far
-    // from it, and no single coordinate step would improve the score.
-    const cv::Point2d q = matchedCentroid(c);
     for (int it = 0; it < 40; ++it) {
       Candidate best = c;
       const double da = astep[level], dt = tstep[level];
@@ -213,12 +193,7 @@ Candidate MapScorer::refine(Candidate c, bool fixed_angle) const {
                                   {0, -dt, 0}, {0, 0, dt},  {0, 0, -dt}};
       for (const auto& m : moves) {
         if (fixed_angle && m[0] != 0.) continue;
-        cv::Point2d u = c.u + cv::Point2d(m[1], m[2]);
-        if (m[0] != 0.) {  // u' = u + (R(theta) - R(theta + da)) q
-          const double c0 = std::cos(c.theta), s0 = std::sin(c.theta);
-          const double c1 = std::cos(c.theta + m[0]), s1 = std::sin(c.theta + m[0]);
-          u += cv::Point2d((c0 - c1) * q.x - (s0 - s1) * q.y, (s0 - s1) * q.x + (c0 - c1) * q.y);
-        }
+        const cv::Point2d u = c.u + cv::Point2d(m[1], m[2]);
         const double sc = score(c.theta + m[0], u);
         if (sc > best.score) {
           best = c;

@@ -153,6 +153,7 @@ SearchResult searchTransform(const MapScorer& scorer, const cv::Mat& ref_state,
   if (best.score > 0.) {
     out.jackknife = scorer.jackknife(best);
     out.fit = scorer.fitSpread(best);
+    out.weakest = scorer.weakestConstraint(best);
   }
   return out;
 }

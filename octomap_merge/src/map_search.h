@@ -73,9 +73,6 @@ class MapScorer {
   /// Local search (coordinate steps in angle and translation, shrinking) from `c`; with
   /// `fixed_angle` in translation only.
   Candidate refine(Candidate c, bool fixed_angle = false) const;
-  /// The centroid of the moving walls that land on or next to a reference wall at `c` (moving
-  /// frame, relative to centroid()); (0, 0) when none does.
-  cv::Point2d matchedCentroid(const Candidate& c) const;
   /// Sub-cell polish: ICP of the moving walls onto their nearest reference walls (within 3 then 2
   /// cells; nearest walls from the reference's distance transform), closed-form rigid fits.
   Candidate polish(Candidate c) const;
@@ -104,6 +101,12 @@ class MapScorer {
   /// distance transforms, of moving walls to reference walls and back, gated at 2 cells):
   /// s^2 (J^T J)^-1 with s^2 the residual variance, as if the wall cells were independent.
   Spread fitSpread(const Candidate& c) const;
+
+  /// How well the matched walls at `c` fix the translation in its weakest direction: the smaller
+  /// eigenvalue of sum n n^T over the moving walls that land on or next to a reference wall seen
+  /// from the same side, n their freeSide() directions [cells]. Parallel walls only (a corridor)
+  /// give ~0: only the walls across the corridor fix the position along it.
+  double weakestConstraint(const Candidate& c) const;
 
   const cv::Point2d& centroid() const { return c_; }
   bool empty() const { return wall_.empty(); }
@@ -150,6 +153,7 @@ struct SearchResult {
   std::vector<Candidate> refined;    ///< every candidate after MapScorer::finish, best first
   double second{0.};                 ///< best exact score of a candidate distinct from the best
   MapScorer::Spread jackknife, fit;  ///< precision of the best (MapScorer::jackknife, fitSpread)
+  double weakest{0.};                ///< MapScorer::weakestConstraint of the best [cells]
   std::optional<Candidate> probe;    ///< the probe after MapScorer::finish
 };
 

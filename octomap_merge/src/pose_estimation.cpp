@@ -360,6 +360,7 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
   q.jackknife_deg = sr.jackknife.valid ? sr.jackknife.theta * 180. / M_PI : 180.;
   q.jackknife_m = sr.jackknife.valid ? sr.jackknife.position * res : 1e3;
   q.jackknife_far_m = sr.jackknife.valid ? sr.jackknife.far * res : 1e3;
+  q.weakest_walls = sr.weakest;
   q.fit_sd_deg = sr.fit.valid ? sr.fit.theta * 180. / M_PI : 180.;
   q.fit_sd_m = sr.fit.valid ? sr.fit.position * res : 1e3;
   q.structural_conflicts = best.terms.structural_conflicts;

@@ -163,10 +163,10 @@ bench::GroundTruth roomAndCorridor() {
 }
 
 // One robot walked the corridor, the other the room; they share the views through the door. The
-// room's long wall face and the corridor's face of the same thick wall are parallel, 0.4 m apart:
-// the placement that puts them onto each other matched ~220 wall cells before wall cells had to
-// be seen from the same side in both maps (a wall hit needs agreeing free sides); now it matches
-// almost none, and the estimate is right.
+// room's long wall face and the corridor's face of the same thick wall are parallel, 0.4 m apart.
+// Before wall cells had to be seen from the same side in both maps (agreeing free sides), the
+// placement that puts the faces onto each other was a local optimum of the refinement; now the
+// refinement leaves it, and the estimate is right.
 TEST(PoseEstimation, WallFacesSeenFromOppositeSidesDoNotMatch) {
   const bench::GroundTruth gt = roomAndCorridor();
   std::vector<Eigen::Vector2d> pa, pb;
@@ -183,9 +183,12 @@ TEST(PoseEstimation, WallFacesSeenFromOppositeSidesDoNotMatch) {
   diag.probe = gt_from_a.inverse() * Pose2D{0., 0.45, 0.} * gt_from_b;
   const TransformEstimate e = estimateTransform(a, b, fastParams(), &diag);
   ASSERT_TRUE(diag.probe_result.has_value());
-  EXPECT_LT(diag.probe_result->wall_hits, 50);
-  ASSERT_TRUE(e.accepted) << e.reason;
+  // Refined from there, the placement leaves the faces and moves towards the truth (it stayed
+  // 0.15 m from the face-to-face placement, 0.33 m from the truth, when opposite faces matched).
   const Eigen::Vector2d c = b.cellToWorld(b.width() / 2, b.height() / 2);
+  const Pose2D& refined = diag.probe_result->reference_from_moving;
+  EXPECT_LT((refined.apply(c) - truth.apply(c)).norm(), (refined.apply(c) - diag.probe->apply(c)).norm());
+  ASSERT_TRUE(e.accepted) << e.reason;
   EXPECT_LT((e.reference_from_moving.apply(c) - truth.apply(c)).norm(), 0.1);
   EXPECT_LT(std::abs(Pose2D::wrapAngle(e.reference_from_moving.yaw - truth.yaw)), M_PI / 180.);
 }

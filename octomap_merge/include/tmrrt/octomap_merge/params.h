@@ -34,7 +34,8 @@ enum class FeatureType { Orb, Akaze };
 /// translation of each angle by FFT cross-correlation of coarse wall / free images, `coarse_factor`
 /// cells per coarse cell). The best `refine_candidates` are refined by a local search on the full
 /// grid, polished by ICP of the walls, and scored on the overlay of the two maps, counted both
-/// ways: score = wall_hits / 2 (walls within 1 cell of a wall of the other map) + free_weight x
+/// ways: score = wall_hits / 2 (walls within 1 cell of a wall of the other map, seen from the same
+/// side: the two maps' free-side directions there are not opposite) + free_weight x
 /// free cells on free cells - conflict_weight x structural conflicts (wall cells on the other
 /// map's free space more than 2 cells from its walls, in groups of >= 4 cells) - scatter_weight x
 /// the other (isolated) conflict cells. Accepted when:
@@ -42,7 +43,8 @@ enum class FeatureType { Orb, Akaze };
 /// wall_hits >= min_wall_hits, agreement >= min_agreement, structural conflicts <=
 /// max_conflict_fraction x matched wall cells, confidence = 1 - second / best score >=
 /// min_margin, where second is the best refined candidate farther than `distinct_m` /
-/// `distinct_deg` from the best (repeated or mirrored rooms make it close to the best), and the
+/// `distinct_deg` from the best (repeated or mirrored rooms make it close to the best) that is
+/// consistent itself (structural conflicts within max_conflict_fraction), and the
 /// block-jackknife spread of the fitted angle <= max_jackknife_deg. The feature thresholds
 /// (min_inliers, min_confidence, min_inlier_ratio, max_ambiguity) then do not apply.
 ///

@@ -45,6 +45,9 @@ struct EstimateQuality {
   /// ... of the position of the moving map's far end (largest over the corners of its known
   /// cells' bounding box) [m]
   double jackknife_far_m{0.};
+  /// matched wall cells that fix the translation in its weakest direction (smaller eigenvalue of
+  /// the sum of n n^T over the matched walls' free-side directions) [cells]
+  double weakest_walls{0.};
   double fit_sd_deg{0.};     ///< least-squares standard deviation of the angle (cells independent)
   double fit_sd_m{0.};       ///< ... of the position [m]
   bool from_features{false};  ///< the best candidate came from the feature match
