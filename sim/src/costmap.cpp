@@ -115,6 +115,14 @@ int Costmap::planCellOf(double x, double y) const {
   return static_cast<int>(fy) * pw_ + static_cast<int>(fx);
 }
 
+bool Costmap::planHasFree(int p) const {
+  const int px = p % pw_, py = p / pw_;
+  for (int y = py * k_; y < std::min(info_.height, (py + 1) * k_); ++y)
+    for (int x = px * k_; x < std::min(info_.width, (px + 1) * k_); ++x)
+      if (state_[static_cast<std::size_t>(y) * info_.width + x] == static_cast<std::int8_t>(Cell::Free)) return true;
+  return false;
+}
+
 void Costmap::planCellCentre(int p, double& x, double& y) const {
   // Centre of the planning cell, clipped to the map for partial border cells.
   const double r = info_.resolution * k_;

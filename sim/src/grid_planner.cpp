@@ -56,7 +56,14 @@ bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>&
   expanded_ = 0;
   const auto n = static_cast<std::size_t>(cm.planWidth()) * cm.planHeight();
   if (start < 0 || goal < 0 || static_cast<std::size_t>(start) >= n || static_cast<std::size_t>(goal) >= n) return false;
-  if (cm.planCost(goal) >= Costmap::kLethal && tolerance <= 0.) return false;
+  if (cm.planCost(goal) >= Costmap::kLethal) {
+    // A goal in an obstacle's inflation (a frontier next to a wall): first the known-free cell
+    // nearest to it within the tolerance - on the robot's side of the wall, and a directed search
+    // finds it - before the full search that the nearest reachable cell needs.
+    if (tolerance <= 0.) return false;
+    const int near = nearestKnownFree(cm, goal, tolerance);
+    if (near >= 0 && near != start && plan(cm, start, near, path, 0.)) return true;
+  }
   for (std::uint64_t scale = kCostScale; scale >= 1; scale /= 8) {
     const int r = search(cm, start, goal, scale, path);
     if (r == 1) return true;
@@ -72,6 +79,24 @@ bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>&
     path.clear();
   }
   throw std::overflow_error("GridPlanner: path costs do not fit in the 64-bit key even at scale 1 (navigator costs too large)");
+}
+
+int GridPlanner::nearestKnownFree(const Costmap& cm, int goal, double tolerance) const {
+  const int w = cm.planWidth(), h = cm.planHeight();
+  const int gx = goal % w, gy = goal / w;
+  const int r = static_cast<int>(std::floor(tolerance));
+  int best = -1;
+  long best_d2 = static_cast<long>(tolerance * tolerance) + 1;
+  for (int y = std::max(0, gy - r); y <= std::min(h - 1, gy + r); ++y)
+    for (int x = std::max(0, gx - r); x <= std::min(w - 1, gx + r); ++x) {
+      const long d2 = static_cast<long>(x - gx) * (x - gx) + static_cast<long>(y - gy) * (y - gy);
+      if (d2 >= best_d2 || static_cast<double>(d2) > tolerance * tolerance) continue;
+      const int i = y * w + x;
+      if (cm.planCost(i) >= Costmap::kLethal || !cm.planHasFree(i)) continue;
+      best_d2 = d2;
+      best = i;
+    }
+  return best;
 }
 
 int GridPlanner::nearestReached(const Costmap& cm, int goal, double tolerance) const {

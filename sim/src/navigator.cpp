@@ -7,6 +7,10 @@ namespace tmrrt::sim {
 
 namespace {
 constexpr double kEscapeExtraCost = 20.;  ///< per cell of inflation crossed while escaping
+/// A failed plan that closed fewer planning cells than this started in a pocket (4 m^2 at 0.1 m):
+/// only then is the escape through the inflation tried (a failed search in open space explored
+/// the robot's whole, large component: repeating it with the escape cost 7x the expansions).
+constexpr std::size_t kPocketCells = 400;
 }  // namespace
 
 Navigator::Navigator(const NavigatorParams& nav, const RobotParams& robot, Costmap& costmap)
@@ -67,7 +71,7 @@ bool Navigator::replan(const Pose2D& pose) {
   costmap_.pushTemporaryObstacles(visible_robots_, robot_.radius);
   const double tolerance = nav_.plan_tolerance / costmap_.planResolution();
   bool ok = planner_.plan(costmap_, s, g, cells_, tolerance);
-  if (!ok && s >= 0) {
+  if (!ok && s >= 0 && planner_.expanded() < kPocketCells) {
     // Pressed into an obstacle's inflation (by the slide, another robot, or a wall seen late):
     // cross the inflation around the robot at a high cost, never an occupied cell.
     costmap_.openEscape(s, robot_.radius + nav_.inflation_margin + costmap_.planResolution(),

@@ -42,6 +42,8 @@ class Costmap {
   const float* planCosts() const { return pcost_.data(); }
   /// Planning cell of a map-frame point; -1 outside.
   int planCellOf(double x, double y) const;
+  /// Does planning cell `pindex` hold a free map cell?
+  bool planHasFree(int pindex) const;
   /// Map-frame centre of a planning cell [m].
   void planCellCentre(int pindex, double& x, double& y) const;
   /// Mark discs of `radius` [m] around `centres` (map frame [m]) occupied until

@@ -43,6 +43,8 @@ class GridPlanner {
   };
   /// One A* search at fixed-point `scale`: 1 found, 0 no path, -1 a cost sum overflowed.
   int search(const Costmap& costmap, int start, int goal, std::uint64_t scale, std::vector<int>& path);
+  /// The non-lethal cell with a known-free map cell nearest to `goal` within `tolerance` [cells].
+  int nearestKnownFree(const Costmap& costmap, int goal, double tolerance) const;
   /// The cell closed by the last search nearest to `goal` within `tolerance` [cells], or -1.
   int nearestReached(const Costmap& costmap, int goal, double tolerance) const;
   void push(std::uint64_t key);
