@@ -314,7 +314,8 @@ struct EstimateFigures {
   int fail_no_candidate_truth_wins{0};  ///< ... and the truth, refined, outscores the best (search miss)
   int fail_outscored{0};         ///< a candidate near the truth, but a wrong one scored >= it
   int fail_refused{0};           ///< the best candidate is near the truth but was refused
-  std::map<std::string, int> refused_by;  ///< ... by which acceptance rule (the reason's first words)
+  /// ... by which acceptance rule (the first words of the reason)
+  std::map<std::string, int> refused_by;
   // Ambiguous by construction (overlap >= 30 %): a candidate farther than 0.5 m or 5 deg from the
   // truth scores at least (1 - min_margin) x the refined truth's score (the margin rule must then
   // refuse even a perfect search), or at least 0.9 x with no structural conflict ("equal").
@@ -401,7 +402,8 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
     f.determinable30 += determinable;
     f.success_determinable30 += determinable && ok;
     if (verbose && big) std::cerr << "  determinable " << determinable << "\n";
-    if ((big || e.accepted || !only.empty()) && !ok && ep.map_search) {  // --only: explain every failure
+    // Failures at >= 30 % and wrong accepts are explained; with --only, every failure.
+    if ((big || e.accepted || !only.empty()) && !ok && ep.map_search) {
       std::string cause;
       if (!diag.candidates.empty() && near(diag.candidates.front().reference_from_moving)) {
         f.fail_refused += big;
@@ -469,15 +471,23 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
         double best_d = 1e9;
         const om::EstimateDiagnostics::Scored* closest = nullptr;
         for (const auto& c : diag.candidates) {
-          const double dm = (c.reference_from_moving.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm();
-          const double dd = std::abs(om::Pose2D::wrapAngle(c.reference_from_moving.yaw - p.a_from_b.yaw)) * 180. / M_PI;
-          if (dm + 0.1 * dd < best_d) { best_d = dm + 0.1 * dd; closest = &c; }
+          const double dm =
+              (c.reference_from_moving.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm();
+          const double dd =
+              std::abs(om::Pose2D::wrapAngle(c.reference_from_moving.yaw - p.a_from_b.yaw)) * 180. /
+              M_PI;
+          if (dm + 0.1 * dd < best_d) {
+            best_d = dm + 0.1 * dd;
+            closest = &c;
+          }
         }
         if (closest) {
           const auto& t = closest->reference_from_moving;
-          std::cerr << "  closest candidate " << num((t.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm(), 2)
-                    << " m " << num(om::Pose2D::wrapAngle(t.yaw - p.a_from_b.yaw) * 180. / M_PI, 1)
-                    << " deg score " << num(closest->score, 1) << " of " << diag.candidates.size() << "\n";
+          std::cerr << "  closest candidate "
+                    << num((t.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm(), 2) << " m "
+                    << num(om::Pose2D::wrapAngle(t.yaw - p.a_from_b.yaw) * 180. / M_PI, 1)
+                    << " deg score " << num(closest->score, 1) << " of " << diag.candidates.size()
+                    << "\n";
         }
       }
     }

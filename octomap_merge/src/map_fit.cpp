@@ -140,7 +140,8 @@ MapScorer::Spread MapScorer::fitSpread(const Candidate& c) const {
 }
 
 double MapScorer::weakestConstraint(const Candidate& c) const {
-  const float cs = static_cast<float>(std::cos(c.theta)), sn = static_cast<float>(std::sin(c.theta));
+  const float cs = static_cast<float>(std::cos(c.theta)),
+              sn = static_cast<float>(std::sin(c.theta));
   double sxx = 0., sxy = 0., syy = 0.;
   for (std::size_t i = 0; i < wall_.size(); ++i) {
     const cv::Point2f& p = wall_[i];

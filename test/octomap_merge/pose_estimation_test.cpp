@@ -155,7 +155,7 @@ bench::GroundTruth roomAndCorridor() {
   cv::Mat s(h, w, CV_8U, cv::Scalar(kStateUnknown));
   const cv::Scalar free(kStateFree), wall(kStateOccupied);
   cv::rectangle(s, {10, 10}, {250, 139}, wall, cv::FILLED);
-  cv::rectangle(s, {20, 20}, {140, 95}, free, cv::FILLED);   // room
+  cv::rectangle(s, {20, 20}, {140, 95}, free, cv::FILLED);    // room
   cv::rectangle(s, {20, 104}, {240, 128}, free, cv::FILLED);  // corridor, behind 8 wall cells
   cv::rectangle(s, {60, 96}, {75, 103}, free, cv::FILLED);    // door
   cv::rectangle(s, {100, 45}, {112, 52}, wall, cv::FILLED);   // a cupboard in the room
@@ -172,7 +172,8 @@ TEST(PoseEstimation, WallFacesSeenFromOppositeSidesDoNotMatch) {
   std::vector<Eigen::Vector2d> pa, pb;
   for (double x = 1.6; x <= 11.6; x += 0.1) pa.emplace_back(x, 5.8);  // corridor centre line
   for (double x = 1.6; x <= 6.4; x += 0.1) pb.emplace_back(x, 2.6);   // across the room
-  const cv::Mat va = bench::visibleMask(gt, pa, 4.0, 360), vb = bench::visibleMask(gt, pb, 4.0, 360);
+  const cv::Mat va = bench::visibleMask(gt, pa, 4.0, 360),
+                vb = bench::visibleMask(gt, pb, 4.0, 360);
   const Pose2D gt_from_a{1.0, -2.0, 0.3}, gt_from_b{-3.0, 1.5, -1.1};
   const Pose2D truth = gt_from_a.inverse() * gt_from_b;
   const Map2D a = bench::robotMap(gt, va, gt_from_a, 0.05);
@@ -187,7 +188,8 @@ TEST(PoseEstimation, WallFacesSeenFromOppositeSidesDoNotMatch) {
   // 0.15 m from the face-to-face placement, 0.33 m from the truth, when opposite faces matched).
   const Eigen::Vector2d c = b.cellToWorld(b.width() / 2, b.height() / 2);
   const Pose2D& refined = diag.probe_result->reference_from_moving;
-  EXPECT_LT((refined.apply(c) - truth.apply(c)).norm(), (refined.apply(c) - diag.probe->apply(c)).norm());
+  EXPECT_LT((refined.apply(c) - truth.apply(c)).norm(),
+            (refined.apply(c) - diag.probe->apply(c)).norm());
   ASSERT_TRUE(e.accepted) << e.reason;
   EXPECT_LT((e.reference_from_moving.apply(c) - truth.apply(c)).norm(), 0.1);
   EXPECT_LT(std::abs(Pose2D::wrapAngle(e.reference_from_moving.yaw - truth.yaw)), M_PI / 180.);
