@@ -81,8 +81,11 @@ bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>&
   throw std::overflow_error("GridPlanner: path costs do not fit in the 64-bit key even at scale 1 (navigator costs too large)");
 }
 
-int GridPlanner::nearestKnownFree(const Costmap& cm, int goal, double tolerance) const {
-  const int w = cm.planWidth(), h = cm.planHeight();
+namespace {
+/// The cell nearest to `goal` (row-major index on a w x h grid) within `tolerance` [cells] that
+/// `accept` takes, or -1; ties go to the first in row-major order.
+template <typename Accept>
+int nearestWithin(int w, int h, int goal, double tolerance, Accept accept) {
   const int gx = goal % w, gy = goal / w;
   const int r = static_cast<int>(std::floor(tolerance));
   int best = -1;
@@ -91,31 +94,26 @@ int GridPlanner::nearestKnownFree(const Costmap& cm, int goal, double tolerance)
     for (int x = std::max(0, gx - r); x <= std::min(w - 1, gx + r); ++x) {
       const long d2 = static_cast<long>(x - gx) * (x - gx) + static_cast<long>(y - gy) * (y - gy);
       if (d2 >= best_d2 || static_cast<double>(d2) > tolerance * tolerance) continue;
-      const int i = y * w + x;
-      if (cm.planCost(i) >= Costmap::kLethal || !cm.planHasFree(i)) continue;
-      best_d2 = d2;
-      best = i;
-    }
-  return best;
-}
-
-int GridPlanner::nearestReached(const Costmap& cm, int goal, double tolerance) const {
-  const int w = cm.planWidth(), h = cm.planHeight();
-  const int gx = goal % w, gy = goal / w;
-  const int r = static_cast<int>(std::floor(tolerance));
-  const std::uint32_t gen = generation_ << 4;
-  int best = -1;
-  long best_d2 = static_cast<long>(tolerance * tolerance) + 1;
-  for (int y = std::max(0, gy - r); y <= std::min(h - 1, gy + r); ++y)
-    for (int x = std::max(0, gx - r); x <= std::min(w - 1, gx + r); ++x) {
-      const long d2 = static_cast<long>(x - gx) * (x - gx) + static_cast<long>(y - gy) * (y - gy);
-      if (d2 >= best_d2 || static_cast<double>(d2) > tolerance * tolerance) continue;
-      const NodeState& s = nodes_[static_cast<std::size_t>(y) * w + x];
-      if ((s.mark & ~7u & ~kClosed) != gen || !(s.mark & kClosed)) continue;
+      if (!accept(y * w + x)) continue;
       best_d2 = d2;
       best = y * w + x;
     }
   return best;
+}
+}  // namespace
+
+int GridPlanner::nearestKnownFree(const Costmap& cm, int goal, double tolerance) const {
+  return nearestWithin(cm.planWidth(), cm.planHeight(), goal, tolerance, [&cm](int i) {
+    return cm.planCost(i) < Costmap::kLethal && cm.planHasFree(i);
+  });
+}
+
+int GridPlanner::nearestReached(const Costmap& cm, int goal, double tolerance) const {
+  const std::uint32_t gen = generation_ << 4;
+  return nearestWithin(cm.planWidth(), cm.planHeight(), goal, tolerance, [this, gen](int i) {
+    const NodeState& s = nodes_[static_cast<std::size_t>(i)];
+    return (s.mark & ~7u & ~kClosed) == gen && (s.mark & kClosed);
+  });
 }
 
 int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t scale, std::vector<int>& path) {
