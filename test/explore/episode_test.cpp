@@ -13,9 +13,9 @@ namespace tmrrt::explore {
 namespace {
 
 // Over seeds 1-10 both configurations explore map_a completely and end by themselves: the paper's
-// (config/sim.yaml) with 99.90-100 % and 0-2 aborts, the fault-tolerant one (faultTolerantSpec)
-// with 99.996-100 %. (Before the navigator's plan_tolerance, its view of the robots it sees and
-// the slide along walls, the paper's ended short of 99 % on 4-5 of them.)
+// (config/sim.yaml) with 99.86-100 % and no abort, the fault-tolerant one (faultTolerantSpec) with
+// 99.996-100 % and 0-4 aborts. (Before the navigator's plan_tolerance, its view of the robots it
+// sees and the slide along walls, the paper's ended short of 99 % on 4-5 of them.)
 void expectCompleteByItselfWithEveryRobot(const EpisodeResult& r) {
   EXPECT_GE(r.metrics.coverage, 0.99);
   EXPECT_FALSE(r.stuck);
