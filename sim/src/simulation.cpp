@@ -152,10 +152,8 @@ void Simulation::noteStatus(SimRobot& r, GoalStatus before) {
   const GoalStatus now = r.navigator.status();
   if (now != before) {
     if (now == GoalStatus::Succeeded) ++goals_succeeded_;
-    if (now == GoalStatus::Aborted) {
-      ++goals_aborted_;
+    if (now == GoalStatus::Aborted)
       r.aborts.push_back({time(), r.navigator.goal(), r.navigator.abortCause(), r.truth});
-    }
   }
   if (!r.faults.status_muted) {
     r.reported_status = now;
@@ -233,7 +231,6 @@ void Simulation::sendGoal(std::size_t i, const Pose2D& goal) {
   if (r.navigator.status() == GoalStatus::Rejected) ++goals_rejected_;
   if (r.faults.abort_goals && isBusy(r.navigator.status())) {
     r.navigator.abort(time());
-    ++goals_aborted_;
     r.aborts.push_back({time(), goal, AbortCause::Fault, r.truth});
   }
   if (!r.faults.status_muted) {
@@ -338,9 +335,9 @@ EpisodeMetrics Simulation::metrics() const {
   m.overlap = sum - 1.;
   m.goals_sent = goals_sent_;
   m.goals_succeeded = goals_succeeded_;
-  m.goals_aborted = goals_aborted_;
   for (const auto& r : robots_)
     for (const AbortRecord& a : r->aborts) {
+      ++m.goals_aborted;
       m.goals_aborted_no_plan += a.cause == AbortCause::NoPlan;
       m.goals_aborted_no_progress += a.cause == AbortCause::NoProgress;
     }

@@ -124,7 +124,7 @@ class Simulation {
   std::uint64_t steps_{0};
   int lidar_period_{4}, publish_period_{20}, metrics_period_{20};
   double t90_{-1.}, t99_{-1.}, done_time_{-1.};
-  std::size_t goals_sent_{0}, goals_succeeded_{0}, goals_aborted_{0}, goals_rejected_{0}, goals_preempted_{0},
+  std::size_t goals_sent_{0}, goals_succeeded_{0}, goals_rejected_{0}, goals_preempted_{0},
       goals_timed_out_{0};
   std::vector<std::pair<double, double>> curve_;
 };
