@@ -56,23 +56,21 @@ bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>&
   expanded_ = 0;
   const auto n = static_cast<std::size_t>(cm.planWidth()) * cm.planHeight();
   if (start < 0 || goal < 0 || static_cast<std::size_t>(start) >= n || static_cast<std::size_t>(goal) >= n) return false;
-  if (cm.planCost(goal) >= Costmap::kLethal) {
-    // A goal in an obstacle's inflation (a frontier next to a wall): first the known-free cell
-    // nearest to it within the tolerance - on the robot's side of the wall, and a directed search
-    // finds it - before the full search that the nearest reachable cell needs.
-    if (tolerance <= 0.) return false;
-    const int near = nearestKnownFree(cm, goal, tolerance);
-    if (near >= 0 && near != start && plan(cm, start, near, path, 0.)) return true;
-  }
+  // A lethal goal (a frontier in an obstacle's inflation, a cell under another robot): the
+  // known-free cell within the tolerance that is cheapest to reach - on the robot's side of the
+  // wall or robot, and stable while the costmap flickers around the goal.
+  const bool lethal_goal = cm.planCost(goal) >= Costmap::kLethal;
+  if (lethal_goal && tolerance <= 0.) return false;
+  const double disc = lethal_goal ? tolerance : 0.;
   for (std::uint64_t scale = kCostScale; scale >= 1; scale /= 8) {
-    const int r = search(cm, start, goal, scale, path);
+    const int r = search(cm, start, goal, scale, path, disc);
     if (r == 1) return true;
     if (r == 0) {
       // The failed search closed every cell reachable from the start.
       const std::size_t expanded = expanded_;
       const int near = tolerance > 0. ? nearestReached(cm, goal, tolerance) : -1;
       if (near < 0) return false;
-      const bool ok = search(cm, start, near, scale, path) == 1;
+      const bool ok = search(cm, start, near, scale, path, 0.) == 1;
       expanded_ += expanded;
       return ok;
     }
@@ -102,12 +100,6 @@ int nearestWithin(int w, int h, int goal, double tolerance, Accept accept) {
 }
 }  // namespace
 
-int GridPlanner::nearestKnownFree(const Costmap& cm, int goal, double tolerance) const {
-  return nearestWithin(cm.planWidth(), cm.planHeight(), goal, tolerance, [&cm](int i) {
-    return cm.planCost(i) < Costmap::kLethal && cm.planHasFree(i);
-  });
-}
-
 int GridPlanner::nearestReached(const Costmap& cm, int goal, double tolerance) const {
   const std::uint32_t gen = generation_ << 4;
   return nearestWithin(cm.planWidth(), cm.planHeight(), goal, tolerance, [this, gen](int i) {
@@ -116,7 +108,8 @@ int GridPlanner::nearestReached(const Costmap& cm, int goal, double tolerance) c
   });
 }
 
-int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t scale, std::vector<int>& path) {
+int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t scale, std::vector<int>& path,
+                        double disc) {
   expanded_ = 0;
   const int w = cm.planWidth(), h = cm.planHeight();
   const auto n = static_cast<std::size_t>(w) * h;
@@ -133,9 +126,20 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
   const auto dscale = static_cast<double>(scale);
   const auto diag = static_cast<double>(kSqrt2) * dscale;  // exact for a power-of-two scale
   const auto hdiag = static_cast<std::uint64_t>(std::floor(diag - dscale));
+  // A target disc of radius `disc` [cells]: the octile distance to the goal less the largest
+  // octile length of a vector in the disc (1.0824 r, at 22.5 deg) stays admissible and consistent.
+  const double disc2 = disc * disc;
+  const auto hdisc = static_cast<std::uint64_t>(std::ceil(1.0824 * disc * dscale));
   auto heuristic = [&](int x, int y) {
     const auto dx = static_cast<std::uint64_t>(std::abs(x - gx)), dy = static_cast<std::uint64_t>(std::abs(y - gy));
-    return scale * std::max(dx, dy) + hdiag * std::min(dx, dy);
+    const std::uint64_t octile = scale * std::max(dx, dy) + hdiag * std::min(dx, dy);
+    return octile > hdisc ? octile - hdisc : 0;
+  };
+  auto is_target = [&](int ci) {
+    if (ci == goal) return true;
+    if (disc2 <= 0.) return false;
+    const double dx = ci % w - gx, dy = ci / w - gy;
+    return dx * dx + dy * dy <= disc2 && cm.planHasFree(ci);
   };
   // Keys: f above the index bits.
   int ib = 1;
@@ -182,8 +186,8 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
     if (cs.mark & kClosed) continue;  // a stale entry (every entry is of this generation)
     cs.mark |= kClosed;
     ++expanded_;
-    if (ci == goal) {
-      for (int i = goal; i != start; i -= off[nodes[i].mark & 7u]) path.push_back(i);
+    if (is_target(ci)) {
+      for (int i = ci; i != start; i -= off[nodes[i].mark & 7u]) path.push_back(i);
       path.push_back(start);
       std::reverse(path.begin(), path.end());
       return 1;

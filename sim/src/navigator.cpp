@@ -37,6 +37,8 @@ void Navigator::finish(GoalStatus s, double now, AbortCause cause) {
 
 void Navigator::setGoal(const Pose2D& goal, double now) {
   goal_ = goal;
+  substitute_ = -1;
+  robots_cleared_ = false;
   path_.clear();
   path_cells_.clear();
   have_path_ = false;
@@ -57,6 +59,20 @@ void Navigator::abort(double now) {
   if (isBusy(status_)) finish(GoalStatus::Aborted, now, AbortCause::Fault);
 }
 
+void Navigator::observeRobots(const std::vector<Eigen::Vector2d>& seen,
+                              const std::function<bool(const Eigen::Vector2d&)>& in_sight) {
+  // A remembered spot is replaced by a robot seen near it, cleared when in sight without one.
+  const double near2 = 4. * robot_.radius * robot_.radius;
+  std::vector<Eigen::Vector2d> kept(seen);
+  for (const auto& q : robots_) {
+    bool replaced = false;
+    for (const auto& v : seen) replaced = replaced || (q - v).squaredNorm() < near2;
+    if (!replaced && !in_sight(q)) kept.push_back(q);
+  }
+  robots_seen_ = seen.size();
+  robots_ = std::move(kept);
+}
+
 bool Navigator::replan(const Pose2D& pose) {
   costmap_.refresh();
   const int s = costmap_.planCellOf(pose.x, pose.y);
@@ -64,26 +80,38 @@ bool Navigator::replan(const Pose2D& pose) {
   // The same costmap gives the same failure from any start in the same component: skip the search
   // (an exact shortcut - a failed search explored the start's whole component).
   if (!have_path_ && failed_version_ == costmap_.version() && s == failed_start_ &&
-      !failed_with_robots_ && visible_robots_.empty())
+      !failed_with_robots_ && robots_.empty())
     return false;
   ++plans_;
   const std::uint64_t version = costmap_.version();
-  costmap_.pushTemporaryObstacles(visible_robots_, robot_.radius);
+  costmap_.pushTemporaryObstacles(robots_, robot_.radius);
   const double tolerance = nav_.plan_tolerance / costmap_.planResolution();
-  bool ok = planner_.plan(costmap_, s, g, cells_, tolerance);
+  // A substitute once chosen stays the target while it is reachable: a goal that flickers between
+  // reachable and not (a door cell the scans mark and clear in turn, a robot in and out of sight)
+  // would otherwise turn the robot back and forth between two paths for good.
+  bool ok = substitute_ >= 0 && planner_.plan(costmap_, s, substitute_, cells_, 0.);
+  if (!ok) ok = planner_.plan(costmap_, s, g, cells_, tolerance);
   if (!ok && s >= 0 && planner_.expanded() < kPocketCells) {
     // Pressed into an obstacle's inflation (by the slide, another robot, or a wall seen late):
     // cross the inflation around the robot at a high cost, never an occupied cell.
     costmap_.openEscape(s, robot_.radius + nav_.inflation_margin + costmap_.planResolution(),
                         static_cast<float>(1. + nav_.caution_cost + kEscapeExtraCost));
-    ok = planner_.plan(costmap_, s, g, cells_, tolerance);
+    ok = substitute_ >= 0 && planner_.plan(costmap_, s, substitute_, cells_, 0.);
+    if (!ok) ok = planner_.plan(costmap_, s, g, cells_, tolerance);
     costmap_.closeEscape();
   }
   costmap_.popTemporaryObstacles();
   if (!ok) {
     failed_version_ = version;
     failed_start_ = s;
-    failed_with_robots_ = !visible_robots_.empty();
+    failed_with_robots_ = !robots_.empty();
+    // Recovery, once per goal: forget the robots out of sight (they may have left) and replan
+    // without them. Once only: a robot parked in the way is seen again on the way there.
+    if (robots_.size() > robots_seen_ && !robots_cleared_) {
+      robots_.resize(robots_seen_);
+      robots_cleared_ = true;
+      replan_now_ = true;
+    }
   }
   expanded_ += planner_.expanded();
   path_.clear();
@@ -98,7 +126,10 @@ bool Navigator::replan(const Pose2D& pose) {
   }
   // The goal itself, or (plan_tolerance) the centre of the reachable cell nearest to it.
   target_ = {goal_.x, goal_.y};
-  if (cells_.back() != g) costmap_.planCellCentre(cells_.back(), target_.x(), target_.y());
+  if (cells_.back() != g) {
+    substitute_ = cells_.back();
+    costmap_.planCellCentre(substitute_, target_.x(), target_.y());
+  }
   path_.push_back(target_);
   // The path-blocked check reads these at every scan; the grid does not move between replans.
   for (const auto& q : path_) path_cells_.push_back(costmap_.planCellOf(q.x(), q.y()));

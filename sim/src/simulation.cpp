@@ -117,6 +117,21 @@ std::vector<Eigen::Vector2d> Simulation::visibleRobots(const SimRobot& r) const 
   return out;
 }
 
+bool Simulation::inSight(const SimRobot& r, const Eigen::Vector2d& q) const {
+  // q is in r's map frame: the offset from the believed pose, turned into the world frame.
+  const Pose2D me = r.believed();
+  const double c = std::cos(r.truth.yaw - me.yaw), s = std::sin(r.truth.yaw - me.yaw);
+  const double qx = q.x() - me.x, qy = q.y() - me.y;
+  const double dx = c * qx - s * qy, dy = s * qx + c * qy;
+  const double d = std::hypot(dx, dy);
+  if (d > config_.lidar.range_max + config_.robot.radius) return false;
+  if (d < 1e-9) return true;
+  const auto& info = world_->info();
+  const double res = info.resolution;
+  return !std::isfinite(castRay(*world_, (r.truth.x - info.origin_x) / res, (r.truth.y - info.origin_y) / res,
+                                dx / d, dy / d, std::max(0., d - config_.robot.radius) / res));
+}
+
 bool Simulation::poseCollides(std::size_t i, double px, double py) const {
   const double r = config_.robot.radius;
   if (world_->discCollides(px, py, r)) return true;
@@ -133,7 +148,8 @@ void Simulation::sense(SimRobot& r) {
   for (const auto& o : robots_)
     if (o.get() != &r) discs_.push_back({o->truth.x, o->truth.y, config_.robot.radius});
   lidar_.scan(*world_, r.truth, discs_, config_.lidar.range_noise_std > 0. ? &r.rng : nullptr, r.scan);
-  if (config_.mapping.filter_robots) r.navigator.setVisibleRobots(visibleRobots(r));
+  if (config_.mapping.filter_robots)
+    r.navigator.observeRobots(visibleRobots(r), [this, &r](const Eigen::Vector2d& q) { return inSight(r, q); });
   r.changes.clear();
   r.mapper.integrate(r.believed(), r.scan, r.changes);
   r.costmap.apply(r.changes);

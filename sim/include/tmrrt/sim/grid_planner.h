@@ -27,9 +27,10 @@ class GridPlanner {
   static constexpr std::uint64_t kCostScale = std::uint64_t{1} << 23;
 
   /// Fills `path` with planning-cell indices from start to goal; false when no path exists.
-  /// With `tolerance` > 0 [planning cells] and the goal unreachable (lethal, or not connected to
-  /// the start), plans to the reachable cell nearest to the goal within `tolerance` instead, as
-  /// navfn's default_tolerance does; the path's last cell is then that cell.
+  /// With `tolerance` > 0 [planning cells], a lethal goal (in an inflation, under a robot) is
+  /// replaced by the known-free cell within `tolerance` of it that is cheapest to reach; a goal not
+  /// connected to the start (or a lethal one without such a cell) by the reachable cell nearest to
+  /// it within `tolerance`, as navfn's default_tolerance does. The path's last cell is then that cell.
   bool plan(const Costmap& costmap, int start, int goal, std::vector<int>& path, double tolerance = 0.);
   /// Cells expanded by the last plan() call.
   std::size_t expanded() const { return expanded_; }
@@ -41,10 +42,11 @@ class GridPlanner {
     std::uint64_t g;
     std::uint32_t mark;
   };
-  /// One A* search at fixed-point `scale`: 1 found, 0 no path, -1 a cost sum overflowed.
-  int search(const Costmap& costmap, int start, int goal, std::uint64_t scale, std::vector<int>& path);
-  /// The non-lethal cell with a known-free map cell nearest to `goal` within `tolerance` [cells].
-  int nearestKnownFree(const Costmap& costmap, int goal, double tolerance) const;
+  /// One A* search at fixed-point `scale`: 1 found, 0 no path, -1 a cost sum overflowed. With
+  /// `disc` > 0 [cells], any known-free cell within `disc` of the goal ends the search too (the
+  /// first one closed is the cheapest to reach).
+  int search(const Costmap& costmap, int start, int goal, std::uint64_t scale, std::vector<int>& path,
+             double disc);
   /// The cell closed by the last search nearest to `goal` within `tolerance` [cells], or -1.
   int nearestReached(const Costmap& costmap, int goal, double tolerance) const;
   void push(std::uint64_t key);

@@ -2,6 +2,7 @@
 // the robot's own costmap, path following within the velocity limits, and the abort rules.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -30,7 +31,9 @@ const char* toString(AbortCause c);
 /// PREEMPTED on cancel(), REJECTED when the goal is not finite or lies outside the map. Replans at
 /// planner_frequency and whenever the current path crosses a lethal cell. A goal in an obstacle's
 /// inflation or cut off from the robot is replaced by the reachable planning cell nearest to it
-/// within plan_tolerance (navfn's default_tolerance); reaching that cell succeeds.
+/// within plan_tolerance (navfn's default_tolerance; a lethal goal by the known-free cell there that
+/// is cheapest to reach); reaching that cell succeeds, and once chosen it stays the target while
+/// it is reachable.
 class Navigator {
  public:
   Navigator(const NavigatorParams& nav, const RobotParams& robot, Costmap& costmap);
@@ -41,12 +44,21 @@ class Navigator {
   void abort(double now);
   /// One control step at the robot's believed pose (map frame); returns the velocity command.
   Twist update(const Pose2D& pose, double now);
-  /// Other robots the LiDAR sees now (map frame [m]), avoided by the next plans like the map's
-  /// obstacles (a local costmap's obstacle layer), without entering the map.
-  void setVisibleRobots(std::vector<Eigen::Vector2d> centres) { visible_robots_ = std::move(centres); }
+  /// Other robots the LiDAR sees now (`seen`, centres in the map frame [m]) and whether a map-frame
+  /// point is in the LiDAR's range and line of sight now. The plans avoid the robots like the map's
+  /// obstacles, without entering the map (a costmap's obstacle layer): a robot stays where it was
+  /// last seen until that spot is in sight without a robot (clearing by raytracing) or, once per
+  /// goal, a plan fails with robots out of sight in the costmap (move_base's clear-costmap
+  /// recovery). Without the
+  /// memory, a robot parked in a corridor that went in and out of sight turned the others back and
+  /// forth between the corridor and a detour for good.
+  void observeRobots(const std::vector<Eigen::Vector2d>& seen,
+                     const std::function<bool(const Eigen::Vector2d&)>& in_sight);
   /// The costmap changed: check the path ahead for lethal cells (replan at the next update).
   void checkPathBlocked();
 
+  /// Other robots the plans avoid: those in sight now, then those remembered (map frame [m]).
+  const std::vector<Eigen::Vector2d>& robotsInCostmap() const { return robots_; }
   GoalStatus status() const { return status_; }
   /// Why the last goal was aborted (None unless status() is ABORTED).
   AbortCause abortCause() const { return abort_cause_; }
@@ -73,9 +85,12 @@ class Navigator {
   double status_stamp_{-1.};
   Pose2D goal_;
   std::vector<int> cells_;
-  std::vector<Eigen::Vector2d> visible_robots_;
+  std::vector<Eigen::Vector2d> robots_;  ///< other robots where last seen (map frame [m])
+  std::size_t robots_seen_{0};           ///< the first robots_seen_ of them are in sight now
+  bool robots_cleared_{false};           ///< the recovery forgot the robots out of sight (this goal)
   bool failed_with_robots_{false};  ///< the last failed plan had robots in the costmap
   Eigen::Vector2d target_{0., 0.};  ///< where the path ends: the goal or its substitute [m]
+  int substitute_{-1};  ///< planning cell that replaced the goal (plan_tolerance), -1 none yet
   std::vector<Eigen::Vector2d> path_;
   std::vector<int> path_cells_;  ///< planning cell of each path point (-1 off the grid)
   std::size_t path_index_{0};

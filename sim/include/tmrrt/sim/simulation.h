@@ -102,6 +102,8 @@ class Simulation {
   bool yieldsTo(const SimRobot& r) const;
   /// The other robots in `r`'s LiDAR range and line of sight, in `r`'s map frame [m].
   std::vector<Eigen::Vector2d> visibleRobots(const SimRobot& r) const;
+  /// Is map-frame point q (robot r's frame) within r's LiDAR range and line of sight now?
+  bool inSight(const SimRobot& r, const Eigen::Vector2d& q) const;
   /// The velocity of robot `r` whose commanded step `cmd` would touch a wall: turn towards the
   /// wall's tangent (slightly away from it) and go on along it.
   Twist slideAlongContact(const SimRobot& r, const Twist& cmd, double dt) const;
