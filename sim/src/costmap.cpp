@@ -25,7 +25,9 @@ Costmap::Costmap(const map2d::GridInfo& info, const NavigatorParams& nav, double
   state_.assign(n, static_cast<std::int8_t>(Cell::Unknown));
   lethal_.assign(n, 0);
   caution_.assign(n, 0);
-  discOffsets((robot_radius + nav.inflation_margin) / info_.resolution, lethal_dx_, lethal_dy_);
+  lethal_radius_ = robot_radius + nav.inflation_margin;
+  caution_radius_ = std::max(nav.caution_radius, lethal_radius_);
+  discOffsets(lethal_radius_ / info_.resolution, lethal_dx_, lethal_dy_);
   discOffsets(std::max(nav.caution_radius, robot_radius + nav.inflation_margin) / info_.resolution, caution_dx_,
               caution_dy_);
   pw_ = (info_.width + k_ - 1) / k_;
@@ -133,35 +135,60 @@ void Costmap::planCellCentre(int p, double& x, double& y) const {
 void Costmap::pushTemporaryObstacles(const std::vector<Eigen::Vector2d>& centres, double radius) {
   popTemporaryObstacles();
   if (centres.empty()) return;
-  const double res = info_.resolution;
-  const int r = static_cast<int>(std::ceil(radius / res));
-  for (const Eigen::Vector2d& c : centres) {
-    const int cx = static_cast<int>(std::floor((c.x() - info_.origin_x) / res));
-    const int cy = static_cast<int>(std::floor((c.y() - info_.origin_y) / res));
-    std::vector<CellChange> disc;
-    for (int y = cy - r; y <= cy + r; ++y)
-      for (int x = cx - r; x <= cx + r; ++x) {
-        if (x < 0 || y < 0 || x >= info_.width || y >= info_.height) continue;
-        const double px = info_.origin_x + (x + 0.5) * res - c.x(), py = info_.origin_y + (y + 0.5) * res - c.y();
-        if (px * px + py * py > radius * radius) continue;
-        const int i = y * info_.width + x;
-        const auto before = static_cast<Cell>(state_[static_cast<std::size_t>(i)]);
-        if (before != Cell::Occupied) disc.push_back({i, before, Cell::Occupied});
-      }
-    apply(disc);  // one disc at a time: a cell two discs share is changed once
-    temporary_.insert(temporary_.end(), disc.begin(), disc.end());
-  }
   refresh();
+  // Straight on the planning grid (a disc stamp per robot cell cost 20 k counter updates per robot
+  // and plan): a map cell within radius + the lethal radius of a centre is lethal, within radius +
+  // the caution radius it costs the caution extra, as if the disc's cells were occupied.
+  const double res = info_.resolution, pres = res * k_;
+  const double lethal2 = (radius + lethal_radius_) * (radius + lethal_radius_);
+  const double caution_r = radius + caution_radius_, caution2 = caution_r * caution_r;
+  const float unknown_extra = static_cast<float>(nav_.unknown_cost);
+  const float caution_extra = static_cast<float>(nav_.caution_cost);
+  std::vector<int> cells;  // planning cells near any centre
+  for (const Eigen::Vector2d& c : centres) {
+    const int x0 = std::max(0, static_cast<int>(std::floor((c.x() - caution_r - info_.origin_x) / pres)));
+    const int y0 = std::max(0, static_cast<int>(std::floor((c.y() - caution_r - info_.origin_y) / pres)));
+    const int x1 = std::min(pw_ - 1, static_cast<int>(std::floor((c.x() + caution_r - info_.origin_x) / pres)));
+    const int y1 = std::min(ph_ - 1, static_cast<int>(std::floor((c.y() + caution_r - info_.origin_y) / pres)));
+    for (int py = y0; py <= y1; ++py)
+      for (int px = x0; px <= x1; ++px) cells.push_back(py * pw_ + px);
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  for (const int p : cells) {
+    float& cost = pcost_[static_cast<std::size_t>(p)];
+    if (cost >= kLethal) continue;
+    const int px = p % pw_, py = p / pw_;
+    float best = kLethal;
+    for (int y = py * k_; y < std::min(info_.height, (py + 1) * k_); ++y)
+      for (int x = px * k_; x < std::min(info_.width, (px + 1) * k_); ++x) {
+        const auto i = static_cast<std::size_t>(y) * info_.width + x;
+        if (lethal_[i]) continue;
+        bool lethal = false, caution = caution_[i] > 0;
+        for (const Eigen::Vector2d& c : centres) {
+          const double dx = info_.origin_x + (x + 0.5) * res - c.x(), dy = info_.origin_y + (y + 0.5) * res - c.y();
+          const double d2 = dx * dx + dy * dy;
+          lethal = lethal || d2 <= lethal2;
+          caution = caution || d2 <= caution2;
+        }
+        if (lethal) continue;
+        float cell = 1.f;
+        if (caution) cell += caution_extra;
+        if (state_[i] == static_cast<std::int8_t>(Cell::Unknown)) cell += unknown_extra;
+        best = std::min(best, cell);
+      }
+    if (best <= cost) continue;
+    temporary_.emplace_back(p, cost);
+    cost = best;
+  }
+  if (!temporary_.empty()) ++version_;
 }
 
 void Costmap::popTemporaryObstacles() {
   if (temporary_.empty()) return;
-  std::vector<CellChange> undo;
-  undo.reserve(temporary_.size());
-  for (auto it = temporary_.rbegin(); it != temporary_.rend(); ++it) undo.push_back({it->index, it->after, it->before});
+  for (const auto& [p, c] : temporary_) pcost_[static_cast<std::size_t>(p)] = c;
   temporary_.clear();
-  apply(undo);
-  refresh();
+  ++version_;
 }
 
 void Costmap::openEscape(int start, double radius, float cost) {
@@ -174,7 +201,9 @@ void Costmap::openEscape(int start, double radius, float cost) {
       if ((px - sx) * (px - sx) + (py - sy) * (py - sy) > r * r) continue;
       const int p = py * pw_ + px;
       if (pcost_[static_cast<std::size_t>(p)] < kLethal) continue;
-      bool occupied = false;
+      // Cells made lethal by a robot (pushTemporaryObstacles) stay lethal.
+      bool occupied = std::any_of(temporary_.begin(), temporary_.end(),
+                                  [p](const std::pair<int, float>& t) { return t.first == p; });
       for (int y = py * k_; y < std::min(info_.height, (py + 1) * k_) && !occupied; ++y)
         for (int x = px * k_; x < std::min(info_.width, (px + 1) * k_); ++x)
           if (state_[static_cast<std::size_t>(y) * info_.width + x] == static_cast<std::int8_t>(Cell::Occupied)) {

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
 #include <stdexcept>
 
 namespace tmrrt::sim {
@@ -56,15 +59,19 @@ bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>&
   expanded_ = 0;
   const auto n = static_cast<std::size_t>(cm.planWidth()) * cm.planHeight();
   if (start < 0 || goal < 0 || static_cast<std::size_t>(start) >= n || static_cast<std::size_t>(goal) >= n) return false;
-  // A lethal goal (a frontier in an obstacle's inflation, a cell under another robot): the
-  // known-free cell within the tolerance that is cheapest to reach - on the robot's side of the
-  // wall or robot, and stable while the costmap flickers around the goal.
+  // A lethal goal (a frontier in an obstacle's inflation, a cell under another robot): the search
+  // ends at the known-free cell within the tolerance that is cheapest to reach - on the robot's
+  // side of the wall or robot - and the path goes on from there, inside the tolerance disc, to the
+  // known-free cell nearest to the goal (a frontier is then approached as closely as it can be).
   const bool lethal_goal = cm.planCost(goal) >= Costmap::kLethal;
   if (lethal_goal && tolerance <= 0.) return false;
   const double disc = lethal_goal ? tolerance : 0.;
   for (std::uint64_t scale = kCostScale; scale >= 1; scale /= 8) {
     const int r = search(cm, start, goal, scale, path, disc);
-    if (r == 1) return true;
+    if (r == 1) {
+      if (lethal_goal) approachWithinDisc(cm, goal, tolerance, path);
+      return true;
+    }
     if (r == 0) {
       // The failed search closed every cell reachable from the start.
       const std::size_t expanded = expanded_;
@@ -99,6 +106,52 @@ int nearestWithin(int w, int h, int goal, double tolerance, Accept accept) {
   return best;
 }
 }  // namespace
+
+void GridPlanner::approachWithinDisc(const Costmap& cm, int goal, double tolerance, std::vector<int>& path) const {
+  const int w = cm.planWidth(), h = cm.planHeight();
+  const int gx = goal % w, gy = goal / w, r = static_cast<int>(std::floor(tolerance));
+  const int side = 2 * r + 1;
+  const auto local = [&](int i) { return (i / w - gy + r) * side + (i % w - gx + r); };
+  const auto inside = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < w && y < h && (x - gx) * (x - gx) + (y - gy) * (y - gy) <= tolerance * tolerance;
+  };
+  // Dijkstra from the path's end over the non-lethal cells of the disc (moves as in search()).
+  std::vector<float> dist(static_cast<std::size_t>(side) * side, std::numeric_limits<float>::infinity());
+  std::vector<int> parent(dist.size(), -1);
+  using Entry = std::pair<float, int>;  // cost, planning cell
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const int from = path.back();
+  dist[static_cast<std::size_t>(local(from))] = 0.f;
+  open.push({0.f, from});
+  const auto d2 = [&](int i) { return (i % w - gx) * (i % w - gx) + (i / w - gy) * (i / w - gy); };
+  int best = from;
+  static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  while (!open.empty()) {
+    const auto [c, i] = open.top();
+    open.pop();
+    if (c > dist[static_cast<std::size_t>(local(i))]) continue;
+    if (cm.planHasFree(i) && d2(i) < d2(best)) best = i;
+    const int x = i % w, y = i / w;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      if (!inside(nx, ny) || cm.planCost(ny * w + nx) >= Costmap::kLethal) continue;
+      if (k >= 4 && (cm.planCost(y * w + nx) >= Costmap::kLethal || cm.planCost(ny * w + x) >= Costmap::kLethal))
+        continue;
+      const int ni = ny * w + nx;
+      const float nc = c + cm.planCost(ni) * (k >= 4 ? 1.41421356f : 1.f);
+      auto& nd = dist[static_cast<std::size_t>(local(ni))];
+      if (nc < nd) {
+        nd = nc;
+        parent[static_cast<std::size_t>(local(ni))] = i;
+        open.push({nc, ni});
+      }
+    }
+  }
+  std::vector<int> tail;
+  for (int i = best; i != from; i = parent[static_cast<std::size_t>(local(i))]) tail.push_back(i);
+  path.insert(path.end(), tail.rbegin(), tail.rend());
+}
 
 int GridPlanner::nearestReached(const Costmap& cm, int goal, double tolerance) const {
   const std::uint32_t gen = generation_ << 4;

@@ -32,9 +32,9 @@ Costmap thinWallCostmap(const NavigatorParams& nav, double robot_radius) {
 }  // namespace
 
 // A goal in the far side's inflation of a thin wall (0.08 m behind it): the cell nearest to it is
-// behind the wall too, 3 m around the wall's end; the known-free cell within plan_tolerance that is
-// cheapest to reach is on the robot's side, where the plan ends.
-TEST(GridPlanner, ALethalGoalIsReplacedByTheCheapestKnownFreeCellWithinTolerance) {
+// behind the wall too, 3 m around the wall's end; the plan ends on the robot's side, at the
+// known-free cell nearest to the goal there (the wall's inflation edge, x = 1.75 m).
+TEST(GridPlanner, ALethalGoalIsReplacedByTheNearestKnownFreeCellOnTheRobotsSide) {
   NavigatorParams nav;
   const double radius = 0.17;  // lethal radius 0.25 m
   Costmap cm = thinWallCostmap(nav, radius);
@@ -47,6 +47,7 @@ TEST(GridPlanner, ALethalGoalIsReplacedByTheCheapestKnownFreeCellWithinTolerance
   cm.planCellCentre(path.back(), x, y);
   cm.planCellCentre(goal, gx, gy);
   EXPECT_LT(x, 2.0);  // on the robot's side of the wall
+  EXPECT_NEAR(x, 1.75, 1e-9);  // as close to the goal as the inflation lets it
   EXPECT_LE(std::hypot(x - gx, y - gy), 0.5 + 1e-9);  // within the tolerance of the goal's cell
   EXPECT_LT(path.size(), 12u);              // straight there (0.1 m cells), not around the wall
   EXPECT_FALSE(planner.plan(cm, start, goal, path, 0.));  // without tolerance: no plan

@@ -46,11 +46,12 @@ class Costmap {
   bool planHasFree(int pindex) const;
   /// Map-frame centre of a planning cell [m].
   void planCellCentre(int pindex, double& x, double& y) const;
-  /// Mark discs of `radius` [m] around `centres` (map frame [m]) occupied until
-  /// popTemporaryObstacles(): robots seen now, which the map itself does not hold
-  /// (mapping.filter_robots). Refreshes the planning grid.
+  /// Raise the planning costs around discs of `radius` [m] at `centres` (map frame [m]) as if
+  /// they were occupied (lethal within radius + the lethal radius, caution within radius + the
+  /// caution radius), until popTemporaryObstacles(): other robots, which the map itself does not
+  /// hold (mapping.filter_robots). Refreshes the planning grid first; no apply() until the pop.
   void pushTemporaryObstacles(const std::vector<Eigen::Vector2d>& centres, double radius);
-  /// Undo pushTemporaryObstacles (the map's own states come back). Refreshes the planning grid.
+  /// Undo pushTemporaryObstacles (the map's own costs come back).
   void popTemporaryObstacles();
   /// Let a plan leave an inflated pocket: lethal planning cells within `radius` [m] of planning
   /// cell `start` that hold no occupied map cell cost `cost` until closeEscape() (move_base-like
@@ -73,7 +74,8 @@ class Costmap {
   std::vector<int> lethal_dx_, lethal_dy_, caution_dx_, caution_dy_;
   int pw_{0}, ph_{0};
   std::vector<float> pcost_;
-  std::vector<CellChange> temporary_;  ///< the changes pushTemporaryObstacles made
+  double lethal_radius_{0.}, caution_radius_{0.};  ///< inflation radii [m]
+  std::vector<std::pair<int, float>> temporary_;  ///< planning cells pushTemporaryObstacles raised, old costs
   std::vector<std::pair<int, float>> escape_;  ///< planning cells openEscape changed, old costs
   std::vector<std::uint8_t> pdirty_;
   std::vector<int> pdirty_list_;
