@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <limits>
-#include <queue>
 #include <stdexcept>
 
 namespace tmrrt::sim {
@@ -59,25 +56,23 @@ bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>&
   expanded_ = 0;
   const auto n = static_cast<std::size_t>(cm.planWidth()) * cm.planHeight();
   if (start < 0 || goal < 0 || static_cast<std::size_t>(start) >= n || static_cast<std::size_t>(goal) >= n) return false;
-  // A lethal goal (a frontier in an obstacle's inflation, a cell under another robot): the search
-  // ends at the known-free cell within the tolerance that is cheapest to reach - on the robot's
-  // side of the wall or robot - and the path goes on from there, inside the tolerance disc, to the
-  // known-free cell nearest to the goal (a frontier is then approached as closely as it can be).
-  const bool lethal_goal = cm.planCost(goal) >= Costmap::kLethal;
-  if (lethal_goal && tolerance <= 0.) return false;
-  const double disc = lethal_goal ? tolerance : 0.;
+  if (cm.planCost(goal) >= Costmap::kLethal) {
+    // A goal in an obstacle's inflation (a frontier next to a wall): first the known-free cell
+    // nearest to it within the tolerance - on the robot's side of the wall, and a directed search
+    // finds it - before the full search that the nearest reachable cell needs.
+    if (tolerance <= 0.) return false;
+    const int near = nearestKnownFree(cm, goal, tolerance);
+    if (near >= 0 && near != start && plan(cm, start, near, path, 0.)) return true;
+  }
   for (std::uint64_t scale = kCostScale; scale >= 1; scale /= 8) {
-    const int r = search(cm, start, goal, scale, path, disc);
-    if (r == 1) {
-      if (lethal_goal) approachWithinDisc(cm, goal, tolerance, path);
-      return true;
-    }
+    const int r = search(cm, start, goal, scale, path);
+    if (r == 1) return true;
     if (r == 0) {
       // The failed search closed every cell reachable from the start.
       const std::size_t expanded = expanded_;
       const int near = tolerance > 0. ? nearestReached(cm, goal, tolerance) : -1;
       if (near < 0) return false;
-      const bool ok = search(cm, start, near, scale, path, 0.) == 1;
+      const bool ok = search(cm, start, near, scale, path) == 1;
       expanded_ += expanded;
       return ok;
     }
@@ -107,50 +102,10 @@ int nearestWithin(int w, int h, int goal, double tolerance, Accept accept) {
 }
 }  // namespace
 
-void GridPlanner::approachWithinDisc(const Costmap& cm, int goal, double tolerance, std::vector<int>& path) const {
-  const int w = cm.planWidth(), h = cm.planHeight();
-  const int gx = goal % w, gy = goal / w, r = static_cast<int>(std::floor(tolerance));
-  const int side = 2 * r + 1;
-  const auto local = [&](int i) { return (i / w - gy + r) * side + (i % w - gx + r); };
-  const auto inside = [&](int x, int y) {
-    return x >= 0 && y >= 0 && x < w && y < h && (x - gx) * (x - gx) + (y - gy) * (y - gy) <= tolerance * tolerance;
-  };
-  // Dijkstra from the path's end over the non-lethal cells of the disc (moves as in search()).
-  std::vector<float> dist(static_cast<std::size_t>(side) * side, std::numeric_limits<float>::infinity());
-  std::vector<int> parent(dist.size(), -1);
-  using Entry = std::pair<float, int>;  // cost, planning cell
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  const int from = path.back();
-  dist[static_cast<std::size_t>(local(from))] = 0.f;
-  open.push({0.f, from});
-  const auto d2 = [&](int i) { return (i % w - gx) * (i % w - gx) + (i / w - gy) * (i / w - gy); };
-  int best = from;
-  static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  while (!open.empty()) {
-    const auto [c, i] = open.top();
-    open.pop();
-    if (c > dist[static_cast<std::size_t>(local(i))]) continue;
-    if (cm.planHasFree(i) && d2(i) < d2(best)) best = i;
-    const int x = i % w, y = i / w;
-    for (int k = 0; k < 8; ++k) {
-      const int nx = x + kDx[k], ny = y + kDy[k];
-      if (!inside(nx, ny) || cm.planCost(ny * w + nx) >= Costmap::kLethal) continue;
-      if (k >= 4 && (cm.planCost(y * w + nx) >= Costmap::kLethal || cm.planCost(ny * w + x) >= Costmap::kLethal))
-        continue;
-      const int ni = ny * w + nx;
-      const float nc = c + cm.planCost(ni) * (k >= 4 ? 1.41421356f : 1.f);
-      auto& nd = dist[static_cast<std::size_t>(local(ni))];
-      if (nc < nd) {
-        nd = nc;
-        parent[static_cast<std::size_t>(local(ni))] = i;
-        open.push({nc, ni});
-      }
-    }
-  }
-  std::vector<int> tail;
-  for (int i = best; i != from; i = parent[static_cast<std::size_t>(local(i))]) tail.push_back(i);
-  path.insert(path.end(), tail.rbegin(), tail.rend());
+int GridPlanner::nearestKnownFree(const Costmap& cm, int goal, double tolerance) const {
+  return nearestWithin(cm.planWidth(), cm.planHeight(), goal, tolerance, [&cm](int i) {
+    return cm.planCost(i) < Costmap::kLethal && cm.planHasFree(i);
+  });
 }
 
 int GridPlanner::nearestReached(const Costmap& cm, int goal, double tolerance) const {
@@ -161,8 +116,7 @@ int GridPlanner::nearestReached(const Costmap& cm, int goal, double tolerance) c
   });
 }
 
-int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t scale, std::vector<int>& path,
-                        double disc) {
+int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t scale, std::vector<int>& path) {
   expanded_ = 0;
   const int w = cm.planWidth(), h = cm.planHeight();
   const auto n = static_cast<std::size_t>(w) * h;
@@ -179,20 +133,9 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
   const auto dscale = static_cast<double>(scale);
   const auto diag = static_cast<double>(kSqrt2) * dscale;  // exact for a power-of-two scale
   const auto hdiag = static_cast<std::uint64_t>(std::floor(diag - dscale));
-  // A target disc of radius `disc` [cells]: the octile distance to the goal less the largest
-  // octile length of a vector in the disc (1.0824 r, at 22.5 deg) stays admissible and consistent.
-  const double disc2 = disc * disc;
-  const auto hdisc = static_cast<std::uint64_t>(std::ceil(1.0824 * disc * dscale));
   auto heuristic = [&](int x, int y) {
     const auto dx = static_cast<std::uint64_t>(std::abs(x - gx)), dy = static_cast<std::uint64_t>(std::abs(y - gy));
-    const std::uint64_t octile = scale * std::max(dx, dy) + hdiag * std::min(dx, dy);
-    return octile > hdisc ? octile - hdisc : 0;
-  };
-  auto is_target = [&](int ci) {
-    if (ci == goal) return true;
-    if (disc2 <= 0.) return false;
-    const double dx = ci % w - gx, dy = ci / w - gy;
-    return dx * dx + dy * dy <= disc2 && cm.planHasFree(ci);
+    return scale * std::max(dx, dy) + hdiag * std::min(dx, dy);
   };
   // Keys: f above the index bits.
   int ib = 1;
@@ -239,8 +182,8 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
     if (cs.mark & kClosed) continue;  // a stale entry (every entry is of this generation)
     cs.mark |= kClosed;
     ++expanded_;
-    if (is_target(ci)) {
-      for (int i = ci; i != start; i -= off[nodes[i].mark & 7u]) path.push_back(i);
+    if (ci == goal) {
+      for (int i = goal; i != start; i -= off[nodes[i].mark & 7u]) path.push_back(i);
       path.push_back(start);
       std::reverse(path.begin(), path.end());
       return 1;

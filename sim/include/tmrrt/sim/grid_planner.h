@@ -27,11 +27,9 @@ class GridPlanner {
   static constexpr std::uint64_t kCostScale = std::uint64_t{1} << 23;
 
   /// Fills `path` with planning-cell indices from start to goal; false when no path exists.
-  /// With `tolerance` > 0 [planning cells], a lethal goal (in an inflation, under a robot) is
-  /// replaced by the known-free cell within `tolerance` of it nearest to it among those connected,
-  /// inside that disc, to the one cheapest to reach (the robot's side of a wall); a goal not
-  /// connected to the start (or a lethal one without such a cell) by the reachable cell nearest to
-  /// it within `tolerance`, as navfn's default_tolerance does. The path's last cell is then that cell.
+  /// With `tolerance` > 0 [planning cells] and the goal unreachable (lethal, or not connected to
+  /// the start), plans to the reachable cell nearest to the goal within `tolerance` instead, as
+  /// navfn's default_tolerance does; the path's last cell is then that cell.
   bool plan(const Costmap& costmap, int start, int goal, std::vector<int>& path, double tolerance = 0.);
   /// Cells expanded by the last plan() call.
   std::size_t expanded() const { return expanded_; }
@@ -43,14 +41,10 @@ class GridPlanner {
     std::uint64_t g;
     std::uint32_t mark;
   };
-  /// One A* search at fixed-point `scale`: 1 found, 0 no path, -1 a cost sum overflowed. With
-  /// `disc` > 0 [cells], any known-free cell within `disc` of the goal ends the search too (the
-  /// first one closed is the cheapest to reach).
-  int search(const Costmap& costmap, int start, int goal, std::uint64_t scale, std::vector<int>& path,
-             double disc);
-  /// Extend `path` (ending inside the disc of `tolerance` [cells] around `goal`) inside the disc
-  /// to the known-free cell nearest to the goal that is reachable from its end without leaving it.
-  void approachWithinDisc(const Costmap& costmap, int goal, double tolerance, std::vector<int>& path) const;
+  /// One A* search at fixed-point `scale`: 1 found, 0 no path, -1 a cost sum overflowed.
+  int search(const Costmap& costmap, int start, int goal, std::uint64_t scale, std::vector<int>& path);
+  /// The non-lethal cell with a known-free map cell nearest to `goal` within `tolerance` [cells].
+  int nearestKnownFree(const Costmap& costmap, int goal, double tolerance) const;
   /// The cell closed by the last search nearest to `goal` within `tolerance` [cells], or -1.
   int nearestReached(const Costmap& costmap, int goal, double tolerance) const;
   void push(std::uint64_t key);

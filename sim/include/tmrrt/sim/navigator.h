@@ -31,9 +31,8 @@ const char* toString(AbortCause c);
 /// PREEMPTED on cancel(), REJECTED when the goal is not finite or lies outside the map. Replans at
 /// planner_frequency and whenever the current path crosses a lethal cell. A goal in an obstacle's
 /// inflation or cut off from the robot is replaced by the reachable planning cell nearest to it
-/// within plan_tolerance (navfn's default_tolerance; a lethal goal by the known-free cell there
-/// nearest to it on the robot's side, GridPlanner::plan); reaching that cell succeeds, and once
-/// chosen it stays the target while it is reachable.
+/// within plan_tolerance (navfn's default_tolerance); reaching that cell succeeds, and once chosen
+/// it stays the target while it is reachable.
 class Navigator {
  public:
   Navigator(const NavigatorParams& nav, const RobotParams& robot, Costmap& costmap);

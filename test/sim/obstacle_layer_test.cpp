@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "tmrrt/sim/costmap.h"
-#include "tmrrt/sim/grid_planner.h"
 #include "tmrrt/sim/navigator.h"
 
 using namespace tmrrt::sim;
@@ -31,28 +30,6 @@ Costmap thinWallCostmap(const NavigatorParams& nav, double robot_radius) {
 }
 }  // namespace
 
-// A goal in the far side's inflation of a thin wall (0.08 m behind it): the cell nearest to it is
-// behind the wall too, 3 m around the wall's end; the plan ends on the robot's side, at the
-// known-free cell nearest to the goal there (the wall's inflation edge, x = 1.75 m).
-TEST(GridPlanner, ALethalGoalIsReplacedByTheNearestKnownFreeCellOnTheRobotsSide) {
-  NavigatorParams nav;
-  const double radius = 0.17;  // lethal radius 0.25 m
-  Costmap cm = thinWallCostmap(nav, radius);
-  const int start = cm.planCellOf(1.0, 0.4), goal = cm.planCellOf(2.18, 0.4);
-  ASSERT_GE(cm.planCost(goal), Costmap::kLethal);
-  GridPlanner planner;
-  std::vector<int> path;
-  ASSERT_TRUE(planner.plan(cm, start, goal, path, 0.5 / cm.planResolution()));
-  double x, y, gx, gy;
-  cm.planCellCentre(path.back(), x, y);
-  cm.planCellCentre(goal, gx, gy);
-  EXPECT_LT(x, 2.0);  // on the robot's side of the wall
-  EXPECT_NEAR(x, 1.75, 1e-9);  // as close to the goal as the inflation lets it
-  EXPECT_LE(std::hypot(x - gx, y - gy), 0.5 + 1e-9);  // within the tolerance of the goal's cell
-  EXPECT_LT(path.size(), 12u);              // straight there (0.1 m cells), not around the wall
-  EXPECT_FALSE(planner.plan(cm, start, goal, path, 0.));  // without tolerance: no plan
-}
-
 // The navigator's memory of other robots (a costmap's obstacle layer): a robot out of sight stays
 // where it was last seen; a sighting near a remembered spot replaces it; a spot in sight without
 // a robot is cleared.
@@ -76,4 +53,24 @@ TEST(Navigator, RemembersRobotsOutOfSightUntilTheirSpotIsSeenFree) {
   ASSERT_EQ(navigator.robotsInCostmap().size(), 1u);  // b's spot seen free: cleared
   navigator.observeRobots({}, always);
   EXPECT_TRUE(navigator.robotsInCostmap().empty());
+}
+
+// Other robots raise the planning costs as if their discs were occupied: lethal within the robot's
+// radius + the lethal radius (radius + inflation_margin) of the centre, caution beyond, out to the
+// caution radius; the pop gives every planning cost back exactly.
+TEST(Costmap, TemporaryObstaclesRaiseThePlanningCostsUntilPopped) {
+  NavigatorParams nav;
+  RobotParams robot;
+  Costmap cm = thinWallCostmap(nav, robot.radius);
+  const std::vector<float> before(cm.planCosts(), cm.planCosts() + cm.planWidth() * cm.planHeight());
+  const Eigen::Vector2d c(1.0, 1.0);  // 1 m from the wall
+  cm.pushTemporaryObstacles({c}, robot.radius);
+  const double lethal = 2. * robot.radius + nav.inflation_margin;
+  for (double d : {0., 0.5 * lethal, lethal - 0.08}) EXPECT_GE(cm.planCost(cm.planCellOf(c.x() - d, c.y())), Costmap::kLethal) << d;
+  const float caution = cm.planCost(cm.planCellOf(c.x() - lethal - 0.1, c.y()));
+  EXPECT_LT(caution, Costmap::kLethal);
+  EXPECT_FLOAT_EQ(caution, 1.f + static_cast<float>(nav.caution_cost));
+  EXPECT_FLOAT_EQ(cm.planCost(cm.planCellOf(c.x() - robot.radius - nav.caution_radius - 0.15, c.y())), 1.f);
+  cm.popTemporaryObstacles();
+  for (std::size_t i = 0; i < before.size(); ++i) ASSERT_EQ(cm.planCosts()[i], before[i]) << i;
 }
