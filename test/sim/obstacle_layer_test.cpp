@@ -3,10 +3,13 @@
 #include <cmath>
 #include <vector>
 
+#include "test_worlds.h"
 #include "tmrrt/sim/costmap.h"
 #include "tmrrt/sim/navigator.h"
+#include "tmrrt/sim/simulation.h"
 
 using namespace tmrrt::sim;
+using tmrrt::assigner::GoalStatus;
 using tmrrt::map2d::Cell;
 
 namespace {
@@ -73,4 +76,31 @@ TEST(Costmap, TemporaryObstaclesRaiseThePlanningCostsUntilPopped) {
   EXPECT_FLOAT_EQ(cm.planCost(cm.planCellOf(c.x() - robot.radius - nav.caution_radius - 0.15, c.y())), 1.f);
   cm.popTemporaryObstacles();
   for (std::size_t i = 0; i < before.size(); ++i) ASSERT_EQ(cm.planCosts()[i], before[i]) << i;
+}
+
+// Two rooms joined by a short corridor, where robot 1 stands (stopped, as a robot that is done
+// does), and by a long way round over the top. Robot 0 sees robot 1 from its room and takes the
+// way round; up there, robot 1 is out of sight. Without the memory the short corridor came back
+// into every plan out of sight and went again in sight: robot 0 turned back and forth for good.
+TEST(Navigator, TakesTheWayRoundARobotParkedInACorridorOnceOutOfSight) {
+  test::Builder b(200, 130);
+  b.room(10, 10, 70, 70)      // room A: x in [0.5, 3.5), y in [0.5, 3.5)
+      .room(130, 10, 190, 70)  // room B: x in [6.5, 9.5)
+      .room(70, 30, 130, 50)   // the short corridor, 1 m wide
+      .room(20, 70, 40, 100)   // up from room A
+      .room(10, 100, 190, 120)  // the way round, y in [5, 6)
+      .room(160, 70, 180, 100);  // down into room B
+  SimConfig c;
+  c.starts = {{2.0, 2.0, 0.}, {5.0, 2.0, M_PI}};
+  Simulation sim(b.world(), c);
+  sim.faults(1).stopped = true;
+  auto& io = sim.interface();
+  io.sendGoal(0, {6.0, 0.0, 0.});  // map frame: world (8.0, 2.0), in room B
+  double t = 0.;
+  while (sim.time() < 200. && tmrrt::assigner::isBusy(io.goalStatus(0).status)) {
+    sim.step();
+    t = sim.time();
+  }
+  EXPECT_EQ(io.goalStatus(0).status, GoalStatus::Succeeded) << "at " << t << " s";
+  EXPECT_GT(sim.robot(0).distance, 10.);  // the way round
 }
