@@ -2,7 +2,7 @@
 tmrrt_add_library(tmrrt_octomap_merge
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include
   SOURCES src/params.cpp src/warp.cpp src/cleanup.cpp src/pose_estimation.cpp src/map_score.cpp
-          src/map_fit.cpp src/map_search.cpp
+          src/map_fit.cpp src/map_search.cpp src/bnb_search.cpp
           src/map_merger.cpp
   PUBLIC_DEPS tmrrt_map2d opencv_core
   PRIVATE_DEPS opencv_imgproc opencv_features2d opencv_calib3d)

@@ -6,7 +6,10 @@
 //                                 [--seed S] [--feature orb|akaze|both] [--no-map-search]
 //                                 [--min-margin M] [--free-weight W] [--conflict-weight W]
 //                                 [--refine-candidates N] [--sweep-step DEG] [--scatter-weight W]
-//                                 [--max-jackknife-deg D] [--verbose] [--dump-dir DIR]
+//                                 [--max-jackknife-deg D] [--bnb-candidates N]
+//                                 [--bnb-cell-factor F] [--bnb-step DEG] [--distinct-m M]
+//                                 [--distinct-deg DEG] [--verbose]
+//                                 [--dump-dir DIR]
 //                                 [--only I,J,...]
 //
 // The estimation figures include, at overlap >= 30 %, the causes of the failures (the refined
@@ -586,6 +589,16 @@ int main(int argc, char** argv) {
     else if (a == "--min-margin") ep.min_margin = std::stod(next());
     else if (a == "--refine-candidates") ep.refine_candidates = std::stoi(next());
     else if (a == "--sweep-step") ep.sweep_step_deg = std::stod(next());
+    else if (a == "--bnb-candidates")
+      ep.bnb_candidates = std::stoi(next());
+    else if (a == "--bnb-cell-factor")
+      ep.bnb_cell_factor = std::stoi(next());
+    else if (a == "--bnb-step")
+      ep.bnb_step_deg = std::stod(next());
+    else if (a == "--distinct-m")
+      ep.distinct_m = std::stod(next());
+    else if (a == "--distinct-deg")
+      ep.distinct_deg = std::stod(next());
     else if (a == "--scatter-weight") ep.scatter_weight = std::stod(next());
     else if (a == "--max-jackknife-deg") ep.max_jackknife_deg = std::stod(next());
     else { std::cerr << "unknown option " << a << "\n"; return 2; }

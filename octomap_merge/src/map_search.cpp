@@ -133,6 +133,11 @@ SearchResult searchTransform(const MapScorer& scorer, const cv::Mat& ref_state,
   SearchResult out;
   std::vector<Candidate> cands =
       rotationSweep(ref_state, mov_state, scorer.centroid(), p, p.refine_candidates);
+  if (p.bnb_candidates > 0) {
+    const std::vector<Candidate> bnb =
+        branchAndBoundSweep(ref_state, mov_state, scorer.centroid(), p, p.bnb_candidates);
+    cands.insert(cands.end(), bnb.begin(), bnb.end());
+  }
   if (extra) cands.push_back(*extra);
   for (const auto& c : cands) out.refined.push_back(scorer.finish(c));
   if (probe) out.probe = scorer.finish(*probe);

@@ -3,7 +3,8 @@
 // c the centroid of the moving map's walls [cells].
 //
 // map_score.cpp: the scores; map_fit.cpp: the wall fits (ICP polish, precision); map_search.cpp:
-// the rotation sweep and the search that refines and ranks the candidates.
+// the rotation sweep and the search that refines and ranks the candidates; bnb_search.cpp: the
+// branch-and-bound correlative matcher (optional candidates).
 #pragma once
 
 #include <optional>
@@ -148,6 +149,54 @@ std::vector<Candidate> rotationSweep(const cv::Mat& ref_state, const cv::Mat& mo
                                      const cv::Point2d& mov_centroid, const EstimationParams& p,
                                      int max_out);
 
+/// \brief Branch-and-bound correlative matcher (Olson, "Real-time correlative scan matching",
+/// ICRA 2009; the multi-resolution search of Cartographer's FastCorrelativeScanMatcher2D;
+/// bnb_search.cpp).
+///
+/// For every rotation (every `p.bnb_step_deg`), the exact best translation over the whole
+/// overlap range of a search score on a grid of `p.bnb_cell_factor` cells ("blocks"): a moving
+/// wall block +1 on a reference wall block, +0.5 next to one, -kSearchConflict on free space away
+/// from walls; a moving free block (every 2nd row and column, weighted x 4) -kSearchConflict on a
+/// wall (no free-on-free reward: it would loosen every bound). Found by depth-first branch
+/// and bound over a max-pooled pyramid of the reference: the bound of a 2^k x 2^k window of
+/// translations sums, over the moving blocks, the maximum of the reference values under them.
+/// Translations t [blocks] put the moving walls' centroid at u = bnb_cell_factor x t [cells].
+class BranchAndBoundMatcher {
+ public:
+  BranchAndBoundMatcher(const cv::Mat& ref_state, const cv::Mat& mov_state,
+                        const cv::Point2d& mov_centroid, const EstimationParams& p);
+  /// Number of rotations (0 when either map has no wall); rotation r is r x bnb_step_deg.
+  int rotations() const { return static_cast<int>(woff_.size()); }
+  /// The translations searched [blocks].
+  const cv::Rect& translations() const { return range_; }
+  /// The score of rotation `rot` at translation `t` [blocks] (t within translations()).
+  float score(int rot, const cv::Point& t) const;
+  /// The search: the best translation of each rotation, kept for the `keep_rotations` best
+  /// rotations (the `keep_rotations`-th best so far prunes the others), best first, at most
+  /// `max_out`, mutually distinct by 6 deg or 3 x coarse_factor cells.
+  std::vector<Candidate> search(int max_out, int keep_rotations) const;
+  /// Rotation `rot` at translation `t` [blocks] as a candidate with `score`.
+  Candidate candidate(int rot, const cv::Point& t, float score) const;
+
+ private:
+  float bound(int rot, int tx, int ty, int level) const;
+
+  int g_;                         ///< [cells] per block
+  double same_cells_;             ///< [cells] distinctness of the output
+  double step_{0.};               ///< [rad] rotation step
+  int depth_{0};                  ///< pyramid levels above the leaves
+  int stride_{0};                 ///< floats per pyramid row
+  cv::Rect range_;                ///< translations [blocks]
+  std::vector<cv::Mat> pa_, pb_;  ///< padded max-pooled values for moving walls / free blocks
+  std::vector<std::vector<int>> woff_, foff_;  ///< per rotation: flat offsets of moving blocks
+};
+
+/// The BranchAndBoundMatcher's candidates (the 16 best rotations bound the search), at most
+/// `max_out`.
+std::vector<Candidate> branchAndBoundSweep(const cv::Mat& ref_state, const cv::Mat& mov_state,
+                                           const cv::Point2d& mov_centroid,
+                                           const EstimationParams& p, int max_out);
+
 /// \brief The outcome of a map search.
 struct SearchResult {
   std::vector<Candidate> refined;    ///< every candidate after MapScorer::finish, best first
@@ -157,9 +206,10 @@ struct SearchResult {
   std::optional<Candidate> probe;    ///< the probe after MapScorer::finish
 };
 
-/// The map search: the rotation sweep's `p.refine_candidates` best candidates plus `extra` (the
-/// feature fit), each finished and ranked by exact score; "distinct" = farther than
-/// `distinct_cells` or `distinct_rad` from the best. `probe` (diagnostics) is finished too.
+/// The map search: the rotation sweep's `p.refine_candidates` best candidates, the
+/// branch-and-bound matcher's `p.bnb_candidates` best, plus `extra` (the feature fit), each
+/// finished and ranked by exact score; "distinct" = farther than `distinct_cells` or `distinct_rad`
+/// from the best. `probe` (diagnostics) is finished too.
 SearchResult searchTransform(const MapScorer& scorer, const cv::Mat& ref_state,
                              const cv::Mat& mov_state, const EstimationParams& p,
                              const std::optional<Candidate>& extra, double distinct_cells,

@@ -55,6 +55,12 @@ void EstimationParams::validate(const std::string& prefix) const {
     fail(prefix, "sweep_step_deg", "must be in (0, 90]");
   if (coarse_factor < 1 || coarse_factor > 16) fail(prefix, "coarse_factor", "must be in [1, 16]");
   if (refine_candidates < 2) fail(prefix, "refine_candidates", "must be >= 2");
+  if (bnb_candidates < 0 || bnb_candidates > 256)
+    fail(prefix, "bnb_candidates", "must be in [0, 256]");
+  if (bnb_cell_factor < 1 || bnb_cell_factor > 8)
+    fail(prefix, "bnb_cell_factor", "must be in [1, 8]");
+  if (!(bnb_step_deg > 0. && bnb_step_deg <= 90.))
+    fail(prefix, "bnb_step_deg", "must be in (0, 90]");
   if (!(min_margin >= 0. && min_margin <= 1.)) fail(prefix, "min_margin", "must be in [0, 1]");
   if (!(distinct_m > 0.) || !std::isfinite(distinct_m))
     fail(prefix, "distinct_m", "must be finite and > 0");

@@ -82,6 +82,15 @@ struct EstimationParams {
   double sweep_step_deg{1.0};        ///< [deg] rotation sweep step, (0, 90]
   int coarse_factor{4};              ///< [cells] per coarse cell of the sweep, [1, 16]
   int refine_candidates{48};         ///< candidates refined on the full grid, >= 2
+  /// map_search: further candidates from the branch-and-bound correlative matcher (the exact best
+  /// translation of each rotation over the whole overlap range, on a grid of `bnb_cell_factor`
+  /// cells), refined like the sweep's; 0 = off, [0, 256]. Off by default: on the benchmark
+  /// (16, 2 cells, 1 deg) it found the truth of most search misses, but those pairs were then
+  /// refused (ambiguous / imprecise), it caused wrong accepts below 30 % overlap, and it costs
+  /// +25..75 % estimation time on the benchmark, ~10 x on 25 x 25 m maps.
+  int bnb_candidates{0};
+  int bnb_cell_factor{2};            ///< [cells] per cell of the branch-and-bound grid, [1, 8]
+  double bnb_step_deg{1.0};          ///< [deg] rotation step of the branch and bound, (0, 90]
   double min_margin{0.4};            ///< map_search: 1 - second / best score, [0, 1]
   double distinct_m{0.5};            ///< [m] a candidate this far from the best is "another" one
   double distinct_deg{5.0};          ///< [deg] or this far in angle
