@@ -62,23 +62,34 @@ bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>&
     // finds it - before the full search that the nearest reachable cell needs.
     if (tolerance <= 0.) return false;
     const int near = nearestKnownFree(cm, goal, tolerance);
-    if (near >= 0 && near != start && plan(cm, start, near, path, 0.)) return true;
+    if (near >= 0 && near != start) {
+      for (std::uint64_t scale = kCostScale; scale >= 1; scale /= 8) {
+        const int r = search(cm, start, near, scale, path);
+        if (r == 1) return true;
+        if (r == 0) return toNearestReached(cm, start, goal, tolerance, scale, path);
+        path.clear();
+      }
+    }
   }
   for (std::uint64_t scale = kCostScale; scale >= 1; scale /= 8) {
     const int r = search(cm, start, goal, scale, path);
     if (r == 1) return true;
-    if (r == 0) {
-      // The failed search closed every cell reachable from the start.
-      const std::size_t expanded = expanded_;
-      const int near = tolerance > 0. ? nearestReached(cm, goal, tolerance) : -1;
-      if (near < 0) return false;
-      const bool ok = search(cm, start, near, scale, path) == 1;
-      expanded_ += expanded;
-      return ok;
-    }
+    if (r == 0) return tolerance > 0. && toNearestReached(cm, start, goal, tolerance, scale, path);
     path.clear();
   }
   throw std::overflow_error("GridPlanner: path costs do not fit in the 64-bit key even at scale 1 (navigator costs too large)");
+}
+
+bool GridPlanner::toNearestReached(const Costmap& cm, int start, int goal, double tolerance, std::uint64_t scale,
+                                   std::vector<int>& path) {
+  // The failed search closed every cell reachable from the start (to the goal, or to the goal's
+  // nearest known-free cell when that one is cut off: the same component, no second search).
+  const std::size_t expanded = expanded_;
+  const int near = nearestReached(cm, goal, tolerance);
+  if (near < 0) return false;
+  const bool ok = search(cm, start, near, scale, path) == 1;
+  expanded_ += expanded;
+  return ok;
 }
 
 namespace {

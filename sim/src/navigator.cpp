@@ -80,10 +80,9 @@ bool Navigator::replan(const Pose2D& pose) {
   // The same costmap gives the same failure from any start in the same component: skip the search
   // (an exact shortcut - a failed search explored the start's whole component).
   if (!have_path_ && failed_version_ == costmap_.version() && s == failed_start_ &&
-      !failed_with_robots_ && robots_.empty())
+      failed_robots_ == robots_)
     return false;
   ++plans_;
-  const std::uint64_t version = costmap_.version();
   costmap_.pushTemporaryObstacles(robots_, robot_.radius);
   const double tolerance = nav_.plan_tolerance / costmap_.planResolution();
   // A substitute once chosen stays the target while it is reachable: a goal that flickers between
@@ -102,9 +101,9 @@ bool Navigator::replan(const Pose2D& pose) {
   }
   costmap_.popTemporaryObstacles();
   if (!ok) {
-    failed_version_ = version;
+    failed_version_ = costmap_.version();  // after the pop: what the next replan compares
     failed_start_ = s;
-    failed_with_robots_ = !robots_.empty();
+    failed_robots_ = robots_;
     // Recovery, once per goal: forget the robots out of sight (they may have left) and replan
     // without them. Once only: a robot parked in the way is seen again on the way there.
     if (robots_.size() > robots_seen_ && !robots_cleared_) {

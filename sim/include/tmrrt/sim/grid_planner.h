@@ -45,6 +45,10 @@ class GridPlanner {
   int search(const Costmap& costmap, int start, int goal, std::uint64_t scale, std::vector<int>& path);
   /// The non-lethal cell with a known-free map cell nearest to `goal` within `tolerance` [cells].
   int nearestKnownFree(const Costmap& costmap, int goal, double tolerance) const;
+  /// After a failed search from `start`: plan to the cell it closed nearest to `goal` within
+  /// `tolerance` [cells] (false if none).
+  bool toNearestReached(const Costmap& costmap, int start, int goal, double tolerance, std::uint64_t scale,
+                        std::vector<int>& path);
   /// The cell closed by the last search nearest to `goal` within `tolerance` [cells], or -1.
   int nearestReached(const Costmap& costmap, int goal, double tolerance) const;
   void push(std::uint64_t key);

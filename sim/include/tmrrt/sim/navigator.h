@@ -87,7 +87,7 @@ class Navigator {
   std::vector<Eigen::Vector2d> robots_;  ///< other robots where last seen (map frame [m])
   std::size_t robots_seen_{0};           ///< the first robots_seen_ of them are in sight now
   bool robots_cleared_{false};           ///< the recovery forgot the robots out of sight (this goal)
-  bool failed_with_robots_{false};  ///< the last failed plan had robots in the costmap
+  std::vector<Eigen::Vector2d> failed_robots_;  ///< the robots in the costmap at the last failed plan
   Eigen::Vector2d target_{0., 0.};  ///< where the path ends: the goal or its substitute [m]
   int substitute_{-1};  ///< planning cell that replaced the goal (plan_tolerance), -1 none yet
   std::vector<Eigen::Vector2d> path_;
