@@ -82,6 +82,7 @@ bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>&
 
 bool GridPlanner::toNearestReached(const Costmap& cm, int start, int goal, double tolerance, std::uint64_t scale,
                                    std::vector<int>& path) {
+  if (proven_) return toNearestReachedProven(cm, start, goal, tolerance, scale, path);
   // The failed search closed every cell reachable from the start (to the goal, or to the goal's
   // nearest known-free cell when that one is cut off: the same component, no second search).
   const std::size_t expanded = expanded_;
@@ -113,6 +114,105 @@ int nearestWithin(int w, int h, int goal, double tolerance, Accept accept) {
 }
 }  // namespace
 
+bool GridPlanner::toNearestReachedProven(const Costmap& cm, int start, int goal, double tolerance,
+                                         std::uint64_t scale, std::vector<int>& path) {
+  // The full search's substitute is the first of these candidates (by squared distance, ties in
+  // row-major order) that it closed: the start itself or a non-lethal cell of its component. Search
+  // them in that order; the first found is that substitute, with the path the full search's rule
+  // then plans (the same directed search). A candidate proven cut off rules out its whole flood.
+  std::size_t work = expanded_;
+  const int w = cm.planWidth(), h = cm.planHeight();
+  const int gx = goal % w, gy = goal / w;
+  const int rad = static_cast<int>(std::floor(tolerance));
+  std::vector<std::pair<long, int>> cand;
+  for (int y = std::max(0, gy - rad); y <= std::min(h - 1, gy + rad); ++y)
+    for (int x = std::max(0, gx - rad); x <= std::min(w - 1, gx + rad); ++x) {
+      const long d2 = static_cast<long>(x - gx) * (x - gx) + static_cast<long>(y - gy) * (y - gy);
+      if (static_cast<double>(d2) > tolerance * tolerance) continue;
+      const int i = y * w + x;
+      if (i != start && (cm.planCost(i) >= Costmap::kLethal || flooded(i))) continue;
+      cand.emplace_back(d2, i);
+    }
+  std::sort(cand.begin(), cand.end());
+  std::vector<char> cut_off(cand.size(), 0);
+  int proofs = 0;
+  bool complete = false;  // the last search closed the start's whole component
+  for (std::size_t j = 0; j < cand.size() && !complete; ++j) {
+    if (cut_off[j]) continue;
+    if (proofs == 3) {
+      // Many cut-off pockets near the goal: close the start's component once instead.
+      proofs_ = false;
+      const int r = search(cm, start, goal, scale, path);
+      proofs_ = true;
+      work += expanded_;
+      if (r != 0) break;  // an overflow (the target is unreachable, r != 1)
+      complete = true;
+      break;
+    }
+    const int r = search(cm, start, cand[j].second, scale, path);
+    work += expanded_;
+    if (r == 1) {
+      expanded_ = work;
+      return true;
+    }
+    if (r < 0) break;
+    if (!proven_) {
+      complete = true;
+      break;
+    }
+    ++proofs;
+    for (std::size_t k = j + 1; k < cand.size(); ++k)
+      if (flooded(cand[k].second)) cut_off[k] = 1;
+  }
+  if (complete) {
+    const int near = nearestReached(cm, goal, tolerance);
+    if (near >= 0) {
+      const bool ok = search(cm, start, near, scale, path) == 1;
+      expanded_ += work;
+      return ok;
+    }
+  }
+  path.clear();
+  expanded_ = work;
+  return false;
+}
+
+int GridPlanner::flood(const Costmap& cm, int start, std::size_t steps) {
+  const int w = cm.planWidth(), h = cm.planHeight();
+  const float* const cost = cm.planCosts();
+  while (flood_head_ < flood_queue_.size()) {
+    if (flood_head_ >= steps) return 0;
+    const int y = flood_queue_[flood_head_++];
+    const int yx = y % w, yy = y / w;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int px = yx + dx, py = yy + dy;
+        if ((dx == 0 && dy == 0) || px < 0 || py < 0 || px >= w || py >= h) continue;
+        // A move from p into y (y is not lethal); a diagonal one may not cut a lethal corner.
+        if (dx != 0 && dy != 0 && (cost[py * w + yx] >= Costmap::kLethal || cost[yy * w + px] >= Costmap::kLethal))
+          continue;
+        const int p = py * w + px;
+        if (p == start) return 2;
+        if (cost[p] >= Costmap::kLethal || flood_mark_[static_cast<std::size_t>(p)] == generation_) continue;
+        flood_mark_[static_cast<std::size_t>(p)] = generation_;
+        flood_queue_.push_back(p);
+      }
+  }
+  return 1;
+}
+
+bool GridPlanner::sumsFit(const Costmap& cm, std::uint64_t scale, std::uint64_t key_max) const {
+  const std::size_t n = static_cast<std::size_t>(cm.planWidth()) * cm.planHeight();
+  const float* const cost = cm.planCosts();
+  float max_cost = 0.f;
+  for (std::size_t i = 0; i < n; ++i)
+    if (cost[i] < Costmap::kLethal) max_cost = std::max(max_cost, cost[i]);
+  // A closed cell's g is at most n steps of the largest cost, its h at most 2 (w + h) straight steps.
+  const double step = static_cast<double>(max_cost) * 1.41421356 * static_cast<double>(scale) + 1.;
+  const double f_max = static_cast<double>(n) * step + 2. * static_cast<double>(scale) * (cm.planWidth() + cm.planHeight());
+  return step < 0x1p62 && f_max < 0.5 * static_cast<double>(key_max);
+}
+
 int GridPlanner::nearestKnownFree(const Costmap& cm, int goal, double tolerance) const {
   return nearestWithin(cm.planWidth(), cm.planHeight(), goal, tolerance, [&cm](int i) {
     return cm.planCost(i) < Costmap::kLethal && cm.planHasFree(i);
@@ -134,9 +234,20 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
   const float* const cost = cm.planCosts();
   if (nodes_.size() != n || generation_ >= 0x0ffffffeu) {
     nodes_.assign(n, {0u, 0u});
+    flood_mark_.assign(n, 0u);
     generation_ = 0;
   }
   ++generation_;
+  proven_ = false;
+  // The target-side flood (see the class comment), seeded with the target unless it is lethal
+  // (a lethal cell is never entered: its flood is empty).
+  flood_queue_.clear();
+  flood_head_ = 0;
+  if (cost[goal] < Costmap::kLethal) {
+    flood_mark_[static_cast<std::size_t>(goal)] = generation_;
+    flood_queue_.push_back(goal);
+  }
+  std::size_t next_proof = proofs_ ? kProofStart : ~std::size_t{0};
   const std::uint32_t gen = generation_ << 4;
   NodeState* const nodes = nodes_.data();
   const int gx = goal % w, gy = goal / w;
@@ -198,6 +309,19 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
       path.push_back(start);
       std::reverse(path.begin(), path.end());
       return 1;
+    }
+    if (expanded_ >= next_proof) {
+      next_proof = expanded_ + 64;
+      const int fl = flood(cm, start, (expanded_ - kProofStart) / kProofRatio + 1);
+      if (fl == 2) {
+        next_proof = ~std::size_t{0};  // the start can reach the target: search on
+      } else if (fl == 1) {
+        if (sumsFit(cm, scale, kMax)) {
+          proven_ = true;  // the full search would close the start's component and fail
+          return 0;
+        }
+        next_proof = ~std::size_t{0};
+      }
     }
     const int cx = ci % w, cy = ci / w;
     const std::uint64_t gc = cs.g;

@@ -22,17 +22,34 @@ namespace tmrrt::sim {
 /// in the 64-bit key beside the cell index, the search is repeated at 1/8 of the scale. The open
 /// list is a 4-ary min-heap of keys (f, then the cell index). Buffers are reused between calls (a
 /// generation stamp avoids clearing them).
+///
+/// Unreachable targets are proven so from their side: once a search has expanded kProofStart
+/// cells, a breadth-first flood of the cells that can reach the target grows beside it (one flood
+/// step per kProofRatio expansions). Should that flood run out without meeting the start, the
+/// target lies in another component and the search stops with the answer a full search gives
+/// (no path; a lethal target needs no flood). A target in a small pocket then costs about
+/// kProofStart expansions instead of the start's whole component (35 k cells on map_b). The
+/// substitute of plan_tolerance is found without the start's closed component: the candidates
+/// near the goal, in the order the full search's rule takes them, are searched in turn, skipping
+/// those proven cut off. The paths, and whether a failed plan closed fewer than kProofStart
+/// cells, are those of the search without the proof (setProofs(false)).
 class GridPlanner {
  public:
   static constexpr std::uint64_t kCostScale = std::uint64_t{1} << 23;
+  /// Expansions before the target-side flood starts (at least the navigator's pocket size).
+  static constexpr std::size_t kProofStart = 2048;
+  /// Forward expansions per flood step once the flood runs.
+  static constexpr std::size_t kProofRatio = 4;
 
   /// Fills `path` with planning-cell indices from start to goal; false when no path exists.
   /// With `tolerance` > 0 [planning cells] and the goal unreachable (lethal, or not connected to
   /// the start), plans to the reachable cell nearest to the goal within `tolerance` instead, as
   /// navfn's default_tolerance does; the path's last cell is then that cell.
   bool plan(const Costmap& costmap, int start, int goal, std::vector<int>& path, double tolerance = 0.);
-  /// Cells expanded by the last plan() call.
+  /// Cells expanded by the last plan() call (the target-side flood's steps not counted).
   std::size_t expanded() const { return expanded_; }
+  /// Use the target-side proof (default on; off gives the plain search, for tests).
+  void setProofs(bool on) { proofs_ = on; }
 
  private:
   /// Per planning cell: cost so far and a stamp: generation << 4 | closed << 3 | the move (0-7)
@@ -51,6 +68,16 @@ class GridPlanner {
                         std::vector<int>& path);
   /// The cell closed by the last search nearest to `goal` within `tolerance` [cells], or -1.
   int nearestReached(const Costmap& costmap, int goal, double tolerance) const;
+  /// toNearestReached after a search stopped by the proof (its closed set is not the component).
+  bool toNearestReachedProven(const Costmap& costmap, int start, int goal, double tolerance, std::uint64_t scale,
+                              std::vector<int>& path);
+  /// Grow the target-side flood of the current search up to `steps` popped cells in all: 1 the
+  /// flood ran out without meeting `start`, 2 it met the start, 0 budget used up.
+  int flood(const Costmap& costmap, int start, std::size_t steps);
+  /// No cost sum of a full search at `scale` could overflow the key (so a proof gives its answer).
+  bool sumsFit(const Costmap& costmap, std::uint64_t scale, std::uint64_t key_max) const;
+  /// Is cell `i` in the target-side flood of the last search?
+  bool flooded(int i) const { return flood_mark_[static_cast<std::size_t>(i)] == generation_; }
   void push(std::uint64_t key);
   std::uint64_t pop();
 
@@ -61,6 +88,11 @@ class GridPlanner {
   /// children can be compared without bounds checks.
   std::vector<std::uint64_t> heap_;
   std::size_t heap_size_{0};
+  bool proofs_{true};
+  bool proven_{false};  ///< the last search stopped by the proof (no path, closed set partial)
+  std::vector<std::uint32_t> flood_mark_;  ///< generation_ of the search whose flood reached the cell
+  std::vector<int> flood_queue_;
+  std::size_t flood_head_{0};
 };
 
 }  // namespace tmrrt::sim

@@ -1,0 +1,121 @@
+// GridPlanner: the target-side proof of unreachability gives the plain search's answers (paths,
+// substitutes, failures) with far fewer expansions when the target is in a small pocket.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "tmrrt/sim/grid_planner.h"
+
+using namespace tmrrt::sim;
+using tmrrt::map2d::Cell;
+
+namespace {
+/// A costmap of w x h cells at 0.1 m, planned 1:1; only an occupied cell itself is lethal, cells
+/// within 0.25 m of one cost the caution extra, unknown cells the unknown extra.
+struct Grid {
+  Grid(int w, int h) : w(w), h(h), cells(static_cast<std::size_t>(w) * h, Cell::Free) {}
+  void set(int x, int y, Cell c) { cells[static_cast<std::size_t>(y) * w + x] = c; }
+  /// The outline of the rectangle [x0, x1] x [y0, y1] made occupied.
+  void ring(int x0, int y0, int x1, int y1) {
+    for (int x = x0; x <= x1; ++x) set(x, y0, Cell::Occupied), set(x, y1, Cell::Occupied);
+    for (int y = y0; y <= y1; ++y) set(x0, y, Cell::Occupied), set(x1, y, Cell::Occupied);
+  }
+  Costmap costmap() const {
+    tmrrt::map2d::GridInfo info;
+    info.width = w;
+    info.height = h;
+    info.resolution = 0.1;
+    NavigatorParams nav;
+    nav.plan_downsample = 1;
+    nav.inflation_margin = 0.;
+    nav.caution_radius = 0.25;
+    Costmap cm(info, nav, 0.04);
+    std::vector<CellChange> changes;
+    for (std::size_t i = 0; i < cells.size(); ++i) changes.push_back({static_cast<int>(i), Cell::Unknown, cells[i]});
+    cm.apply(changes);
+    cm.refresh();
+    return cm;
+  }
+  int w, h;
+  std::vector<Cell> cells;
+};
+}  // namespace
+
+TEST(GridPlanner, ProvesAGoalInASmallPocketUnreachableFromItsSide) {
+  Grid g(200, 200);
+  g.ring(150, 150, 160, 160);  // a sealed 9 x 9 pocket
+  const Costmap cm = g.costmap();
+  const int start = 20 * 200 + 20, goal = 155 * 200 + 155;
+  GridPlanner with, without;
+  without.setProofs(false);
+  std::vector<int> p1, p2;
+  EXPECT_FALSE(with.plan(cm, start, goal, p1));
+  EXPECT_FALSE(without.plan(cm, start, goal, p2));
+  // The plain search closes the start's whole component (40,000 - 121 cells); the proof stops
+  // once the pocket's 81 cells are flooded.
+  EXPECT_EQ(without.expanded(), 200u * 200u - 121u);
+  EXPECT_LT(with.expanded(), GridPlanner::kProofStart + GridPlanner::kProofRatio * 200u);
+  EXPECT_TRUE(p1.empty());
+}
+
+TEST(GridPlanner, SubstituteOfAPocketGoalIsThePlainSearchsOne) {
+  Grid g(200, 200);
+  g.ring(150, 150, 160, 160);
+  const Costmap cm = g.costmap();
+  const int start = 20 * 200 + 20, goal = 152 * 200 + 151;  // 2 cells inside the pocket's west wall
+  GridPlanner with, without;
+  without.setProofs(false);
+  std::vector<int> p1, p2;
+  ASSERT_TRUE(without.plan(cm, start, goal, p2, 4.));
+  ASSERT_TRUE(with.plan(cm, start, goal, p1, 4.));
+  EXPECT_EQ(p1, p2);
+  EXPECT_NE(p1.back(), goal);
+  EXPECT_LT(with.expanded(), without.expanded() / 4);
+  // A lethal goal (the pocket's wall) too.
+  const int wall = 150 * 200 + 155;
+  ASSERT_TRUE(without.plan(cm, start, wall, p2, 3.));
+  ASSERT_TRUE(with.plan(cm, start, wall, p1, 3.));
+  EXPECT_EQ(p1, p2);
+}
+
+TEST(GridPlanner, SameAnswersAsThePlainSearchOnRandomMaps) {
+  // Random walls, pockets and unknown patches; random starts and goals (lethal ones too), with
+  // and without plan_tolerance: the same success, the same path, and on failure the same answer
+  // to the navigator's pocket test (fewer than 400 cells expanded).
+  std::mt19937 rng(7);
+  int proven = 0;
+  for (int map = 0; map < 12; ++map) {
+    Grid g(90, 70);
+    std::uniform_int_distribution<int> ux(0, g.w - 1), uy(0, g.h - 1), usize(3, 14);
+    for (int k = 0; k < 25; ++k) {
+      const int x = ux(rng), y = uy(rng), s = usize(rng);
+      if (x + s < g.w && y + s < g.h) g.ring(x, y, x + s, y + s);
+    }
+    for (int k = 0; k < 8; ++k) {
+      const int x = ux(rng), y = uy(rng);
+      for (int yy = y; yy < std::min(g.h, y + 6); ++yy)
+        for (int xx = x; xx < std::min(g.w, x + 6); ++xx)
+          if (g.cells[static_cast<std::size_t>(yy) * g.w + xx] == Cell::Free) g.set(xx, yy, Cell::Unknown);
+    }
+    for (int k = 0; k < 300; ++k) g.set(ux(rng), uy(rng), Cell::Occupied);
+    const Costmap cm = g.costmap();
+    GridPlanner with, without;
+    without.setProofs(false);
+    std::uniform_int_distribution<int> ucell(0, g.w * g.h - 1);
+    for (int q = 0; q < 60; ++q) {
+      const int start = ucell(rng), goal = ucell(rng);
+      const double tolerance = q % 3 == 0 ? 0. : (q % 3 == 1 ? 5. : 2.5);
+      std::vector<int> p1, p2;
+      const bool ok1 = with.plan(cm, start, goal, p1, tolerance);
+      const bool ok2 = without.plan(cm, start, goal, p2, tolerance);
+      ASSERT_EQ(ok1, ok2) << "map " << map << " start " << start << " goal " << goal;
+      ASSERT_EQ(p1, p2) << "map " << map << " start " << start << " goal " << goal;
+      if (!ok1) {
+        EXPECT_EQ(with.expanded() < 400, without.expanded() < 400);
+      }
+      if (with.expanded() < without.expanded()) ++proven;
+    }
+  }
+  EXPECT_GT(proven, 20);  // the proof did work in this test
+}
