@@ -35,6 +35,8 @@ Costmap::Costmap(const map2d::GridInfo& info, const NavigatorParams& nav, double
   const float unknown_cost = 1.f + static_cast<float>(nav.unknown_cost);
   pcost_.assign(static_cast<std::size_t>(pw_) * ph_, unknown_cost);
   pdirty_.assign(pcost_.size(), 0);
+  base_max_cost_ = std::max(unknown_cost, 1.f + static_cast<float>(nav.caution_cost) + static_cast<float>(nav.unknown_cost));
+  max_cost_ = base_max_cost_;
 }
 
 void Costmap::markPlanDirty(int x, int y) {
@@ -214,13 +216,17 @@ void Costmap::openEscape(int start, double radius, float cost) {
       escape_.emplace_back(p, pcost_[static_cast<std::size_t>(p)]);
       pcost_[static_cast<std::size_t>(p)] = cost;
     }
-  if (!escape_.empty()) ++version_;
+  if (!escape_.empty()) {
+    ++version_;
+    max_cost_ = std::max(base_max_cost_, cost);
+  }
 }
 
 void Costmap::closeEscape() {
   if (escape_.empty()) return;
   for (const auto& [p, c] : escape_) pcost_[static_cast<std::size_t>(p)] = c;
   escape_.clear();
+  max_cost_ = base_max_cost_;
   ++version_;
 }
 

@@ -213,6 +213,54 @@ bool GridPlanner::sumsFit(const Costmap& cm, std::uint64_t scale, std::uint64_t 
   return step < 0x1p62 && f_max < 0.5 * static_cast<double>(key_max);
 }
 
+bool GridPlanner::reusable(const Costmap& cm, int start, int goal, std::uint64_t scale, std::uint64_t key_max,
+                           std::vector<int>& path) const {
+  if (goal != reuse_goal_ || scale != reuse_scale_) return false;
+  const auto at = std::find(reuse_path_.begin(), reuse_path_.end(), start);
+  if (at == reuse_path_.end()) return false;
+  // The search from `start` pushes keys of at most the path's cost plus one step and one
+  // heuristic step: no overflow where the kept search had none.
+  const double step = static_cast<double>(cm.maxPlanCost()) * 1.41421356 * static_cast<double>(scale) + 1.;
+  if (!(step < 0x1p62) ||
+      static_cast<double>(reuse_cost_) + 2. * step + 3. * static_cast<double>(scale) >= 0.5 * static_cast<double>(key_max))
+    return false;
+  const float* const cost = cm.planCosts();
+  for (std::size_t k = 0; k < reuse_cells_.size(); ++k)
+    if (cost[reuse_cells_[k]] != reuse_costs_[k]) return false;
+  path.assign(at, reuse_path_.end());
+  return true;
+}
+
+void GridPlanner::keepForReuse(const Costmap& cm, int goal, std::uint64_t scale, std::uint64_t cost,
+                               const std::vector<int>& path) {
+  // The costs the search read: every neighbour of a cell it expanded (the moves and their corners).
+  const int w = cm.planWidth(), h = cm.planHeight();
+  const float* const costs = cm.planCosts();
+  if (read_mark_.size() != nodes_.size() || read_generation_ == ~0u) {
+    read_mark_.assign(nodes_.size(), 0u);
+    read_generation_ = 0;
+  }
+  ++read_generation_;
+  reuse_cells_.clear();
+  reuse_costs_.clear();
+  for (const int c : closed_list_) {
+    const int cx = c % w, cy = c / w;
+    for (int y = std::max(0, cy - 1); y <= std::min(h - 1, cy + 1); ++y)
+      for (int x = std::max(0, cx - 1); x <= std::min(w - 1, cx + 1); ++x) {
+        const auto i = static_cast<std::size_t>(y) * w + x;
+        if (read_mark_[i] == read_generation_) continue;
+        read_mark_[i] = read_generation_;
+        reuse_cells_.push_back(static_cast<int>(i));
+        reuse_costs_.push_back(costs[i]);
+      }
+  }
+  reuse_path_ = path;
+  reuse_goal_ = goal;
+  reuse_scale_ = scale;
+  reuse_cost_ = cost;
+  reuse_valid_ = true;
+}
+
 int GridPlanner::nearestKnownFree(const Costmap& cm, int goal, double tolerance) const {
   return nearestWithin(cm.planWidth(), cm.planHeight(), goal, tolerance, [&cm](int i) {
     return cm.planCost(i) < Costmap::kLethal && cm.planHasFree(i);
@@ -248,6 +296,7 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
     flood_queue_.push_back(goal);
   }
   std::size_t next_proof = proofs_ ? kProofStart : ~std::size_t{0};
+  closed_list_.clear();
   const std::uint32_t gen = generation_ << 4;
   NodeState* const nodes = nodes_.data();
   const int gx = goal % w, gy = goal / w;
@@ -263,6 +312,10 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
   int ib = 1;
   while ((std::size_t{1} << ib) < n) ++ib;
   const std::uint64_t kMax = ~0ull >> ib;
+  if (reuse_valid_ && reusable(cm, start, goal, scale, kMax, path)) {
+    ++reused_;
+    return 1;
+  }
   std::fill(heap_.begin(), heap_.begin() + static_cast<std::ptrdiff_t>(std::min(heap_.size(), heap_size_)), kSentinel);
   heap_size_ = 0;
   nodes[start] = {0u, gen};
@@ -308,8 +361,10 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
       for (int i = goal; i != start; i -= off[nodes[i].mark & 7u]) path.push_back(i);
       path.push_back(start);
       std::reverse(path.begin(), path.end());
+      if (reuse_) keepForReuse(cm, goal, scale, cs.g, path);
       return 1;
     }
+    if (reuse_) closed_list_.push_back(ci);
     if (expanded_ >= next_proof) {
       next_proof = expanded_ + 64;
       const int fl = flood(cm, start, (expanded_ - kProofStart) / kProofRatio + 1);

@@ -2,6 +2,7 @@
 // substitutes, failures) with far fewer expansions when the target is in a small pocket.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -118,4 +119,103 @@ TEST(GridPlanner, SameAnswersAsThePlainSearchOnRandomMaps) {
     }
   }
   EXPECT_GT(proven, 20);  // the proof did work in this test
+}
+
+TEST(GridPlanner, ReusesItsPathFromAPathCellWhileTheCostsItReadAreUnchanged) {
+  Grid g(120, 80);
+  g.ring(40, 10, 60, 70);  // a walled block between start and goal
+  for (int y = 20; y < 40; ++y)
+    for (int x = 80; x < 100; ++x) g.set(x, y, Cell::Unknown);
+  Costmap cm = g.costmap();
+  const int start = 40 * 120 + 10, goal = 30 * 120 + 110;
+  GridPlanner planner, plain;
+  plain.setReuse(false);
+  std::vector<int> path, ref, rest;
+  ASSERT_TRUE(planner.plan(cm, start, goal, path));
+  EXPECT_EQ(planner.reused(), 0u);
+  // From a cell along the path: the rest of it, without a search.
+  const int along = path[path.size() / 3];
+  ASSERT_TRUE(planner.plan(cm, along, goal, rest));
+  EXPECT_EQ(planner.reused(), 1u);
+  EXPECT_EQ(planner.expanded(), 0u);
+  ASSERT_TRUE(plain.plan(cm, along, goal, ref));
+  EXPECT_EQ(rest, ref);
+  EXPECT_EQ(rest, std::vector<int>(path.begin() + static_cast<std::ptrdiff_t>(path.size() / 3), path.end()));
+  // A cell off the path, or another goal: searched.
+  ASSERT_TRUE(planner.plan(cm, 70 * 120 + 10, goal, rest));
+  EXPECT_EQ(planner.reused(), 1u);
+  // A change far from the search (a wall in the unexplored corner): still reused.
+  ASSERT_TRUE(planner.plan(cm, start, goal, path));
+  cm.apply({{79 * 120 + 119, Cell::Free, Cell::Occupied}});
+  cm.refresh();
+  ASSERT_TRUE(planner.plan(cm, path[5], goal, rest));
+  EXPECT_EQ(planner.reused(), 2u);
+  // A change on the path: searched again, the plain search's answer.
+  const int blocked = path[path.size() / 2];
+  cm.apply({{blocked, Cell::Free, Cell::Occupied}});
+  cm.refresh();
+  ASSERT_TRUE(planner.plan(cm, path[5], goal, rest));
+  EXPECT_EQ(planner.reused(), 2u);
+  EXPECT_GT(planner.expanded(), 0u);
+  ASSERT_TRUE(plain.plan(cm, path[5], goal, ref));
+  EXPECT_EQ(rest, ref);
+  EXPECT_EQ(std::find(rest.begin(), rest.end(), blocked), rest.end());
+}
+
+TEST(GridPlanner, RobotsFollowingTheirPathsGetThePlainSearchsPaths) {
+  // Walk along the planned paths on random maps, changing random cells between the plans (some on
+  // the path, some near it, some far): every plan is the plain search's (no proof, no reuse).
+  std::mt19937 rng(11);
+  std::size_t reused = 0, plans = 0;
+  for (int map = 0; map < 8; ++map) {
+    Grid g(80, 60);
+    std::uniform_int_distribution<int> ux(0, g.w - 1), uy(0, g.h - 1), usize(3, 12);
+    for (int k = 0; k < 15; ++k) {
+      const int x = ux(rng), y = uy(rng), s = usize(rng);
+      if (x + s < g.w && y + s < g.h) g.ring(x, y, x + s, y + s);
+    }
+    for (int k = 0; k < 150; ++k) g.set(ux(rng), uy(rng), Cell::Occupied);
+    for (int k = 0; k < 400; ++k) g.set(ux(rng), uy(rng), Cell::Unknown);
+    Costmap cm = g.costmap();
+    std::vector<Cell> state = g.cells;
+    GridPlanner planner, plain;
+    plain.setProofs(false);
+    plain.setReuse(false);
+    std::uniform_int_distribution<int> ucell(0, g.w * g.h - 1), ucoin(0, 9);
+    for (int walk = 0; walk < 25; ++walk) {
+      int s = ucell(rng);
+      const int goal = ucell(rng);
+      const double tolerance = walk % 2 ? 3. : 0.;
+      std::vector<int> path, ref;
+      for (int step = 0; step < 12; ++step) {
+        const bool ok = planner.plan(cm, s, goal, path, tolerance);
+        const bool ok_ref = plain.plan(cm, s, goal, ref, tolerance);
+        ++plans;
+        ASSERT_EQ(ok, ok_ref) << "map " << map << " walk " << walk << " step " << step;
+        ASSERT_EQ(path, ref) << "map " << map << " walk " << walk << " step " << step;
+        if (!ok || path.size() < 2) break;
+        s = path[std::min(path.size() - 1, std::size_t{3})];
+        const int coin = ucoin(rng);
+        if (coin < 5) continue;  // nothing changed
+        // Change a cell: one of the path's, one within 2 cells of it (walls next to it opened), or
+        // anywhere; unknown cells become free (cheaper), free ones unknown or occupied.
+        int c = ucell(rng);
+        if (coin < 7) {
+          c = path[path.size() / 2];
+        } else if (coin < 9) {
+          std::uniform_int_distribution<int> uoff(-2, 2);
+          const int p = path[path.size() / 2];
+          const int x = std::clamp(p % g.w + uoff(rng), 0, g.w - 1), y = std::clamp(p / g.w + uoff(rng), 0, g.h - 1);
+          c = y * g.w + x;
+        }
+        const Cell before = state[static_cast<std::size_t>(c)];
+        const Cell after = before != Cell::Free ? Cell::Free : (coin % 2 ? Cell::Unknown : Cell::Occupied);
+        state[static_cast<std::size_t>(c)] = after;
+        cm.apply({{c, before, after}});
+        cm.refresh();
+      }
+    }
+    reused += planner.reused();
+  }
+  EXPECT_GT(reused, plans / 10);  // the reuse did work in this test
 }

@@ -38,6 +38,8 @@ class Costmap {
   double planResolution() const { return info_.resolution * k_; }
   /// Cost of entering a planning cell (>= 1, kLethal if not traversable). Call refresh() first.
   float planCost(int pindex) const { return pcost_[static_cast<std::size_t>(pindex)]; }
+  /// No planning cost below kLethal exceeds this now (the cost model's largest, or the escape's).
+  float maxPlanCost() const { return max_cost_; }
   /// All planning costs, row-major (planWidth() x planHeight()). Call refresh() first.
   const float* planCosts() const { return pcost_.data(); }
   /// Planning cell of a map-frame point; -1 outside.
@@ -80,6 +82,8 @@ class Costmap {
   std::vector<std::uint8_t> pdirty_;
   std::vector<int> pdirty_list_;
   std::uint64_t version_{0};
+  float base_max_cost_{1.f};  ///< 1 + caution extra + unknown extra
+  float max_cost_{1.f};       ///< maxPlanCost()
 };
 
 }  // namespace tmrrt::sim

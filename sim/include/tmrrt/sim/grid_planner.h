@@ -33,6 +33,13 @@ namespace tmrrt::sim {
 /// near the goal, in the order the full search's rule takes them, are searched in turn, skipping
 /// those proven cut off. The paths, and whether a failed plan closed fewer than kProofStart
 /// cells, are those of the search without the proof (setProofs(false)).
+///
+/// Reuse: a successful search's path is A*'s answer from each of its cells to the same target
+/// while none of the costs that search read changed (the search from its start would run the same;
+/// with a consistent heuristic and ties broken by (f, index), a cell's parent is its optimal
+/// predecessor of least key, and for the cells after a path cell c those are the same in the
+/// search from c). A robot following its path and replanning (1 Hz) while the map around the
+/// search stays the same gets that path's rest instead of a new search (setReuse(false): off).
 class GridPlanner {
  public:
   static constexpr std::uint64_t kCostScale = std::uint64_t{1} << 23;
@@ -50,6 +57,13 @@ class GridPlanner {
   std::size_t expanded() const { return expanded_; }
   /// Use the target-side proof (default on; off gives the plain search, for tests).
   void setProofs(bool on) { proofs_ = on; }
+  /// Reuse the last successful search's path (default on; off gives the plain search, for tests).
+  void setReuse(bool on) {
+    reuse_ = on;
+    reuse_valid_ = false;
+  }
+  /// Searches answered by the last successful search's path so far.
+  std::size_t reused() const { return reused_; }
 
  private:
   /// Per planning cell: cost so far and a stamp: generation << 4 | closed << 3 | the move (0-7)
@@ -76,6 +90,12 @@ class GridPlanner {
   int flood(const Costmap& costmap, int start, std::size_t steps);
   /// No cost sum of a full search at `scale` could overflow the key (so a proof gives its answer).
   bool sumsFit(const Costmap& costmap, std::uint64_t scale, std::uint64_t key_max) const;
+  /// The last successful search's path from `start` on (into `path`) when it is A*'s answer from
+  /// there: `start` is on it, the target and scale are the same and every cost it read is unchanged.
+  bool reusable(const Costmap& costmap, int start, int goal, std::uint64_t scale, std::uint64_t key_max,
+                std::vector<int>& path) const;
+  /// Keep the successful search just made (its path, the cells it read and their costs).
+  void keepForReuse(const Costmap& costmap, int goal, std::uint64_t scale, std::uint64_t cost, const std::vector<int>& path);
   /// Is cell `i` in the target-side flood of the last search?
   bool flooded(int i) const { return flood_mark_[static_cast<std::size_t>(i)] == generation_; }
   void push(std::uint64_t key);
@@ -93,6 +113,17 @@ class GridPlanner {
   std::vector<std::uint32_t> flood_mark_;  ///< generation_ of the search whose flood reached the cell
   std::vector<int> flood_queue_;
   std::size_t flood_head_{0};
+  // Reuse (see the class comment): the last successful search, the cells it read and their costs.
+  bool reuse_{true};
+  bool reuse_valid_{false};
+  int reuse_goal_{-1};
+  std::uint64_t reuse_scale_{0}, reuse_cost_{0};  ///< its scale and the path's cost (fixed point)
+  std::vector<int> reuse_path_, reuse_cells_;
+  std::vector<float> reuse_costs_;
+  std::vector<int> closed_list_;  ///< cells the current search expanded, the goal excepted
+  std::vector<std::uint32_t> read_mark_;
+  std::uint32_t read_generation_{0};
+  std::size_t reused_{0};
 };
 
 }  // namespace tmrrt::sim
