@@ -67,9 +67,8 @@ void ExplorationSystem::reset() {
   local_budget_.assign(n, 0.);
   frontiers_.clear();
   invalid_.clear();
-  invalid_since_.clear();
-  invalid_life_.clear();
-  invalid_strikes_.clear();
+  lifetimes_ = InvalidLifetimes(config_.pipeline.invalid_ttl, config_.pipeline.invalid_retries,
+                                config_.exploration.invalid_distance);
   last_detections_.clear();
   counters_ = {};
   last_merge_ = -1e300;
@@ -231,44 +230,9 @@ std::vector<Decision> ExplorationSystem::assign(double now) {
   if (termination_.update(now, open) && done_time_ < 0.) done_time_ = now;
   states_ = std::move(input.robots);
   invalid_ = std::move(input.invalid);
-  expireInvalid(now);
+  lifetimes_.update(invalid_, now);
   execute(decisions);
   return decisions;
-}
-
-void ExplorationSystem::expireInvalid(double now) {
-  const double ttl = config_.pipeline.invalid_ttl;
-  const double near = config_.exploration.invalid_distance;
-  // The strategy only appends: give each new entry its life.
-  for (std::size_t i = invalid_since_.size(); i < invalid_.size(); ++i) {
-    invalid_since_.push_back(now);
-    double life = std::numeric_limits<double>::infinity();
-    if (ttl > 0.) {
-      int strikes = 1;
-      bool known = false;
-      for (auto& [spot, count] : invalid_strikes_)
-        if ((spot - invalid_[i]).norm() <= near) {
-          strikes = ++count;
-          known = true;
-          break;
-        }
-      if (!known) invalid_strikes_.emplace_back(invalid_[i], 1);
-      if (strikes <= config_.pipeline.invalid_retries + 1) life = std::ldexp(ttl, strikes - 1);
-    }
-    invalid_life_.push_back(life);
-  }
-  if (ttl <= 0.) return;
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < invalid_.size(); ++i) {
-    if (now - invalid_since_[i] > invalid_life_[i]) continue;
-    invalid_[kept] = invalid_[i];
-    invalid_since_[kept] = invalid_since_[i];
-    invalid_life_[kept] = invalid_life_[i];
-    ++kept;
-  }
-  invalid_.resize(kept);
-  invalid_since_.resize(kept);
-  invalid_life_.resize(kept);
 }
 
 bool ExplorationSystem::frontierAwaitsRetry() const {
@@ -278,7 +242,7 @@ bool ExplorationSystem::frontierAwaitsRetry() const {
   const auto& f = config_.exploration.filter;
   const map2d::Map2D& map = cleanedMap();
   for (std::size_t i = 0; i < invalid_.size(); ++i)
-    if (std::isfinite(invalid_life_[i]) &&
+    if (lifetimes_.expires(i) &&
         informationGain(map, invalid_[i], f.gain_radius) >= f.min_info_gain)
       return true;
   return false;

@@ -10,5 +10,6 @@ tmrrt_add_gtest(test_assigner
     utility_strategy_test.cpp
     termination_test.cpp
     episode_test.cpp
+    invalid_lifetimes_test.cpp
   DEPS tmrrt_assigner
   TIMEOUT 120)

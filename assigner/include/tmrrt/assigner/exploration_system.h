@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 
 #include "tmrrt/assigner/frontier_filter.h"
+#include "tmrrt/assigner/invalid_lifetimes.h"
 #include "tmrrt/assigner/pipeline_config.h"
 #include "tmrrt/assigner/robot_interface.h"
 #include "tmrrt/assigner/strategy.h"
@@ -129,7 +130,6 @@ class ExplorationSystem {
  private:
   void configureStrategy(std::unique_ptr<AssignmentStrategy> strategy);
   void refreshRobots(double now);
-  void expireInvalid(double now);
   /// A frontier is held off only by an invalid entry that will expire (it will be tried again).
   bool frontierAwaitsRetry() const;
   void execute(const std::vector<Decision>& decisions);
@@ -151,11 +151,7 @@ class ExplorationSystem {
   std::vector<const map2d::Map2D*> fed_maps_;  ///< map pointer last handed to the merger
   std::vector<Frontier> frontiers_;
   std::vector<Eigen::Vector2d> invalid_;
-  std::vector<double> invalid_since_;  ///< [s] when each invalid_ entry was added
-  std::vector<double> invalid_life_;   ///< [s] how long each invalid_ entry lives (inf: for good)
-  /// Spots that were invalid, with how often (pipeline.invalid_retries): a spot failing again
-  /// lives twice as long as the last time.
-  std::vector<std::pair<Eigen::Vector2d, int>> invalid_strikes_;
+  InvalidLifetimes lifetimes_;  ///< pipeline.invalid_ttl / invalid_retries of invalid_'s entries
   std::vector<Eigen::Vector2d> last_detections_;
   ExplorationCounters counters_;
   double last_merge_{-1e300};  ///< [s]
