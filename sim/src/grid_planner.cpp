@@ -224,35 +224,52 @@ bool GridPlanner::reusable(const Costmap& cm, int start, int goal, std::uint64_t
   if (!(step < 0x1p62) ||
       static_cast<double>(reuse_cost_) + 2. * step + 3. * static_cast<double>(scale) >= 0.5 * static_cast<double>(key_max))
     return false;
-  const float* const cost = cm.planCosts();
-  for (std::size_t k = 0; k < reuse_cells_.size(); ++k)
-    if (cost[reuse_cells_[k]] != reuse_costs_[k]) return false;
+  const int w = cm.planWidth(), h = cm.planHeight();
+  const float* const costs = cm.planCosts();
+  const float* old = reuse_costs_.data();
+  for (const int e : reuse_closed_) {
+    if (e >= 0) {
+      bool same = true;
+      for (int r = -1; r <= 1; ++r) {
+        const float* const row = costs + e + r * w;
+        same &= (old[0] == row[-1]) & (old[1] == row[0]) & (old[2] == row[1]);
+        old += 3;
+      }
+      if (!same) return false;
+      continue;
+    }
+    const int c = ~e, cx = c % w, cy = c / w;
+    for (int y = cy - 1; y <= cy + 1; ++y)
+      for (int x = cx - 1; x <= cx + 1; ++x, ++old)
+        if (x >= 0 && y >= 0 && x < w && y < h && costs[y * w + x] != *old) return false;
+  }
   path.assign(at, reuse_path_.end());
   return true;
 }
 
 void GridPlanner::keepForReuse(const Costmap& cm, int goal, std::uint64_t scale, std::uint64_t cost,
                                const std::vector<int>& path) {
-  // The costs the search read: every neighbour of a cell it expanded (the moves and their corners).
+  // The costs the search read: the 3 x 3 cells around each cell it expanded (its moves and their
+  // corners), kept per expanded cell (overlaps and all: cheaper than marking them off).
   const int w = cm.planWidth(), h = cm.planHeight();
   const float* const costs = cm.planCosts();
-  if (read_mark_.size() != nodes_.size() || read_generation_ == ~0u) {
-    read_mark_.assign(nodes_.size(), 0u);
-    read_generation_ = 0;
-  }
-  ++read_generation_;
-  reuse_cells_.clear();
-  reuse_costs_.clear();
-  for (const int c : closed_list_) {
-    const int cx = c % w, cy = c / w;
-    for (int y = std::max(0, cy - 1); y <= std::min(h - 1, cy + 1); ++y)
-      for (int x = std::max(0, cx - 1); x <= std::min(w - 1, cx + 1); ++x) {
-        const auto i = static_cast<std::size_t>(y) * w + x;
-        if (read_mark_[i] == read_generation_) continue;
-        read_mark_[i] = read_generation_;
-        reuse_cells_.push_back(static_cast<int>(i));
-        reuse_costs_.push_back(costs[i]);
+  reuse_closed_.swap(closed_list_);
+  reuse_costs_.resize(9 * reuse_closed_.size());
+  float* out = reuse_costs_.data();
+  for (const int e : reuse_closed_) {
+    if (e >= 0) {  // an interior cell
+      for (int r = -1; r <= 1; ++r) {
+        const float* const row = costs + e + r * w;
+        out[0] = row[-1];
+        out[1] = row[0];
+        out[2] = row[1];
+        out += 3;
       }
+      continue;
+    }
+    const int c = ~e, cx = c % w, cy = c / w;
+    for (int y = cy - 1; y <= cy + 1; ++y)
+      for (int x = cx - 1; x <= cx + 1; ++x) *out++ = (x < 0 || y < 0 || x >= w || y >= h) ? 0.f : costs[y * w + x];
   }
   reuse_path_ = path;
   reuse_goal_ = goal;
@@ -364,7 +381,6 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
       if (reuse_) keepForReuse(cm, goal, scale, cs.g, path);
       return 1;
     }
-    if (reuse_) closed_list_.push_back(ci);
     if (expanded_ >= next_proof) {
       next_proof = expanded_ + 64;
       const int fl = flood(cm, start, (expanded_ - kProofStart) / kProofRatio + 1);
@@ -380,7 +396,9 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
     }
     const int cx = ci % w, cy = ci / w;
     const std::uint64_t gc = cs.g;
-    if (cx > 0 && cy > 0 && cx < w - 1 && cy < h - 1) {
+    const bool interior = cx > 0 && cy > 0 && cx < w - 1 && cy < h - 1;
+    if (reuse_) closed_list_.push_back(interior ? ci : ~ci);  // border cells marked (negative)
+    if (interior) {
       // Interior cell: every neighbour is on the grid.
       const float c0 = cost[ci + 1], c1 = cost[ci - 1], c2 = cost[ci + w], c3 = cost[ci - w];
       const bool l0 = c0 >= Costmap::kLethal, l1 = c1 >= Costmap::kLethal, l2 = c2 >= Costmap::kLethal,

@@ -118,11 +118,12 @@ class GridPlanner {
   bool reuse_valid_{false};
   int reuse_goal_{-1};
   std::uint64_t reuse_scale_{0}, reuse_cost_{0};  ///< its scale and the path's cost (fixed point)
-  std::vector<int> reuse_path_, reuse_cells_;
-  std::vector<float> reuse_costs_;
-  std::vector<int> closed_list_;  ///< cells the current search expanded, the goal excepted
-  std::vector<std::uint32_t> read_mark_;
-  std::uint32_t read_generation_{0};
+  std::vector<int> reuse_path_;
+  std::vector<int> reuse_closed_;  ///< the cells it expanded (as closed_list_)
+  std::vector<float> reuse_costs_;  ///< the costs of the 3 x 3 cells around each of them
+  /// Cells the current search expanded, the goal excepted: interior cells as they are, cells on
+  /// the grid's border as ~index.
+  std::vector<int> closed_list_;
   std::size_t reused_{0};
 };
 
