@@ -215,7 +215,8 @@ bool GridPlanner::sumsFit(const Costmap& cm, std::uint64_t scale, std::uint64_t 
 
 bool GridPlanner::reusable(const Costmap& cm, int start, int goal, std::uint64_t scale, std::uint64_t key_max,
                            std::vector<int>& path) const {
-  if (goal != reuse_goal_ || scale != reuse_scale_) return false;
+  if (goal != reuse_goal_ || scale != reuse_scale_ || cm.planWidth() != reuse_w_ || cm.planHeight() != reuse_h_)
+    return false;
   const auto at = std::find(reuse_path_.begin(), reuse_path_.end(), start);
   if (at == reuse_path_.end()) return false;
   // The search from `start` pushes keys of at most the path's cost plus one step and one
@@ -275,6 +276,8 @@ void GridPlanner::keepForReuse(const Costmap& cm, int goal, std::uint64_t scale,
   reuse_goal_ = goal;
   reuse_scale_ = scale;
   reuse_cost_ = cost;
+  reuse_w_ = w;
+  reuse_h_ = h;
   reuse_valid_ = true;
 }
 

@@ -117,6 +117,7 @@ class GridPlanner {
   bool reuse_{true};
   bool reuse_valid_{false};
   int reuse_goal_{-1};
+  int reuse_w_{0}, reuse_h_{0};  ///< its planning grid's size
   std::uint64_t reuse_scale_{0}, reuse_cost_{0};  ///< its scale and the path's cost (fixed point)
   std::vector<int> reuse_path_;
   std::vector<int> reuse_closed_;  ///< the cells it expanded (as closed_list_)
