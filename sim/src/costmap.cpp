@@ -94,6 +94,8 @@ void Costmap::refresh() {
   bool changed = false;
   for (int p : pdirty_list_) {
     const int px = p % pw_, py = p / pw_;
+    // A map change under the discs of the kept temporary obstacles: compute them again.
+    if (px >= temp_x0_ && px <= temp_x1_ && py >= temp_y0_ && py <= temp_y1_) temp_valid_ = false;
     float best = kLethal;
     for (int y = py * k_; y < std::min(h, (py + 1) * k_); ++y)
       for (int x = px * k_; x < std::min(w, (px + 1) * k_); ++x) {
@@ -146,6 +148,21 @@ void Costmap::pushTemporaryObstacles(const std::vector<Eigen::Vector2d>& centres
   const double caution_r = radius + caution_radius_, caution2 = caution_r * caution_r;
   const float unknown_extra = static_cast<float>(nav_.unknown_cost);
   const float caution_extra = static_cast<float>(nav_.caution_cost);
+  if (temp_valid_ && radius == temp_radius_ && centres == temp_centres_) {
+    // The same discs on the same map cells: the raised costs computed last time.
+    for (const auto& [p, best] : temp_best_) {
+      float& cost = pcost_[static_cast<std::size_t>(p)];
+      if (cost >= kLethal || best <= cost) continue;
+      temporary_.emplace_back(p, cost);
+      cost = best;
+    }
+    if (!temporary_.empty()) ++version_;
+    return;
+  }
+  temp_best_.clear();
+  temp_x0_ = pw_;
+  temp_y0_ = ph_;
+  temp_x1_ = temp_y1_ = -1;
   std::vector<int> cells;  // planning cells near any centre
   for (const Eigen::Vector2d& c : centres) {
     const int x0 = std::max(0, static_cast<int>(std::floor((c.x() - caution_r - info_.origin_x) / pres)));
@@ -154,12 +171,16 @@ void Costmap::pushTemporaryObstacles(const std::vector<Eigen::Vector2d>& centres
     const int y1 = std::min(ph_ - 1, static_cast<int>(std::floor((c.y() + caution_r - info_.origin_y) / pres)));
     for (int py = y0; py <= y1; ++py)
       for (int px = x0; px <= x1; ++px) cells.push_back(py * pw_ + px);
+    temp_x0_ = std::min(temp_x0_, x0);
+    temp_y0_ = std::min(temp_y0_, y0);
+    temp_x1_ = std::max(temp_x1_, x1);
+    temp_y1_ = std::max(temp_y1_, y1);
   }
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   for (const int p : cells) {
     float& cost = pcost_[static_cast<std::size_t>(p)];
-    if (cost >= kLethal) continue;
+    if (cost >= kLethal) continue;  // lethal on the map (a change to that would be a map change)
     const int px = p % pw_, py = p / pw_;
     float best = kLethal;
     for (int y = py * k_; y < std::min(info_.height, (py + 1) * k_); ++y)
@@ -179,10 +200,14 @@ void Costmap::pushTemporaryObstacles(const std::vector<Eigen::Vector2d>& centres
         if (state_[i] == static_cast<std::int8_t>(Cell::Unknown)) cell += unknown_extra;
         best = std::min(best, cell);
       }
+    temp_best_.emplace_back(p, best);
     if (best <= cost) continue;
     temporary_.emplace_back(p, cost);
     cost = best;
   }
+  temp_centres_ = centres;
+  temp_radius_ = radius;
+  temp_valid_ = true;
   if (!temporary_.empty()) ++version_;
 }
 

@@ -219,3 +219,33 @@ TEST(GridPlanner, RobotsFollowingTheirPathsGetThePlainSearchsPaths) {
   }
   EXPECT_GT(reused, plans / 10);  // the reuse did work in this test
 }
+
+TEST(Costmap, TemporaryObstaclesPushedAgainFollowTheMap) {
+  // The raised costs of a disc are kept between pushes of the same discs; a map change under a
+  // disc (a free cell in its caution band becoming unknown) must show in the next push.
+  Grid g(60, 60);
+  Costmap cm = g.costmap();
+  const std::vector<Eigen::Vector2d> robots = {{3.0, 3.0}};
+  const int band = 30 * 60 + 34;  // 0.45 m from the centre: beyond 0.3 + 0.04, within 0.3 + 0.25
+  ASSERT_EQ(cm.planCost(band), 1.f);
+  cm.pushTemporaryObstacles(robots, 0.3);
+  const float raised = cm.planCost(band);
+  const std::vector<float> first(cm.planCosts(), cm.planCosts() + 60 * 60);
+  cm.popTemporaryObstacles();
+  EXPECT_EQ(cm.planCost(band), 1.f);
+  cm.pushTemporaryObstacles(robots, 0.3);
+  EXPECT_EQ(std::vector<float>(cm.planCosts(), cm.planCosts() + 60 * 60), first);
+  cm.popTemporaryObstacles();
+  EXPECT_EQ(raised, 1.f + 4.f);  // the caution extra
+  cm.apply({{band, Cell::Free, Cell::Unknown}});
+  cm.refresh();
+  EXPECT_EQ(cm.planCost(band), 2.f);
+  cm.pushTemporaryObstacles(robots, 0.3);
+  EXPECT_EQ(cm.planCost(band), 1.f + 4.f + 1.f);  // caution and unknown
+  cm.popTemporaryObstacles();
+  // Another disc: computed for it.
+  cm.pushTemporaryObstacles({{3.3, 3.0}}, 0.3);
+  EXPECT_GE(cm.planCost(band), Costmap::kLethal);
+  cm.popTemporaryObstacles();
+  EXPECT_EQ(cm.planCost(band), 2.f);
+}

@@ -79,6 +79,14 @@ class Costmap {
   double lethal_radius_{0.}, caution_radius_{0.};  ///< inflation radii [m]
   std::vector<std::pair<int, float>> temporary_;  ///< planning cells pushTemporaryObstacles raised, old costs
   std::vector<std::pair<int, float>> escape_;  ///< planning cells openEscape changed, old costs
+  // The last pushTemporaryObstacles' discs and the raised cost it computed per planning cell
+  // (those not lethal on the map), valid until refresh() sees a map change in their bounding box
+  // [planning cells]: the next push of the same discs reuses them.
+  std::vector<Eigen::Vector2d> temp_centres_;
+  double temp_radius_{-1.};
+  std::vector<std::pair<int, float>> temp_best_;
+  bool temp_valid_{false};
+  int temp_x0_{0}, temp_y0_{0}, temp_x1_{-1}, temp_y1_{-1};
   std::vector<std::uint8_t> pdirty_;
   std::vector<int> pdirty_list_;
   std::uint64_t version_{0};
