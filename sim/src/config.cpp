@@ -99,6 +99,8 @@ void SimConfig::validate() const {
                                        "so that the coarse planning grid stays collision-free");
   positive("navigator.planner_frequency", navigator.planner_frequency);
   nonNegative("navigator.planner_patience", navigator.planner_patience);
+  if (navigator.recovery_behaviors < 0 || navigator.recovery_behaviors > 2)
+    fail("navigator.recovery_behaviors", "must be in [0, 2]");
   positive("navigator.goal_tolerance", navigator.goal_tolerance);
   positive("navigator.progress_timeout", navigator.progress_timeout);
   positive("navigator.progress_distance", navigator.progress_distance);
@@ -180,6 +182,7 @@ SimConfig parseConfig(const YAML::Node& node) {
     s.get("plan_downsample", n.plan_downsample);
     s.get("planner_frequency", n.planner_frequency);
     s.get("planner_patience", n.planner_patience);
+    s.get("recovery_behaviors", n.recovery_behaviors);
     s.get("goal_tolerance", n.goal_tolerance);
     s.get("progress_timeout", n.progress_timeout);
     s.get("progress_distance", n.progress_distance);

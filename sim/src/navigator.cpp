@@ -39,6 +39,7 @@ void Navigator::setGoal(const Pose2D& goal, double now) {
   goal_ = goal;
   substitute_ = -1;
   robots_cleared_ = false;
+  recoveries_ = 0;
   path_.clear();
   path_cells_.clear();
   have_path_ = false;
@@ -135,6 +136,16 @@ bool Navigator::replan(const Pose2D& pose) {
   return true;
 }
 
+void Navigator::recover(const Eigen::Vector2d& position, int step) {
+  // robots_ holds the robots in sight first, then the remembered ones.
+  constexpr double kConservativeResetDistance = 3.;  // [m], move_base's default reset_distance
+  std::vector<Eigen::Vector2d> kept(robots_.begin(), robots_.begin() + robots_seen_);
+  if (step == 0)
+    for (std::size_t i = robots_seen_; i < robots_.size(); ++i)
+      if ((robots_[i] - position).norm() <= kConservativeResetDistance) kept.push_back(robots_[i]);
+  robots_ = std::move(kept);
+}
+
 void Navigator::checkPathBlocked() {
   if (status_ != GoalStatus::Active || !have_path_) return;
   costmap_.refresh();
@@ -167,7 +178,9 @@ Twist Navigator::update(const Pose2D& pose, double now) {
   if ((p - progress_pos_).norm() >= nav_.progress_distance) {
     progress_pos_ = p;
     progress_time_ = now;
-  } else if (now - progress_time_ >= nav_.progress_timeout) {
+  } else if (have_path_ && now - progress_time_ >= nav_.progress_timeout) {
+    // Only while following a path (move_base's oscillation check runs in its controlling state):
+    // while no plan is found, the planner's patience and the recoveries decide.
     finish(GoalStatus::Aborted, now, AbortCause::NoProgress);
     return {};
   }
@@ -179,8 +192,13 @@ Twist Navigator::update(const Pose2D& pose, double now) {
     } else {
       if (fail_since_ < 0.) fail_since_ = now;
       if (now - fail_since_ >= nav_.planner_patience) {
-        finish(GoalStatus::Aborted, now, AbortCause::NoPlan);
-        return {};
+        if (recoveries_ >= nav_.recovery_behaviors) {
+          finish(GoalStatus::Aborted, now, AbortCause::NoPlan);
+          return {};
+        }
+        recover({pose.x, pose.y}, recoveries_++);
+        fail_since_ = now;
+        replan_now_ = true;
       }
     }
   }

@@ -65,8 +65,9 @@ TEST(Navigator, AbortsAGoalInsideAWall) {
   io.sendGoal(0, {1.75, -0.5, 0.});  // world (3.25, 1.0): inside the block, seen from the start
   const auto status = runUntilDone(sim, 60.);
   EXPECT_EQ(status, GoalStatus::Aborted);
-  // After planner_patience (5 s) of failed plans, without moving.
-  EXPECT_NEAR(io.goalStatus(0).stamp, sim.config().navigator.planner_patience, 0.2);
+  // After planner_patience (5 s) of failed plans, and another after each recovery, without moving.
+  const auto& nav = sim.config().navigator;
+  EXPECT_NEAR(io.goalStatus(0).stamp, nav.planner_patience * (1 + nav.recovery_behaviors), 0.2);
   EXPECT_LT(sim.robot(0).distance, 0.05);
 }
 

@@ -104,3 +104,40 @@ TEST(Navigator, TakesTheWayRoundARobotParkedInACorridorOnceOutOfSight) {
   EXPECT_EQ(io.goalStatus(0).status, GoalStatus::Succeeded) << "at " << t << " s";
   EXPECT_GT(sim.robot(0).distance, 10.);  // the way round
 }
+
+// move_base's recoveries before an abort: a robot standing in the only corridor, in sight, blocks
+// every plan; it leaves after 8 s. With navigator.recovery_behaviors 2 (conservative and
+// aggressive reset, each followed by another planner_patience) the other robot is still waiting
+// and gets through; with 0 it aborts after the first planner_patience (5 s).
+
+TEST(Navigator, WaitsThroughItsRecoveriesForARobotInTheOnlyCorridor) {
+  for (int recoveries : {2, 0}) {
+    SCOPED_TRACE("recovery_behaviors " + std::to_string(recoveries));
+    test::Builder b(200, 80);
+    b.room(10, 10, 70, 70)      // room A: x in [0.5, 3.5), y in [0.5, 3.5)
+        .room(130, 10, 190, 70)  // room B: x in [6.5, 9.5)
+        .room(70, 30, 130, 50);  // the only corridor, 1 m wide, y in [1.5, 2.5)
+    SimConfig c;
+    c.navigator.recovery_behaviors = recoveries;
+    c.starts = {{2.0, 2.0, 0.}, {5.0, 2.0, M_PI}};
+    Simulation sim(b.world(), c);
+    sim.faults(1).stopped = true;
+    auto& io = sim.interface();
+    io.sendGoal(0, {5.5, -1.0, 0.});  // map frame: world (7.5, 1.0), in room B
+    bool released = false;
+    while (sim.time() < 120. && tmrrt::assigner::isBusy(io.goalStatus(0).status)) {
+      if (!released && sim.time() >= 8.) {
+        released = true;
+        sim.faults(1).stopped = false;
+        io.sendGoal(1, {-4.0, -1.2, 0.});  // robot 1's frame: world (9.0, 3.2), out of the way
+      }
+      sim.step();
+    }
+    if (recoveries > 0) {
+      EXPECT_EQ(io.goalStatus(0).status, GoalStatus::Succeeded) << "at " << sim.time() << " s";
+    } else {
+      EXPECT_EQ(io.goalStatus(0).status, GoalStatus::Aborted);
+      EXPECT_LT(sim.time(), 8.);
+    }
+  }
+}

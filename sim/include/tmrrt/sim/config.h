@@ -55,7 +55,14 @@ struct NavigatorParams {
   double unknown_cost{1.};        ///< extra cost per unknown cell (allow_unknown)
   int plan_downsample{2};         ///< planning grid cell = downsample x mapping cells
   double planner_frequency{1.};   ///< replanning rate [Hz]
-  double planner_patience{5.};    ///< abort after failing to plan for this long [s]
+  double planner_patience{5.};    ///< failing to plan for this long starts a recovery [s]
+  /// Recoveries per goal before it is aborted, each followed by another planner_patience (move_base's
+  /// defaults conservative_reset and aggressive_reset; its rotations add nothing for a 360 degree
+  /// LiDAR): the first forgets the remembered robots farther than 3 m, the second every
+  /// remembered robot out of sight. 0 = abort after the first planner_patience. Counted per goal,
+  /// not reset by a plan found in between: a goal whose plan comes and goes (robots near it seen,
+  /// forgotten and seen again) must still end.
+  int recovery_behaviors{2};
   double goal_tolerance{0.3};     ///< xy goal tolerance [m]
   /// A goal that cannot be planned to is replaced by the reachable cell nearest to it within this
   /// distance [m] (navfn / global_planner default_tolerance; 0 = the goal or nothing).

@@ -73,6 +73,9 @@ class Navigator {
  private:
   void finish(GoalStatus s, double now, AbortCause cause = AbortCause::None);
   bool replan(const Pose2D& pose);
+  /// Recovery `step` of recovery_behaviors at `position` [m, map frame]: 0 forgets the remembered
+  /// robots farther than 3 m, 1 every remembered robot out of sight.
+  void recover(const Eigen::Vector2d& position, int step);
   Twist follow(const Pose2D& pose);
 
   NavigatorParams nav_;
@@ -97,6 +100,7 @@ class Navigator {
   bool replan_now_{false};
   double next_plan_{0.};
   double fail_since_{-1.};
+  int recoveries_{0};  ///< recoveries run for this goal (recovery_behaviors)
   std::uint64_t failed_version_{~0ull};  ///< costmap version of the last failed plan
   int failed_start_{-1};                 ///< its start cell
   Eigen::Vector2d progress_pos_{0., 0.};
