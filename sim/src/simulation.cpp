@@ -98,19 +98,12 @@ Twist Simulation::slideAlongContact(const SimRobot& r, const Twist& cmd, double 
 
 std::vector<Eigen::Vector2d> Simulation::visibleRobots(const SimRobot& r) const {
   std::vector<Eigen::Vector2d> out;
-  const auto& info = world_->info();
-  const double res = info.resolution;
   const Pose2D me = r.believed();
   const double c = std::cos(me.yaw - r.truth.yaw), s = std::sin(me.yaw - r.truth.yaw);
   for (const auto& o : robots_) {
     if (o.get() == &r) continue;
     const double dx = o->truth.x - r.truth.x, dy = o->truth.y - r.truth.y;
-    const double d = std::hypot(dx, dy);
-    if (d > config_.lidar.range_max + config_.robot.radius || d < 1e-9) continue;
-    // In sight when the wall along the line of centres is farther than the robot's near side.
-    const double t = castRay(*world_, (r.truth.x - info.origin_x) / res, (r.truth.y - info.origin_y) / res,
-                             dx / d, dy / d, (d - config_.robot.radius) / res);
-    if (std::isfinite(t)) continue;
+    if (std::hypot(dx, dy) < 1e-9 || !seesOffset(r, dx, dy)) continue;
     // Where this robot believes it is: the offset seen from its true pose, turned into its map frame.
     out.emplace_back(me.x + c * dx - s * dy, me.y + s * dx + c * dy);
   }
@@ -122,10 +115,14 @@ bool Simulation::inSight(const SimRobot& r, const Eigen::Vector2d& q) const {
   const Pose2D me = r.believed();
   const double c = std::cos(r.truth.yaw - me.yaw), s = std::sin(r.truth.yaw - me.yaw);
   const double qx = q.x() - me.x, qy = q.y() - me.y;
-  const double dx = c * qx - s * qy, dy = s * qx + c * qy;
+  return seesOffset(r, c * qx - s * qy, s * qx + c * qy);
+}
+
+bool Simulation::seesOffset(const SimRobot& r, double dx, double dy) const {
   const double d = std::hypot(dx, dy);
   if (d > config_.lidar.range_max + config_.robot.radius) return false;
   if (d < 1e-9) return true;
+  // In sight when the wall along the line of centres is farther than the other robot's near side.
   const auto& info = world_->info();
   const double res = info.resolution;
   return !std::isfinite(castRay(*world_, (r.truth.x - info.origin_x) / res, (r.truth.y - info.origin_y) / res,

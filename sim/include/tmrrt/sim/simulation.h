@@ -104,6 +104,9 @@ class Simulation {
   std::vector<Eigen::Vector2d> visibleRobots(const SimRobot& r) const;
   /// Is map-frame point q (robot r's frame) within r's LiDAR range and line of sight now?
   bool inSight(const SimRobot& r, const Eigen::Vector2d& q) const;
+  /// The same for a world-frame offset (dx, dy) [m] from r's true pose: within LiDAR range (plus a
+  /// robot radius) and no wall on the line before a robot's near side at that offset.
+  bool seesOffset(const SimRobot& r, double dx, double dy) const;
   /// The velocity of robot `r` whose commanded step `cmd` would touch a wall: turn towards the
   /// wall's tangent (slightly away from it) and go on along it.
   Twist slideAlongContact(const SimRobot& r, const Twist& cmd, double dt) const;
