@@ -66,6 +66,8 @@ const Metric kMetrics[] = {
                   : r.metrics.total_distance / static_cast<double>(r.metrics.distance.size());
      }},
     {"coverage", "coverage", "", [](const EpisodeResult& r) { return r.metrics.coverage; }},
+    {"seen_coverage", "  of every cell seen", "",
+     [](const EpisodeResult& r) { return r.metrics.seen_coverage; }},
     {"overlap", "overlap", "", [](const EpisodeResult& r) { return r.metrics.overlap; }},
     {"goals", "goals sent", "", [](const EpisodeResult& r) { return static_cast<double>(r.goals); }},
     {"aborted", "goals aborted", "",
@@ -83,7 +85,7 @@ const Metric kMetrics[] = {
 
 /// The table's rows, by summary.json key.
 const char* const kTableOrder[] = {"t90_s",    "t99_s",   "done_s", "t99_over_bound",
-                                   "distance_per_robot_m", "total_distance_m", "coverage",
+                                   "distance_per_robot_m", "total_distance_m", "coverage", "seen_coverage",
                                    "overlap",  "goals",   "aborted", "aborted_no_plan",
                                    "aborted_no_progress", "timeouts"};
 
@@ -149,7 +151,7 @@ std::string summaryJson(const BatchInfo& info, const std::vector<EpisodeResult>&
       << ", \"end_s\": " << num(m.time) << ", \"distance_m\": [";
     for (std::size_t i = 0; i < m.distance.size(); ++i) o << (i ? ", " : "") << num(m.distance[i]);
     o << "], \"total_distance_m\": " << num(m.total_distance) << ", \"coverage\": " << num(m.coverage)
-      << ", \"overlap\": " << num(m.overlap) << ", \"goals\": " << r.goals
+      << ", \"seen_coverage\": " << num(m.seen_coverage) << ", \"overlap\": " << num(m.overlap) << ", \"goals\": " << r.goals
       << ", \"aborted\": " << r.aborted
       << ", \"aborted_no_plan\": " << m.goals_aborted_no_plan
       << ", \"aborted_no_progress\": " << m.goals_aborted_no_progress

@@ -120,6 +120,7 @@ void SimConfig::validate() const {
   positive("metrics_rate", metrics_rate);
   positive("time_cap", time_cap);
   positive("observable_stride", observable_stride);
+  nonNegative("observable_opening", observable_opening);
 }
 
 SimConfig parseConfig(const YAML::Node& node) {
@@ -210,6 +211,8 @@ SimConfig parseConfig(const YAML::Node& node) {
   root.get("time_cap", c.time_cap);
   root.get("seed", c.seed);
   root.get("observable_stride", c.observable_stride);
+  root.get("observable_robust_views", c.observable_robust_views);
+  root.get("observable_opening", c.observable_opening);
   root.get("cache_dir", c.cache_dir);
   root.refuseUnknown();
   c.validate();

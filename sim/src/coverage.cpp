@@ -11,7 +11,10 @@ CoverageTracker::CoverageTracker(const World& world, const Observability& obs, c
   for (std::size_t i = 0; i < obs.observable.size(); ++i)
     if (obs.observable[i]) cells_.push_back(static_cast<int>(i));
   total_ = cells_.size();
-  count_.assign(total_, 0);
+  for (std::size_t i = 0; i < obs.seen.size(); ++i)
+    if (obs.seen[i] && !obs.observable[i]) cells_.push_back(static_cast<int>(i));
+  seen_total_ = cells_.size();
+  count_.assign(seen_total_, 0);
   robot_covered_.assign(starts.size(), 0);
   lookup_.resize(starts.size());
   const int w = world.width();
@@ -19,9 +22,9 @@ CoverageTracker::CoverageTracker(const World& world, const Observability& obs, c
     const auto& g = maps[r];
     auto& lk = lookup_[r];
     lk.head.assign(static_cast<std::size_t>(g.width) * g.height, -1);
-    lk.next.assign(total_, -1);
+    lk.next.assign(seen_total_, -1);
     const Pose2D inv = inverse(starts[r]);
-    for (std::size_t k = 0; k < total_; ++k) {
+    for (std::size_t k = 0; k < seen_total_; ++k) {
       const auto c = world.truth().cellToWorld(cells_[k] % w, cells_[k] / w);
       const Pose2D p = compose(inv, {c.x(), c.y(), 0.});
       const double fx = std::floor((p.x - g.origin_x) / g.resolution), fy = std::floor((p.y - g.origin_y) / g.resolution);
@@ -40,12 +43,19 @@ void CoverageTracker::apply(std::size_t r, const std::vector<CellChange>& change
     if (was == is) continue;
     for (int k = lk.head[static_cast<std::size_t>(ch.index)]; k >= 0; k = lk.next[static_cast<std::size_t>(k)]) {
       auto& c = count_[static_cast<std::size_t>(k)];
+      const bool observable = static_cast<std::size_t>(k) < total_;
       if (is) {
-        if (c++ == 0) ++covered_;
-        ++robot_covered_[r];
+        if (c++ == 0) {
+          ++seen_covered_;
+          if (observable) ++covered_;
+        }
+        if (observable) ++robot_covered_[r];
       } else {
-        if (--c == 0) --covered_;
-        --robot_covered_[r];
+        if (--c == 0) {
+          --seen_covered_;
+          if (observable) --covered_;
+        }
+        if (observable) --robot_covered_[r];
       }
     }
   }

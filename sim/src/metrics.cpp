@@ -19,7 +19,8 @@ std::string list(const std::vector<double>& v) {
 
 std::string EpisodeMetrics::toJson(bool with_curve) const {
   std::ostringstream o;
-  o << "{\"time\": " << num(time) << ", \"coverage\": " << num(coverage) << ", \"t90\": " << num(t90)
+  o << "{\"time\": " << num(time) << ", \"coverage\": " << num(coverage)
+    << ", \"seen_coverage\": " << num(seen_coverage) << ", \"t90\": " << num(t90)
     << ", \"t99\": " << num(t99) << ", \"done_time\": " << num(done_time)
     << ", \"robot_coverage\": " << list(robot_coverage) << ", \"distance\": " << list(distance)
     << ", \"total_distance\": " << num(total_distance) << ", \"overlap\": " << num(overlap)
@@ -30,6 +31,7 @@ std::string EpisodeMetrics::toJson(bool with_curve) const {
     << ", \"goals_rejected\": " << goals_rejected
     << ", \"goals_preempted\": " << goals_preempted << ", \"goals_timed_out\": " << goals_timed_out
     << ", \"stuck\": " << (stuck ? "true" : "false") << ", \"observable_cells\": " << observable_cells
+    << ", \"seen_cells\": " << seen_cells
     << ", \"lower_bound\": " << num(lower_bound) << ", \"t99_over_bound\": " << num(t99_over_bound);
   if (with_curve) {
     o << ", \"coverage_curve\": [";

@@ -167,8 +167,13 @@ Twist Navigator::update(const Pose2D& pose, double now) {
     failed_version_ = ~0ull;
     progress_pos_ = {pose.x, pose.y};
     progress_time_ = now;
+    progress_stamp_ = now;
   }
   if (status_ != GoalStatus::Active) return {};
+  // The progress clock runs only while a path is followed (move_base checks oscillation in its
+  // controlling state only): time without a path since the last update does not count.
+  if (!have_path_) progress_time_ += now - progress_stamp_;
+  progress_stamp_ = now;
   const Eigen::Vector2d p(pose.x, pose.y);
   if ((p - Eigen::Vector2d(goal_.x, goal_.y)).norm() <= nav_.goal_tolerance ||
       (have_path_ && (p - target_).norm() <= nav_.goal_tolerance)) {

@@ -9,14 +9,16 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
+
 #include "tmrrt/sim/grid_ray.h"
 
 namespace tmrrt::sim {
 namespace {
 
 // 1: dense rays (half a cell at full range). 2: the LiDAR's own beams at several yaw offsets,
-// range_min, beam count in the key.
-constexpr std::uint32_t kCacheVersion = 2;
+// range_min, beam count in the key. 3: the seen set, robust views and opening.
+constexpr std::uint32_t kCacheVersion = 3;
 
 std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -24,15 +26,18 @@ std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
   return h;
 }
 
-std::uint64_t cacheKey(const World& world, const std::vector<Pose2D>& starts, double radius, const LidarParams& lidar,
-                       double stride) {
+std::uint64_t cacheKey(const World& world, const std::vector<Pose2D>& starts, const LidarParams& lidar,
+                       const ObservabilityOptions& opt) {
+  const double radius = opt.robot_radius + opt.reach_margin, stride = opt.stride;
   const double range = lidar.range_max, range_min = lidar.range_min;
   std::uint64_t h = 1469598103934665603ull;
   h = fnv(h, &kCacheVersion, sizeof kCacheVersion);
   const auto& r = world.truth().raster();
   h = fnv(h, r.data(), r.size());
   const auto& i = world.info();
-  for (double v : {i.resolution, i.origin_x, i.origin_y, radius, range, range_min, stride}) h = fnv(h, &v, sizeof v);
+  const double robust = opt.robust_views ? 1. : 0.;
+  for (double v : {i.resolution, i.origin_x, i.origin_y, radius, range, range_min, stride, robust, opt.opening})
+    h = fnv(h, &v, sizeof v);
   const int wh[3] = {i.width, i.height, lidar.beams};
   h = fnv(h, wh, sizeof wh);
   for (const auto& s : starts)
@@ -47,8 +52,10 @@ bool readCache(const std::string& file, std::size_t n, Observability& o) {
   f.read(reinterpret_cast<char*>(&cells), sizeof cells);
   if (!f || cells != n) return false;
   o.observable.resize(n);
+  o.seen.resize(n);
   o.reach_distance.resize(n);
   f.read(reinterpret_cast<char*>(o.observable.data()), static_cast<std::streamsize>(n));
+  f.read(reinterpret_cast<char*>(o.seen.data()), static_cast<std::streamsize>(n));
   f.read(reinterpret_cast<char*>(o.reach_distance.data()), static_cast<std::streamsize>(n * sizeof(float)));
   return static_cast<bool>(f);
 }
@@ -62,6 +69,7 @@ void writeCache(const std::string& file, const Observability& o) {
   const std::uint64_t cells = o.observable.size();
   f.write(reinterpret_cast<const char*>(&cells), sizeof cells);
   f.write(reinterpret_cast<const char*>(o.observable.data()), static_cast<std::streamsize>(cells));
+  f.write(reinterpret_cast<const char*>(o.seen.data()), static_cast<std::streamsize>(cells));
   f.write(reinterpret_cast<const char*>(o.reach_distance.data()), static_cast<std::streamsize>(cells * sizeof(float)));
   f.close();
   std::filesystem::rename(tmp, file, ec);
@@ -69,11 +77,30 @@ void writeCache(const std::string& file, const Observability& o) {
 
 void finalise(Observability& o) {
   o.count = 0;
+  o.seen_count = 0;
   o.max_reach_distance = 0.;
-  for (std::size_t i = 0; i < o.observable.size(); ++i)
+  for (std::size_t i = 0; i < o.observable.size(); ++i) {
+    o.seen_count += o.seen[i] ? 1u : 0u;
     if (o.observable[i]) {
       ++o.count;
       o.max_reach_distance = std::max(o.max_reach_distance, static_cast<double>(o.reach_distance[i]));
+    }
+  }
+}
+
+// The opening of the pipeline's cleanup (octomap_merge/cleanup.h: 3 x 3 ellipse, cells outside
+// the map count as not free) on the observable mask; removed cells lose their reach distance.
+void openObservable(Observability& o, int w, int h, int iterations) {
+  if (iterations <= 0) return;
+  cv::Mat mask(h, w, CV_8U, o.observable.data());
+  cv::Mat opened;
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(3, 3));
+  cv::erode(mask, opened, kernel, cv::Point(-1, -1), iterations, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::dilate(opened, opened, kernel, cv::Point(-1, -1), iterations, cv::BORDER_CONSTANT, cv::Scalar(0));
+  for (std::size_t i = 0; i < o.observable.size(); ++i)
+    if (o.observable[i] && !opened.data[i]) {
+      o.observable[i] = 0;
+      o.reach_distance[i] = std::numeric_limits<float>::infinity();
     }
 }
 
@@ -94,8 +121,24 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
 Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, double radius,
                                    const LidarParams& lidar, double stride, const std::string& cache_dir,
                                    double reach_margin) {
-  if (!std::isfinite(reach_margin) || reach_margin < 0.)
-    throw std::invalid_argument("observability: reach_margin must be finite and >= 0");
+  ObservabilityOptions opt;
+  opt.robot_radius = radius;
+  opt.reach_margin = reach_margin;
+  opt.stride = stride;
+  opt.cache_dir = cache_dir;
+  return computeObservability(world, starts, lidar, opt);
+}
+
+Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, const LidarParams& lidar,
+                                   const ObservabilityOptions& opt) {
+  const std::pair<const char*, double> checked[] = {{"robot_radius", opt.robot_radius},
+                                                     {"reach_margin", opt.reach_margin},
+                                                     {"stride", opt.stride},
+                                                     {"opening", opt.opening}};
+  for (const auto& [key, v] : checked)
+    if (!std::isfinite(v) || v < 0.) throw std::invalid_argument(std::string("observability: ") + key + " must be finite and >= 0");
+  const double radius = opt.robot_radius, reach_margin = opt.reach_margin, stride = opt.stride;
+  const std::string& cache_dir = opt.cache_dir;
   const double range = lidar.range_max;
   const int w = world.width(), h = world.height();
   const auto n = static_cast<std::size_t>(w) * h;
@@ -112,7 +155,7 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
   std::string cache_file;
   if (!cache_dir.empty()) {
     std::ostringstream name;
-    name << cache_dir << "/observable_" << world.name() << "_" << std::hex << cacheKey(world, starts, radius + reach_margin, lidar, stride)
+    name << cache_dir << "/observable_" << world.name() << "_" << std::hex << cacheKey(world, starts, lidar, opt)
          << ".bin";
     cache_file = name.str();
     if (readCache(cache_file, n, o)) {
@@ -168,18 +211,17 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
     sa[static_cast<std::size_t>(k)] = std::sin(2. * M_PI * k / rays);
   }
   o.observable.assign(n, 0);
+  o.seen.assign(n, 0);
   o.reach_distance.assign(n, std::numeric_limits<float>::infinity());
   const double max_t = range / res;
-  std::vector<int> seen;
-  for (int i : reachable) {
-    const int cx = i % w, cy = i / w;
-    bool is_start = false;
-    for (int st : start_cells) is_start = is_start || st == i;
-    if (!is_start && (cx % s != 0 || cy % s != 0)) continue;
-    const float d0 = dist[static_cast<std::size_t>(i)];
+  // The cells pose `cell` marks free, each once (stamp = the pose's cell).
+  std::vector<int> stamp(n, -1), ray;
+  auto view = [&](int cell, std::vector<int>& out) {
+    out.clear();
+    const int cx = cell % w, cy = cell / w;
     for (int k = 0; k < rays; ++k) {
       // The cells before the beam's obstacle cell; a return closer than range_min marks nothing.
-      seen.clear();
+      ray.clear();
       double end_t = max_t;
       traverseGrid(cx + 0.5, cy + 0.5, ca[static_cast<std::size_t>(k)], sa[static_cast<std::size_t>(k)], max_t,
                    [&](int ix, int iy, double t) {
@@ -187,16 +229,95 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
                        end_t = t;
                        return false;
                      }
-                     seen.push_back(iy * w + ix);
+                     ray.push_back(iy * w + ix);
                      return true;
                    });
       if (end_t < min_t) continue;
-      for (int c : seen) {
-        o.observable[static_cast<std::size_t>(c)] = 1;
-        if (d0 < o.reach_distance[static_cast<std::size_t>(c)]) o.reach_distance[static_cast<std::size_t>(c)] = d0;
+      for (int c : ray)
+        if (stamp[static_cast<std::size_t>(c)] != cell) {
+          stamp[static_cast<std::size_t>(c)] = cell;
+          out.push_back(c);
+        }
+    }
+  };
+  auto mark = [&](const std::vector<int>& cells, float d0, bool observable) {
+    for (int c : cells) {
+      const auto cu = static_cast<std::size_t>(c);
+      o.seen[cu] = 1;
+      if (!observable) continue;
+      o.observable[cu] = 1;
+      if (d0 < o.reach_distance[cu]) o.reach_distance[cu] = d0;
+    }
+  };
+  // The start poses' own views count as they are (the robots stand there).
+  std::vector<int> cells;
+  for (int st : start_cells) {
+    view(st, cells);
+    mark(cells, 0.f, true);
+  }
+  // The pose lattice (every s-th cell in x and y, reachable). With robust_views, a cell is
+  // observable from lattice pose P only if P's reachable 4-neighbours on the lattice (one stride
+  // away) see it too; the views are computed row by row, three lattice rows kept.
+  const int lw = (w + s - 1) / s, lh = (h + s - 1) / s;
+  std::vector<std::uint8_t> on_lattice(static_cast<std::size_t>(lw) * lh, 0);
+  for (int i : reachable)
+    if ((i % w) % s == 0 && (i / w) % s == 0)
+      on_lattice[static_cast<std::size_t>((i / w) / s) * lw + (i % w) / s] = 1;
+  auto lattice = [&](int gx, int gy) {
+    return gx >= 0 && gy >= 0 && gx < lw && gy < lh && on_lattice[static_cast<std::size_t>(gy) * lw + gx];
+  };
+  auto cellOf = [&](int gx, int gy) { return gy * s * w + gx * s; };
+  std::vector<std::vector<int>> rows[3];  // lattice rows gy - 1, gy, gy + 1 (index (gy + 3 + k) % 3)
+  auto computeRow = [&](int gy) {
+    auto& row = rows[(gy + 3) % 3];
+    row.assign(static_cast<std::size_t>(lw), {});
+    if (gy < 0 || gy >= lh) return;
+    for (int gx = 0; gx < lw; ++gx)
+      if (lattice(gx, gy)) view(cellOf(gx, gy), row[static_cast<std::size_t>(gx)]);
+  };
+  std::vector<std::uint8_t> count(n, 0);
+  std::vector<int> count_stamp(n, -1);
+  computeRow(-1);
+  computeRow(0);
+  for (int gy = 0; gy < lh; ++gy) {
+    computeRow(gy + 1);
+    const auto& here = rows[(gy + 3) % 3];
+    for (int gx = 0; gx < lw; ++gx) {
+      if (!lattice(gx, gy)) continue;
+      const int pc = cellOf(gx, gy);
+      const auto& mine = here[static_cast<std::size_t>(gx)];
+      const float d0 = dist[static_cast<std::size_t>(pc)];
+      if (!opt.robust_views) {
+        mark(mine, d0, true);
+        continue;
+      }
+      const std::pair<int, int> nbr[4] = {{gx - 1, gy}, {gx + 1, gy}, {gx, gy - 1}, {gx, gy + 1}};
+      std::uint8_t needed = 0;
+      for (const auto& [nx, ny] : nbr) {
+        if (!lattice(nx, ny)) continue;
+        ++needed;
+        for (int c : rows[(ny + 3) % 3][static_cast<std::size_t>(nx)]) {
+          const auto cu = static_cast<std::size_t>(c);
+          if (count_stamp[cu] != pc) {
+            count_stamp[cu] = pc;
+            count[cu] = 0;
+          }
+          ++count[cu];
+        }
+      }
+      for (int c : mine) {
+        const auto cu = static_cast<std::size_t>(c);
+        const std::uint8_t k = count_stamp[cu] == pc ? count[cu] : 0;
+        const bool robust = k == needed;
+        o.seen[cu] = 1;
+        if (robust) {
+          o.observable[cu] = 1;
+          if (d0 < o.reach_distance[cu]) o.reach_distance[cu] = d0;
+        }
       }
     }
   }
+  openObservable(o, w, h, static_cast<int>(std::lround(opt.opening / res)));
   if (!cache_file.empty()) writeCache(cache_file, o);
   finalise(o);
   return o;

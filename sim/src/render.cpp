@@ -53,7 +53,7 @@ cv::Mat renderFrame(const Simulation& sim, const RenderOptions& opt) {
     }
   // Observable cells no robot has mapped free yet (what the coverage still misses): light orange.
   const CoverageTracker& cov = sim.coverage();
-  for (std::size_t k = 0; k < cov.cells().size(); ++k) {
+  for (std::size_t k = 0; k < cov.observableCells(); ++k) {
     if (cov.covered(k)) continue;
     const int idx = cov.cells()[k];
     cv::Vec3b& c = base.at<cv::Vec3b>(h - 1 - idx / w, idx % w);

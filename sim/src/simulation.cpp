@@ -41,8 +41,14 @@ Simulation::Simulation(std::shared_ptr<const World> world, SimConfig config, std
         throw std::invalid_argument("sim config: parameter 'starts[" + std::to_string(i) + "]' overlaps starts[" +
                                     std::to_string(j) + "]");
   }
-  obs_ = computeObservability(*world_, config_.starts, r, config_.lidar, config_.observable_stride,
-                              config_.cache_dir, config_.navigator.inflation_margin);
+  ObservabilityOptions obs_options;
+  obs_options.robot_radius = r;
+  obs_options.reach_margin = config_.navigator.inflation_margin;
+  obs_options.stride = config_.observable_stride;
+  obs_options.robust_views = config_.observable_robust_views;
+  obs_options.opening = config_.observable_opening;
+  obs_options.cache_dir = config_.cache_dir;
+  obs_ = computeObservability(*world_, config_.starts, config_.lidar, obs_options);
   std::vector<map2d::GridInfo> geoms;
   for (std::size_t i = 0; i < config_.starts.size(); ++i) {
     robots_.push_back(std::make_unique<SimRobot>(i, config_.starts[i], *world_, config_, splitmix64(seed + i)));
@@ -335,6 +341,7 @@ EpisodeMetrics Simulation::metrics() const {
   EpisodeMetrics m;
   m.time = time();
   m.coverage = coverage_->coverage();
+  m.seen_coverage = coverage_->seenCoverage();
   m.t90 = t90_;
   m.t99 = t99_;
   m.done_time = done_time_;
@@ -359,6 +366,7 @@ EpisodeMetrics Simulation::metrics() const {
   m.goals_timed_out = goals_timed_out_;
   m.stuck = capReached() && t99_ < 0.;
   m.observable_cells = coverage_->observableCells();
+  m.seen_cells = coverage_->seenCells();
   m.lower_bound = obs_.lowerBound(config_.robot.max_linear);
   m.t99_over_bound = (t99_ >= 0. && m.lower_bound > 0.) ? t99_ / m.lower_bound : -1.;
   m.coverage_curve = curve_;

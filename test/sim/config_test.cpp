@@ -37,6 +37,10 @@ TEST(SimConfig, BadValuesNameTheParameter) {
   EXPECT_NE(errorOf("step: 0").find("'step'"), std::string::npos);
   EXPECT_NE(errorOf("starts: [[1, 2]]").find("starts[0]"), std::string::npos);
   EXPECT_NE(errorOf("mapping: {free_threshold: 0.5}").find("mapping.free_threshold"), std::string::npos);
+  EXPECT_NE(errorOf("navigator: {recovery_behaviors: 3}").find("navigator.recovery_behaviors"), std::string::npos);
+  EXPECT_NE(errorOf("navigator: {recovery_behaviors: -1}").find("navigator.recovery_behaviors"), std::string::npos);
+  EXPECT_NE(errorOf("observable_opening: -0.1").find("observable_opening"), std::string::npos);
+  EXPECT_NE(errorOf("observable_robust_views: 2").find("observable_robust_views"), std::string::npos);
 }
 
 TEST(SimConfig, UnknownKeysAreRefused) {

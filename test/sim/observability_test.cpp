@@ -62,3 +62,71 @@ TEST(World, DiscCollisionIsExact) {
   EXPECT_FALSE(world->discCollides(1.5, 1.5, 0.22));
   EXPECT_TRUE(world->discCollides(-1., 1.5, 0.22));  // outside the map
 }
+
+TEST(Observability, OpeningDropsThinStripsAndKeepsRooms) {
+  // A 2 x 2 m room with a 0.25 m wide, 1 m deep alcove in its north wall, open to the start.
+  // The cleanup's opening (0.30 m deep at 0.05 m: 6 iterations) removes strips up to 0.60 m wide:
+  // the alcove is seen but not explorable; the room's middle stays.
+  test::Builder b(60, 80);
+  b.room(10, 10, 50, 50).room(28, 50, 33, 70);
+  auto world = b.world();
+  ObservabilityOptions opt;
+  opt.stride = 0.05;
+  const auto all = computeObservability(*world, {{1.5, 1.5, 0.}}, LidarParams{}, opt);
+  opt.opening = 0.30;
+  const auto opened = computeObservability(*world, {{1.5, 1.5, 0.}}, LidarParams{}, opt);
+  const auto alcove = static_cast<std::size_t>(60) * 60 + 30;  // (1.5, 3.0) m
+  const auto middle = static_cast<std::size_t>(30) * 60 + 30;  // (1.5, 1.5) m
+  EXPECT_TRUE(all.observable[alcove]);
+  EXPECT_TRUE(opened.seen[alcove]);
+  EXPECT_FALSE(opened.observable[alcove]);
+  EXPECT_TRUE(opened.observable[middle]);
+  EXPECT_EQ(opened.seen, all.seen);
+  EXPECT_EQ(all.count, all.seen_count);
+  EXPECT_LT(opened.count, all.count - 5u * 20u);  // at least the alcove's 100 cells
+  EXPECT_GT(opened.count, 40u * 40u - 4u * 21u);   // the room, less its four corner triangles
+}
+
+TEST(Observability, ViewsThroughACrackAreNotRobust) {
+  // Room A (2 x 2 m) holds the start; room B behind it is seen only through a one-cell crack in
+  // the wall between them. B's cells are seen from some poses, but (except those just behind the
+  // crack, seen over a wide fan) not robustly: a pose one stride to the side loses the view. A's
+  // cells are seen robustly.
+  test::Builder b(60, 110);
+  b.room(10, 10, 50, 50).room(10, 52, 50, 92).room(30, 50, 31, 52);
+  auto world = b.world();
+  ObservabilityOptions opt;
+  opt.stride = 0.15;  // the simulator's default: a robust view survives a 0.15 m shift
+  const auto any = computeObservability(*world, {{1.5, 1.0, 0.}}, LidarParams{}, opt);
+  opt.robust_views = true;
+  const auto robust = computeObservability(*world, {{1.5, 1.0, 0.}}, LidarParams{}, opt);
+  std::size_t seen_b = 0, observable_b = 0, observable_a = 0;
+  for (int y = 10; y < 92; ++y)
+    for (int x = 10; x < 50; ++x) {
+      const auto i = static_cast<std::size_t>(y) * 60 + x;
+      if (y >= 52) {
+        seen_b += any.observable[i];
+        observable_b += robust.observable[i];
+      } else if (y < 50) {
+        observable_a += robust.observable[i];
+      }
+    }
+  EXPECT_GT(seen_b, 200u);
+  EXPECT_LT(observable_b, seen_b / 2);
+  std::size_t far_seen = 0, far_observable = 0;  // B's half away from the crack
+  for (int y = 72; y < 92; ++y)
+    for (int x = 10; x < 50; ++x) {
+      far_seen += any.observable[static_cast<std::size_t>(y) * 60 + x];
+      far_observable += robust.observable[static_cast<std::size_t>(y) * 60 + x];
+    }
+  EXPECT_GT(far_seen, 50u);
+  EXPECT_LT(far_observable, far_seen / 10) << far_observable << " of " << far_seen;
+  EXPECT_EQ(observable_a, 40u * 40u);
+  EXPECT_THROW(computeObservability(*world, {{1.5, 1.0, 0.}}, LidarParams{},
+                                    [] {
+                                      ObservabilityOptions bad;
+                                      bad.opening = -1.;
+                                      return bad;
+                                    }()),
+               std::invalid_argument);
+}

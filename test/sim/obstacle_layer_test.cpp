@@ -141,3 +141,31 @@ TEST(Navigator, WaitsThroughItsRecoveriesForARobotInTheOnlyCorridor) {
     }
   }
 }
+
+// The no-progress clock runs only while a path is followed: a robot that waited longer than
+// progress_timeout for a plan (planner_patience 30 s, no recovery) is not aborted as "no progress"
+// the moment a path appears. Before, the clock ran from the goal's start and the abort came at once.
+TEST(Navigator, WaitingForAPlanDoesNotCountAsNoProgress) {
+  test::Builder b(200, 80);
+  b.room(10, 10, 70, 70).room(130, 10, 190, 70).room(70, 30, 130, 50);  // as above
+  SimConfig c;
+  c.navigator.recovery_behaviors = 0;
+  c.navigator.planner_patience = 30.;
+  c.starts = {{2.0, 2.0, 0.}, {5.0, 2.0, M_PI}};
+  ASSERT_LT(c.navigator.progress_timeout, 16.);
+  Simulation sim(b.world(), c);
+  sim.faults(1).stopped = true;
+  auto& io = sim.interface();
+  io.sendGoal(0, {5.5, -1.0, 0.});
+  bool released = false;
+  while (sim.time() < 120. && tmrrt::assigner::isBusy(io.goalStatus(0).status)) {
+    if (!released && sim.time() >= 16.) {
+      released = true;
+      sim.faults(1).stopped = false;
+      io.sendGoal(1, {-4.0, -1.2, 0.});
+    }
+    sim.step();
+  }
+  EXPECT_EQ(io.goalStatus(0).status, GoalStatus::Succeeded) << "at " << sim.time() << " s";
+  EXPECT_GT(sim.time(), 16.);
+}

@@ -50,7 +50,9 @@ TEST(Simulation, RobotsNeverOverlapWallsOrEachOther) {
 
 TEST(Simulation, ThoroughScanOfARoomReachesFullCoverage) {
   // 5 x 4 m room with a 0.5 m pillar; the start yaw 1.5708 is pi/2 to 4e-6 rad, as start files
-  // print it. Everything free is observable, and a thorough scan must mark >= 99.5 % of it free:
+  // print it. Everything free is seen robustly; the opening (0.30 m, as the cleanup) takes the
+  // four room corners' triangles of 21 cells each off the explorable area. A thorough scan must
+  // mark >= 99.5 % of it free:
   // the nearest-frontier picker explores, then the robot drives once around the pillar (the picker
   // alone leaves part of the pillar's shadow unseen or not, depending on where it happens to stop:
   // 98.1 - 99.9 % for start shifts of 2 cm).
@@ -60,7 +62,8 @@ TEST(Simulation, ThoroughScanOfARoomReachesFullCoverage) {
   c.starts = {{1.0, 1.0, 1.5708}};
   c.time_cap = 300.;
   Simulation sim(b.world(), c);
-  EXPECT_EQ(sim.observability().count, 100u * 80u - 100u);
+  EXPECT_EQ(sim.observability().seen_count, 100u * 80u - 100u);
+  EXPECT_EQ(sim.observability().count, 100u * 80u - 100u - 4u * 21u);
   NearestFrontierExplorer explorer(sim.interface());
   while (!sim.capReached() && !explorer.done()) {
     explorer.update();

@@ -105,6 +105,13 @@ struct SimConfig {
   double time_cap{1800.};         ///< episode time cap [s]
   std::uint64_t seed{1};
   double observable_stride{0.15}; ///< pose sampling of the observable-area computation [m]
+  /// A cell is explorable only if a sampled pose and its neighbours one observable_stride away see
+  /// it (a view that survives a small error in where the robot stops); false = any single pose
+  /// (doc/sim.md "Observable area").
+  bool observable_robust_views{true};
+  /// Depth of the opening of the observable area [m], as the pipeline's cleanup (6 iterations at
+  /// 0.05 m = 0.30 m): thin regions it removes count as not explorable; 0 = no opening.
+  double observable_opening{0.30};
   std::string cache_dir;          ///< where observable areas are cached ("" = no cache)
 
   /// Throws std::invalid_argument naming the first bad parameter (e.g. "lidar.range_max").

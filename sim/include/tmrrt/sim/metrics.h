@@ -9,7 +9,8 @@ namespace tmrrt::sim {
 /// \brief Episode metrics. Times are simulated seconds; -1 when the event did not happen.
 struct EpisodeMetrics {
   double time{0.};            ///< simulated time so far [s]
-  double coverage{0.};        ///< union coverage of the observable area [0, 1]
+  double coverage{0.};        ///< union coverage of the observable (explorable) area [0, 1]
+  double seen_coverage{0.};   ///< union coverage of every cell a reachable pose sees [0, 1]
   double t90{-1.}, t99{-1.};  ///< first time coverage reached 90 % / 99 % [s]
   double done_time{-1.};      ///< when the exploration system declared itself done [s]
   std::vector<double> robot_coverage;  ///< each robot's own coverage
@@ -22,6 +23,7 @@ struct EpisodeMetrics {
   std::size_t goals_aborted_no_plan{0}, goals_aborted_no_progress{0};
   bool stuck{false};                   ///< time cap reached without 99 %
   std::size_t observable_cells{0};
+  std::size_t seen_cells{0};           ///< cells some reachable pose sees (>= observable_cells)
   double lower_bound{0.};              ///< [s] earliest time every observable cell could be seen
   double t99_over_bound{-1.};          ///< T_99 / lower_bound, -1 without T_99
   std::vector<std::pair<double, double>> coverage_curve;  ///< (time [s], coverage) samples

@@ -104,7 +104,8 @@ class Navigator {
   std::uint64_t failed_version_{~0ull};  ///< costmap version of the last failed plan
   int failed_start_{-1};                 ///< its start cell
   Eigen::Vector2d progress_pos_{0., 0.};
-  double progress_time_{0.};
+  double progress_time_{0.};   ///< [s] last progress, shifted by the time spent without a path
+  double progress_stamp_{0.};  ///< [s] previous update()
   std::size_t plans_{0}, expanded_{0};
 };
 

@@ -19,19 +19,49 @@ namespace tmrrt::sim {
 /// that neighbouring beams are at most half a cell apart at full range (the robot turns, so any
 /// yaw occurs); a beam marks free the cells it crosses before the obstacle cell it ends in, as the
 /// robots' mappers do, and nothing when its return is closer than range_min.
+///
+/// Two sets come out. `seen`: every cell some sampled pose's beam marks free. `observable` (the
+/// explorable area that coverage and T_99 are measured on): the seen cells that (1) with
+/// `robust_views` are marked from a sampled pose whose reachable 4-neighbours on the pose lattice
+/// (one stride away) mark them too - a view that is lost when the robot stands one stride off
+/// (through a crack, at a grazing angle past a wall's end) is not one an exploring robot can be
+/// expected to stop at; the start poses' own views count as they are - and (2) survive a
+/// morphological opening of depth `opening`
+/// shaped like the pipeline's cleanup (3 x 3 ellipse, opening / resolution iterations): the
+/// thin regions that the cleanup turns back to unknown on purpose, so that no frontier leads into
+/// them. See doc/sim.md "Observable area".
 struct Observability {
-  std::vector<std::uint8_t> observable;  ///< per world cell
+  std::vector<std::uint8_t> observable;  ///< per world cell: in the explorable area
+  std::vector<std::uint8_t> seen;        ///< per world cell: marked free from some sampled pose
   std::vector<float> reach_distance;     ///< [m] per world cell (infinity if not observable)
   std::size_t count{0};                  ///< observable cells
+  std::size_t seen_count{0};             ///< seen cells (>= count)
   double max_reach_distance{0.};         ///< [m] maximum of reach_distance over observable cells
 
   /// Lower bound on the exploration time [s] at top speed `max_linear` [m/s].
   double lowerBound(double max_linear) const { return max_reach_distance / max_linear; }
 };
 
+/// \brief What computeObservability samples and keeps.
+struct ObservabilityOptions {
+  double robot_radius{0.22};  ///< [m]
+  double reach_margin{0.};    ///< [m] extra clearance of the reachable poses (navigator's margin)
+  double stride{0.15};        ///< [m] pose sampling on the reachable cells
+  bool robust_views{false};   ///< a view must survive a shift of the pose by one stride (see above)
+  double opening{0.};         ///< [m] depth of the opening of the observable set; 0 = none
+  std::string cache_dir;      ///< "" = no cache
+};
+
+/// Compute (or read from `options.cache_dir` when a matching file exists). Throws
+/// std::invalid_argument naming the start ("starts[i]") when a start pose is in collision, and
+/// naming the option when one is negative or not finite.
+Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, const LidarParams& lidar,
+                                   const ObservabilityOptions& options);
+
 /// Compute (or read from `cache_dir` when a matching file exists; "" = no cache). Throws
 /// std::invalid_argument naming the start ("starts[i]") when a start pose is in collision.
-/// The start poses themselves need only clear the robot radius.
+/// The start poses themselves need only clear the robot radius. Every seen cell is observable (no
+/// view area, no opening).
 Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, double robot_radius,
                                    const LidarParams& lidar, double stride, const std::string& cache_dir,
                                    double reach_margin = 0.);
