@@ -17,8 +17,9 @@ namespace tmrrt::sim {
 namespace {
 
 // 1: dense rays (half a cell at full range). 2: the LiDAR's own beams at several yaw offsets,
-// range_min, beam count in the key. 3: the seen set, robust views and opening.
-constexpr std::uint32_t kCacheVersion = 3;
+// range_min, beam count in the key. 3: the seen set, robust views and opening. 4: a start on the
+// pose lattice no longer empties that pose's lattice view (same sets on map_a, map_b, willow-full).
+constexpr std::uint32_t kCacheVersion = 4;
 
 std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -214,10 +215,12 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
   o.seen.assign(n, 0);
   o.reach_distance.assign(n, std::numeric_limits<float>::infinity());
   const double max_t = range / res;
-  // The cells pose `cell` marks free, each once (stamp = the pose's cell).
+  // The cells pose `cell` marks free, each once (stamp: one number per call).
   std::vector<int> stamp(n, -1), ray;
+  int calls = 0;
   auto view = [&](int cell, std::vector<int>& out) {
     out.clear();
+    const int call = calls++;
     const int cx = cell % w, cy = cell / w;
     for (int k = 0; k < rays; ++k) {
       // The cells before the beam's obstacle cell; a return closer than range_min marks nothing.
@@ -234,8 +237,8 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
                    });
       if (end_t < min_t) continue;
       for (int c : ray)
-        if (stamp[static_cast<std::size_t>(c)] != cell) {
-          stamp[static_cast<std::size_t>(c)] = cell;
+        if (stamp[static_cast<std::size_t>(c)] != call) {
+          stamp[static_cast<std::size_t>(c)] = call;
           out.push_back(c);
         }
     }
