@@ -64,6 +64,13 @@ void ExplorationSystem::reset() {
   lost_.assign(n, false);
   world_poses_.assign(n, std::nullopt);
   fed_maps_.assign(n, nullptr);
+  LocalisationMonitorParams mp;
+  mp.enabled = config_.pipeline.relocalisation_check;
+  mp.contradictions = static_cast<std::size_t>(config_.pipeline.relocalisation_contradictions);
+  mp.wall_margin = config_.pipeline.relocalisation_wall_margin;
+  mp.rollback = config_.pipeline.relocalisation_rollback;
+  mp.recover_time = config_.pipeline.relocalisation_recover_time;
+  monitor_ = LocalisationMonitor(mp, n);
   local_budget_.assign(n, 0.);
   frontiers_.clear();
   invalid_.clear();
@@ -98,14 +105,26 @@ bool ExplorationSystem::updateMaps(double now) {
   last_merge_ = now;
   for (std::size_t i = 0; i < fed_maps_.size(); ++i) {
     const MapSnapshot snap = robots_.map(i);
-    if (snap.map && snap.map.get() == fed_maps_[i]) continue;  // same object: revision tells
+    // The monitor passes the latest map of a consistent robot and holds the last consistent one
+    // of a mislocalised robot.
+    std::shared_ptr<const map2d::Map2D> map = snap.map;
+    if (config_.pipeline.relocalisation_check) {
+      if (monitor_.update(i, snap.map, snap.stamp) == LocalisationMonitor::Event::Mislocalised) {
+        ++counters_.mislocalisations;
+        // Its goal is in a frame it no longer knows: stop it rather than let it drive on. The
+        // next refreshRobots() declares it lost and releases the goal for the others.
+        if (isBusy(robots_.goalStatus(i).status)) robots_.cancelGoal(i);
+      }
+      map = monitor_.mergeable(i);
+    }
+    if (map && map.get() == fed_maps_[i]) continue;  // same object: revision tells
     std::optional<octomap_merge::Pose2D> init;
     if (config_.pipeline.poses == PoseMode::Known) {
       const std::optional<Pose2D> p = robots_.initialPose(i);
       if (p && finitePose(*p)) init = toMerge(*p);
     }
-    merger_->setRobot(i, snap.map, init);
-    fed_maps_[i] = snap.map.get();
+    merger_->setRobot(i, map, init);
+    fed_maps_[i] = map.get();
   }
   const octomap_merge::MergeResult& result = merger_->merge(now);
   ++counters_.merges;
@@ -182,18 +201,19 @@ void ExplorationSystem::refreshRobots(double now) {
   for (std::size_t i = 0; i < states_.size(); ++i) {
     RobotState& s = states_[i];
     const std::optional<PoseStamped2D> pose = robots_.pose(i);
+    const bool mislocalised = monitor_.mislocalised(i);
     const bool fresh = pose && finitePose(pose->pose) &&
                        now - pose->stamp <= config_.pipeline.robot_timeout &&
-                       robots_.navigatorAvailable(i);
+                       robots_.navigatorAvailable(i) && !mislocalised;
     world_poses_[i].reset();
-    if (pose && finitePose(pose->pose)) {
+    if (pose && finitePose(pose->pose) && !mislocalised) {
       const auto w = merger_->mapToWorld(i, toMerge(pose->pose));
       if (w) world_poses_[i] = fromMerge(*w);
     }
     if (!fresh && !lost_[i]) {
       lost_[i] = true;
       ++counters_.robots_lost;
-      // Free its goal for the others; its map stays in the merge.
+      // Free its goal for the others; its map (the last consistent one) stays in the merge.
       if (s.has_goal) strategy_->releaseRobot(i, s.goal);
       s.has_goal = false;
     } else if (fresh && lost_[i]) {
@@ -296,6 +316,7 @@ std::vector<RobotView> ExplorationSystem::robots() const {
   for (std::size_t i = 0; i < states_.size(); ++i) {
     out[i].name = states_[i].name;
     out[i].lost = lost_[i];
+    out[i].mislocalised = monitor_.mislocalised(i);
     out[i].world_pose = world_poses_[i];
     out[i].state = states_[i];
   }

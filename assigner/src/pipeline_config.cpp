@@ -135,6 +135,11 @@ void readPipeline(const YAML::Node& node, PipelineParams& p, const std::string& 
   s.number("robot_timeout", p.robot_timeout);
   s.number("invalid_ttl", p.invalid_ttl);
   s.integer("invalid_retries", p.invalid_retries);
+  s.flag("relocalisation_check", p.relocalisation_check);
+  s.integer("relocalisation_contradictions", p.relocalisation_contradictions);
+  s.number("relocalisation_wall_margin", p.relocalisation_wall_margin);
+  s.number("relocalisation_rollback", p.relocalisation_rollback);
+  s.number("relocalisation_recover_time", p.relocalisation_recover_time);
   s.read(node);
   try {
     p.validate();
@@ -155,6 +160,16 @@ void PipelineParams::validate() const {
     throw ParamError("pipeline.invalid_ttl", "must be finite and >= 0 (0 = never forget)");
   if (invalid_retries < 0 || invalid_retries > 30)
     throw ParamError("pipeline.invalid_retries", "must be in [0, 30]");
+  if (relocalisation_contradictions < 1)
+    throw ParamError("pipeline.relocalisation_contradictions",
+                     "must be >= 1 [cells per map update]");
+  if (!(relocalisation_wall_margin >= 0.) || !std::isfinite(relocalisation_wall_margin) ||
+      relocalisation_wall_margin > 1.)
+    throw ParamError("pipeline.relocalisation_wall_margin", "must be finite and in [0, 1] [m]");
+  if (!(relocalisation_rollback >= 0.) || !std::isfinite(relocalisation_rollback))
+    throw ParamError("pipeline.relocalisation_rollback", "must be finite and >= 0 [s]");
+  if (!(relocalisation_recover_time >= 0.) || !std::isfinite(relocalisation_recover_time))
+    throw ParamError("pipeline.relocalisation_recover_time", "must be finite and >= 0 [s]");
   if (!(global_iterations_per_s >= 0.) || !std::isfinite(global_iterations_per_s))
     throw ParamError("pipeline.global_iterations_per_s", "must be finite and >= 0");
   if (!(local_iterations_per_s >= 0.) || !std::isfinite(local_iterations_per_s))

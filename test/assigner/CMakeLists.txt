@@ -11,5 +11,6 @@ tmrrt_add_gtest(test_assigner
     termination_test.cpp
     episode_test.cpp
     invalid_lifetimes_test.cpp
+    localisation_monitor_test.cpp
   DEPS tmrrt_assigner
   TIMEOUT 120)

@@ -25,6 +25,7 @@
 
 #include "tmrrt/assigner/frontier_filter.h"
 #include "tmrrt/assigner/invalid_lifetimes.h"
+#include "tmrrt/assigner/localisation_monitor.h"
 #include "tmrrt/assigner/pipeline_config.h"
 #include "tmrrt/assigner/robot_interface.h"
 #include "tmrrt/assigner/strategy.h"
@@ -51,6 +52,7 @@ struct ExplorationCounters {
   std::size_t navigator_failures{0};  ///< goals the navigator ABORTED / REJECTED / LOST
   std::size_t send_failures{0};       ///< goals that could not be sent (no navigator)
   std::size_t robots_lost{0};         ///< times a robot was declared lost
+  std::size_t mislocalisations{0};    ///< ... of them because its map updates contradicted its map
   std::size_t robots_recovered{0};    ///< times a lost robot came back
 };
 
@@ -67,7 +69,10 @@ struct CycleReport {
 /// \brief Per-robot state of the pipeline, visible for logs, tests and markers.
 struct RobotView {
   std::string name;
-  bool lost{false};                  ///< no fresh pose for pipeline.robot_timeout, or no navigator
+  bool lost{false};  ///< no fresh pose for pipeline.robot_timeout, no navigator, or mislocalised
+  /// Its map updates contradict its map (LocalisationMonitor): the merger holds its last
+  /// consistent map, its pose is unknown.
+  bool mislocalised{false};
   std::optional<Pose2D> world_pose;  ///< [m, rad] merged frame; nullopt when unknown
   RobotState state;                  ///< as the strategy sees it
 };
@@ -118,6 +123,7 @@ class ExplorationSystem {
   const map2d::Map2D& cleanedMap() const;
   const octomap_merge::MergeResult& mergeResult() const;
   const octomap_merge::MapMerger& merger() const { return *merger_; }
+  const LocalisationMonitor& localisationMonitor() const { return monitor_; }
   const std::vector<Frontier>& frontiers() const { return frontiers_; }
   const std::vector<Eigen::Vector2d>& invalidFrontiers() const { return invalid_; }
   const std::vector<Eigen::Vector2d>& lastDetections() const { return last_detections_; }
@@ -149,6 +155,7 @@ class ExplorationSystem {
   std::vector<bool> lost_;          ///< per robot
   std::vector<std::optional<Pose2D>> world_poses_;
   std::vector<const map2d::Map2D*> fed_maps_;  ///< map pointer last handed to the merger
+  LocalisationMonitor monitor_;                ///< pipeline.relocalisation_*
   std::vector<Frontier> frontiers_;
   std::vector<Eigen::Vector2d> invalid_;
   InvalidLifetimes lifetimes_;  ///< pipeline.invalid_ttl / invalid_retries of invalid_'s entries
