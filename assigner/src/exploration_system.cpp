@@ -65,11 +65,16 @@ void ExplorationSystem::reset() {
   world_poses_.assign(n, std::nullopt);
   fed_maps_.assign(n, nullptr);
   LocalisationMonitorParams mp;
-  mp.enabled = config_.pipeline.relocalisation_check;
-  mp.contradictions = static_cast<std::size_t>(config_.pipeline.relocalisation_contradictions);
-  mp.wall_margin = config_.pipeline.relocalisation_wall_margin;
-  mp.rollback = config_.pipeline.relocalisation_rollback;
-  mp.recover_time = config_.pipeline.relocalisation_recover_time;
+  const PipelineParams& pp = config_.pipeline;
+  mp.enabled = pp.relocalisation_check;
+  mp.window = pp.relocalisation_window;
+  mp.contradictions = static_cast<std::size_t>(pp.relocalisation_contradictions);
+  mp.wall_margin = pp.relocalisation_wall_margin;
+  mp.max_yaw = pp.relocalisation_max_yaw;
+  mp.max_shift = pp.relocalisation_max_shift;
+  mp.min_explained = pp.relocalisation_min_explained;
+  mp.rollback = pp.relocalisation_rollback;
+  mp.recover_time = pp.relocalisation_recover_time;
   monitor_ = LocalisationMonitor(mp, n);
   local_budget_.assign(n, 0.);
   frontiers_.clear();
@@ -109,7 +114,12 @@ bool ExplorationSystem::updateMaps(double now) {
     // of a mislocalised robot.
     std::shared_ptr<const map2d::Map2D> map = snap.map;
     if (config_.pipeline.relocalisation_check) {
-      if (monitor_.update(i, snap.map, snap.stamp) == LocalisationMonitor::Event::Mislocalised) {
+      // The robot's position in its map frame: the pivot of the pose corrections tried.
+      std::optional<Eigen::Vector2d> position;
+      if (const std::optional<PoseStamped2D> pose = robots_.pose(i); pose && finitePose(pose->pose))
+        position = Eigen::Vector2d(pose->pose.x, pose->pose.y);
+      if (monitor_.update(i, snap.map, snap.stamp, position) ==
+          LocalisationMonitor::Event::Mislocalised) {
         ++counters_.mislocalisations;
         // Its goal is in a frame it no longer knows: stop it rather than let it drive on. The
         // next refreshRobots() declares it lost and releases the goal for the others.

@@ -5,94 +5,21 @@
 #include <stdexcept>
 
 namespace tmrrt::assigner {
-namespace {
-
-using map2d::Cell;
-
-/// Is there an occupied cell of `m` within `r` cells of (x, y) (Chebyshev distance)?
-bool occupiedNear(const map2d::Map2D& m, int x, int y, int r) {
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx)
-      if (m.get(x + dx, y + dy) == Cell::Occupied) return true;
-  return false;
-}
-
-/// Counts one cell: (xb, yb) in `before`, (xa, ya) the same place in `after`.
-void count(const map2d::Map2D& before, int xb, int yb, const map2d::Map2D& after, int xa, int ya,
-           int margin, MapDiff& d) {
-  ++d.compared;
-  const Cell b = before.cellUnchecked(xb, yb), a = after.cellUnchecked(xa, ya);
-  if (b == a) return;
-  if (b == Cell::Free && a == Cell::Occupied) {
-    ++d.free_to_occupied;
-    // A wall where the robot had seen open floor, not next to a wall it had seen (a wall that
-    // moved by a cell or two under localisation drift is).
-    if (!occupiedNear(before, xb, yb, margin)) ++d.contradictions;
-  } else if (b == Cell::Occupied && a == Cell::Free) {
-    ++d.occupied_to_free;
-    // A wall erased, not moved: no wall of the new map next to it.
-    if (!occupiedNear(after, xa, ya, margin)) ++d.contradictions;
-  } else if (b == Cell::Unknown) {
-    ++d.newly_known;
-  }
-}
-
-bool sameGeometry(const map2d::GridInfo& a, const map2d::GridInfo& b) {
-  return a.width == b.width && a.height == b.height && a.resolution == b.resolution &&
-         a.origin_x == b.origin_x && a.origin_y == b.origin_y;
-}
-
-}  // namespace
-
-MapDiff compareMaps(const map2d::Map2D& before, const map2d::Map2D& after, int margin) {
-  if (margin < 0) throw std::invalid_argument("compareMaps: margin must be >= 0 cells");
-  MapDiff d;
-  if (before.empty() || after.empty()) return d;
-  if (sameGeometry(before.info(), after.info())) {
-    // Equal stamps mean equal cells: read only the tiles written since the maps parted.
-    const auto& sb = before.tileStamps();
-    const auto& sa = after.tileStamps();
-    const int w = after.width(), h = after.height(), k = map2d::Map2D::kTileSize;
-    for (int ty = 0; ty < after.tilesY(); ++ty)
-      for (int tx = 0; tx < after.tilesX(); ++tx) {
-        const auto t = static_cast<std::size_t>(ty) * after.tilesX() + tx;
-        if (sa[t] == sb[t]) continue;
-        for (int y = ty * k; y < std::min(h, (ty + 1) * k); ++y)
-          for (int x = tx * k; x < std::min(w, (tx + 1) * k); ++x)
-            count(before, x, y, after, x, y, margin, d);
-      }
-    return d;
-  }
-  const double res = after.resolution();
-  if (std::abs(before.resolution() - res) > 1e-9 * res) {
-    d.comparable = false;
-    return d;
-  }
-  // Cell (x, y) of `after` is cell (x + dx, y + dy) of `before`.
-  const double fx = (after.info().origin_x - before.info().origin_x) / res;
-  const double fy = (after.info().origin_y - before.info().origin_y) / res;
-  const double rx = std::round(fx), ry = std::round(fy);
-  if (std::abs(fx - rx) > 1e-3 || std::abs(fy - ry) > 1e-3 || std::abs(rx) > 1e7 ||
-      std::abs(ry) > 1e7) {
-    d.comparable = false;
-    return d;
-  }
-  const int dx = static_cast<int>(rx), dy = static_cast<int>(ry);
-  const int x0 = std::max(0, -dx), x1 = std::min(after.width(), before.width() - dx);
-  const int y0 = std::max(0, -dy), y1 = std::min(after.height(), before.height() - dy);
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) count(before, x + dx, y + dy, after, x, y, margin, d);
-  return d;
-}
 
 void LocalisationMonitorParams::validate() const {
+  auto finiteAtLeast0 = [](double v, const char* what) {
+    if (!(v >= 0.) || !std::isfinite(v))
+      throw std::invalid_argument(std::string(what) + " must be finite and >= 0");
+  };
+  finiteAtLeast0(window, "window [s]");
   if (contradictions < 1) throw std::invalid_argument("contradictions must be >= 1 [cells]");
-  if (!(wall_margin >= 0.) || !std::isfinite(wall_margin))
-    throw std::invalid_argument("wall_margin must be finite and >= 0 [m]");
-  if (!(rollback >= 0.) || !std::isfinite(rollback))
-    throw std::invalid_argument("rollback must be finite and >= 0 [s]");
-  if (!(recover_time >= 0.) || !std::isfinite(recover_time))
-    throw std::invalid_argument("recover_time must be finite and >= 0 [s]");
+  finiteAtLeast0(wall_margin, "wall_margin [m]");
+  finiteAtLeast0(max_yaw, "max_yaw [rad]");
+  finiteAtLeast0(max_shift, "max_shift [m]");
+  if (!(min_explained >= 0. && min_explained <= 1.))
+    throw std::invalid_argument("min_explained must be in [0, 1]");
+  finiteAtLeast0(rollback, "rollback [s]");
+  finiteAtLeast0(recover_time, "recover_time [s]");
 }
 
 LocalisationMonitor::LocalisationMonitor(LocalisationMonitorParams params, std::size_t robots)
@@ -100,19 +27,48 @@ LocalisationMonitor::LocalisationMonitor(LocalisationMonitorParams params, std::
   params_.validate();
 }
 
-MapDiff LocalisationMonitor::diff(const map2d::Map2D& before, const map2d::Map2D& after) const {
-  const double res = after.resolution();
-  const int margin = static_cast<int>(std::min(100., std::round(params_.wall_margin / res)));
-  return compareMaps(before, after, margin);
-}
-
 LocalisationMonitor::Robot& LocalisationMonitor::robot(std::size_t i) {
   if (i >= robots_.size()) robots_.resize(i + 1);
   return robots_[i];
 }
 
+ConsistencyCheck LocalisationMonitor::check(const map2d::Map2D& before, const map2d::Map2D& after,
+                                            const std::optional<Eigen::Vector2d>& position) const {
+  ConsistencyCheck c;
+  const double res = after.resolution();
+  const int margin = static_cast<int>(std::min(100., std::round(params_.wall_margin / res)));
+  c.diff = compareMaps(before, after, margin, true);
+  if (c.diff.comparable && c.diff.contradictions >= params_.contradictions) {
+    Eigen::Vector2d pivot = Eigen::Vector2d::Zero();
+    if (position && position->allFinite()) {
+      pivot = *position;
+    } else {  // the centre of the flipped cells
+      std::size_t n = 0;
+      for (const auto* cells : {&c.diff.free_to_occupied_cells, &c.diff.occupied_to_free_cells})
+        for (const map2d::CellIndex& q : *cells) {
+          pivot += after.cellToWorld(q);
+          ++n;
+        }
+      pivot /= static_cast<double>(std::max<std::size_t>(n, 1));
+    }
+    AlignmentParams a;
+    a.max_yaw = params_.max_yaw;
+    a.max_shift = params_.max_shift;
+    a.enough = params_.min_explained;  // the verdict needs no better motion than that
+    c.aligned = true;
+    c.alignment = alignFlips(before, after, c.diff, pivot, a);
+    c.consistent = c.alignment.fraction() >= params_.min_explained;
+  }
+  c.diff.free_to_occupied_cells.clear();
+  c.diff.free_to_occupied_cells.shrink_to_fit();
+  c.diff.occupied_to_free_cells.clear();
+  c.diff.occupied_to_free_cells.shrink_to_fit();
+  return c;
+}
+
 LocalisationMonitor::Event LocalisationMonitor::update(
-    std::size_t i, const std::shared_ptr<const map2d::Map2D>& map, double stamp) {
+    std::size_t i, const std::shared_ptr<const map2d::Map2D>& map, double stamp,
+    const std::optional<Eigen::Vector2d>& position) {
   Robot& r = robot(i);
   if (!map) return Event::None;
   if (r.seen && map->identity() == r.identity && map->revision() == r.revision) return Event::None;
@@ -123,8 +79,8 @@ LocalisationMonitor::Event LocalisationMonitor::update(
 
   if (r.mislocalised) {
     // Taken back only when the current map agrees with the held one again, for recover_time.
-    r.last = diff(*r.held.map, *map);
-    if (!r.last.comparable || r.last.contradictions >= params_.contradictions) {
+    r.last = check(*r.held.map, *map, position);
+    if (!r.last.diff.comparable || !r.last.consistent) {
       r.agree_since = -1.;
       return Event::None;
     }
@@ -143,12 +99,16 @@ LocalisationMonitor::Event LocalisationMonitor::update(
     r.history.assign(1, Stamped{map, stamp});
     return Event::None;
   }
-  r.last = diff(*r.history.back().map, *map);
-  if (!r.last.comparable) {
+  // The reference: the newest snapshot at least `window` older (the oldest kept if none is).
+  const Stamped* ref = &r.history.front();
+  for (const Stamped& s : r.history)
+    if (s.stamp <= stamp - params_.window) ref = &s;
+  r.last = check(*ref->map, *map, position);
+  if (!r.last.diff.comparable) {
     r.history.assign(1, Stamped{map, stamp});
     return Event::None;
   }
-  if (params_.enabled && r.last.contradictions >= params_.contradictions) {
+  if (params_.enabled && !r.last.consistent) {
     // Hold the newest snapshot at least `rollback` older than the conflicting one (the oldest
     // kept when none is that old: the robot's first maps).
     r.held = r.history.front();
@@ -160,11 +120,12 @@ LocalisationMonitor::Event LocalisationMonitor::update(
     r.agree_since = -1.;
     return Event::Mislocalised;
   }
-  r.max_quiet = std::max(r.max_quiet, r.last.contradictions);
+  r.max_quiet = std::max(r.max_quiet, r.last.diff.contradictions);
+  if (r.last.aligned) r.min_explained = std::min(r.min_explained, r.last.alignment.fraction());
   r.history.push_back({map, stamp});
-  // Keep one snapshot at least `rollback` old, and every newer one.
-  while (r.history.size() >= 2 && r.history[1].stamp <= stamp - params_.rollback)
-    r.history.pop_front();
+  // Keep the newest snapshot at least max(window, rollback) old, and every newer one.
+  const double keep = std::max(params_.window, params_.rollback);
+  while (r.history.size() >= 2 && r.history[1].stamp <= stamp - keep) r.history.pop_front();
   return Event::None;
 }
 
@@ -183,13 +144,17 @@ double LocalisationMonitor::conflictStamp(std::size_t i) const {
   return i < robots_.size() ? robots_[i].conflict_stamp : -1.;
 }
 
-const MapDiff& LocalisationMonitor::lastDiff(std::size_t i) const {
-  static const MapDiff kNone;
+const ConsistencyCheck& LocalisationMonitor::lastCheck(std::size_t i) const {
+  static const ConsistencyCheck kNone;
   return i < robots_.size() ? robots_[i].last : kNone;
 }
 
 std::size_t LocalisationMonitor::maxQuietContradictions(std::size_t i) const {
   return i < robots_.size() ? robots_[i].max_quiet : 0;
+}
+
+double LocalisationMonitor::minQuietExplained(std::size_t i) const {
+  return i < robots_.size() ? robots_[i].min_explained : 1.;
 }
 
 }  // namespace tmrrt::assigner

@@ -136,8 +136,12 @@ void readPipeline(const YAML::Node& node, PipelineParams& p, const std::string& 
   s.number("invalid_ttl", p.invalid_ttl);
   s.integer("invalid_retries", p.invalid_retries);
   s.flag("relocalisation_check", p.relocalisation_check);
+  s.number("relocalisation_window", p.relocalisation_window);
   s.integer("relocalisation_contradictions", p.relocalisation_contradictions);
   s.number("relocalisation_wall_margin", p.relocalisation_wall_margin);
+  s.number("relocalisation_max_yaw", p.relocalisation_max_yaw);
+  s.number("relocalisation_max_shift", p.relocalisation_max_shift);
+  s.number("relocalisation_min_explained", p.relocalisation_min_explained);
   s.number("relocalisation_rollback", p.relocalisation_rollback);
   s.number("relocalisation_recover_time", p.relocalisation_recover_time);
   s.read(node);
@@ -160,16 +164,22 @@ void PipelineParams::validate() const {
     throw ParamError("pipeline.invalid_ttl", "must be finite and >= 0 (0 = never forget)");
   if (invalid_retries < 0 || invalid_retries > 30)
     throw ParamError("pipeline.invalid_retries", "must be in [0, 30]");
+  auto within = [](const char* key, double v, double lo, double hi, const char* range) {
+    if (!(v >= lo && v <= hi) || !std::isfinite(v))
+      throw ParamError(key, std::string("must be finite and in ") + range);
+  };
+  auto atLeast0 = [](const char* key, double v) {
+    if (!(v >= 0.) || !std::isfinite(v)) throw ParamError(key, "must be finite and >= 0 [s]");
+  };
+  atLeast0("pipeline.relocalisation_window", relocalisation_window);
   if (relocalisation_contradictions < 1)
-    throw ParamError("pipeline.relocalisation_contradictions",
-                     "must be >= 1 [cells per map update]");
-  if (!(relocalisation_wall_margin >= 0.) || !std::isfinite(relocalisation_wall_margin) ||
-      relocalisation_wall_margin > 1.)
-    throw ParamError("pipeline.relocalisation_wall_margin", "must be finite and in [0, 1] [m]");
-  if (!(relocalisation_rollback >= 0.) || !std::isfinite(relocalisation_rollback))
-    throw ParamError("pipeline.relocalisation_rollback", "must be finite and >= 0 [s]");
-  if (!(relocalisation_recover_time >= 0.) || !std::isfinite(relocalisation_recover_time))
-    throw ParamError("pipeline.relocalisation_recover_time", "must be finite and >= 0 [s]");
+    throw ParamError("pipeline.relocalisation_contradictions", "must be >= 1 [cells]");
+  within("pipeline.relocalisation_wall_margin", relocalisation_wall_margin, 0., 1., "[0, 1] m");
+  within("pipeline.relocalisation_max_yaw", relocalisation_max_yaw, 0., 1., "[0, 1] rad");
+  within("pipeline.relocalisation_max_shift", relocalisation_max_shift, 0., 2., "[0, 2] m");
+  within("pipeline.relocalisation_min_explained", relocalisation_min_explained, 0., 1., "[0, 1]");
+  atLeast0("pipeline.relocalisation_rollback", relocalisation_rollback);
+  atLeast0("pipeline.relocalisation_recover_time", relocalisation_recover_time);
   if (!(global_iterations_per_s >= 0.) || !std::isfinite(global_iterations_per_s))
     throw ParamError("pipeline.global_iterations_per_s", "must be finite and >= 0");
   if (!(local_iterations_per_s >= 0.) || !std::isfinite(local_iterations_per_s))

@@ -1,9 +1,10 @@
-// LocalisationMonitor and compareMaps on hand-made maps: what counts as a contradiction, which
-// snapshot the merger may hold after a conflict, and when a robot is taken back.
+// LocalisationMonitor on hand-made maps: which updates declare a robot mislocalised, which snapshot
+// the merger may hold after a conflict, and when a robot is taken back.
 #include "tmrrt/assigner/localisation_monitor.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -32,80 +33,6 @@ std::shared_ptr<map2d::Map2D> room() {
 
 std::shared_ptr<map2d::Map2D> copy(const map2d::Map2D& m) {
   return std::make_shared<map2d::Map2D>(m);
-}
-
-TEST(CompareMaps, AWallMovedByACellFlipsCellsButContradictsNothing) {
-  const auto before = room();
-  auto after = copy(*before);
-  // Drift: the top wall (row y = 5.0 m) is seen one cell lower.
-  fillRect(*after, 1.0, 4.95, 9.0, 5.0, Cell::Occupied);
-  fillRect(*after, 1.0, 5.0, 9.0, 5.05, Cell::Free);
-  const MapDiff d = compareMaps(*before, *after, 2);
-  EXPECT_EQ(d.free_to_occupied, 160u);
-  EXPECT_EQ(d.occupied_to_free, 160u);
-  EXPECT_EQ(d.flips(), 320u);
-  EXPECT_EQ(d.contradictions, 0u);
-  EXPECT_TRUE(d.comparable);
-}
-
-TEST(CompareMaps, AWallInOpenFloorAndAnErasedWallContradict) {
-  const auto before = room();
-  auto after = copy(*before);
-  fillRect(*after, 3.0, 3.0, 5.0, 3.05, Cell::Occupied);  // 40 cells, 2 m from every wall
-  fillRect(*after, 0.95, 2.0, 1.0, 3.0, Cell::Free);      // 20 cells of the left wall erased
-  const MapDiff d = compareMaps(*before, *after, 2);
-  EXPECT_EQ(d.free_to_occupied, 40u);
-  EXPECT_EQ(d.occupied_to_free, 20u);
-  // The 2 cells at either end of the erased piece are within 2 cells of the wall that stays.
-  EXPECT_EQ(d.contradictions, 40u + 16u);
-  EXPECT_EQ(compareMaps(*before, *after, 0).contradictions, 60u);  // every flip
-  EXPECT_EQ(compareMaps(*before, *after, 100).contradictions, 0u);
-  EXPECT_THROW(compareMaps(*before, *after, -1), std::invalid_argument);
-}
-
-TEST(CompareMaps, NewlyMappedCellsAreNoConflict) {
-  const auto before = room();
-  auto after = copy(*before);
-  fillRect(*after, 9.05, 1.0, 9.5, 5.0, Cell::Free);  // beyond the right wall, was unknown
-  const MapDiff d = compareMaps(*before, *after);
-  EXPECT_EQ(d.newly_known, 9u * 80u);
-  EXPECT_EQ(d.flips(), 0u);
-  EXPECT_EQ(d.contradictions, 0u);
-}
-
-TEST(CompareMaps, ReadsOnlyTheTilesWrittenSinceTheMapsParted) {
-  const auto before = room();
-  auto after = copy(*before);
-  after->set(100, 60, Cell::Occupied);  // one cell, in tile (1, 0)
-  const MapDiff d = compareMaps(*before, *after);
-  EXPECT_EQ(d.compared,
-            static_cast<std::size_t>(map2d::Map2D::kTileSize * map2d::Map2D::kTileSize));
-  EXPECT_EQ(d.free_to_occupied, 1u);
-  EXPECT_EQ(d.contradictions, 1u);
-  EXPECT_EQ(compareMaps(*before, *copy(*before)).compared, 0u);
-}
-
-TEST(CompareMaps, GridsOfDifferentExtentAreComparedOnTheirOverlap) {
-  const auto before = room();
-  // The same room in a grid that starts 1 m further right and is larger (a SLAM map that grew).
-  map2d::GridInfo info = before->info();
-  info.origin_x = 1.0;
-  info.width = 300;
-  auto after = std::make_shared<map2d::Map2D>(info, Cell::Unknown);
-  fillRect(*after, 0.95, 0.95, 9.05, 5.05, Cell::Occupied);
-  fillRect(*after, 1.0, 1.0, 9.0, 5.0, Cell::Free);
-  fillRect(*after, 3.0, 3.0, 5.0, 3.05, Cell::Occupied);
-  const MapDiff d = compareMaps(*before, *after);
-  EXPECT_TRUE(d.comparable);
-  EXPECT_EQ(d.compared, 180u * 120u);  // the overlap: x in [1, 10) m
-  EXPECT_EQ(d.contradictions, 40u);
-  EXPECT_EQ(d.newly_known, 0u);
-
-  info.origin_x = 1.0 + 0.5 * kRes;  // half a cell: not aligned
-  EXPECT_FALSE(compareMaps(*before, map2d::Map2D(info)).comparable);
-  map2d::GridInfo coarse = before->info();
-  coarse.resolution = 0.1;
-  EXPECT_FALSE(compareMaps(*before, map2d::Map2D(coarse)).comparable);
 }
 
 /// The room as mapped up to x = 1 + 0.25 t [m] (a robot driving right at 0.25 m/s).
@@ -138,12 +65,14 @@ class Mapping {
 
 constexpr std::size_t kKidnap = 64;  // contradictions of Mapping's kidnap
 
+/// The monitor's parameters; window 0: each snapshot is compared with the previous one.
 LocalisationMonitorParams params(std::size_t contradictions = 50, double rollback = 2.0,
-                                 double recover = 10.0) {
+                                 double recover = 10.0, double window = 0.0) {
   LocalisationMonitorParams p;
   p.contradictions = contradictions;
   p.rollback = rollback;
   p.recover_time = recover;
+  p.window = window;
   return p;
 }
 
@@ -170,7 +99,10 @@ TEST(LocalisationMonitor, AConflictHoldsTheMapFromRollbackBeforeIt) {
   }
   maps[10] = robot.at(10, 10.);
   EXPECT_EQ(monitor.update(0, maps[10], 10.), Event::Mislocalised);
-  EXPECT_EQ(monitor.lastDiff(0).contradictions, kKidnap);
+  EXPECT_EQ(monitor.lastCheck(0).diff.contradictions, kKidnap);
+  EXPECT_TRUE(monitor.lastCheck(0).aligned);
+  EXPECT_LT(monitor.lastCheck(0).alignment.fraction(), 0.5);
+  EXPECT_FALSE(monitor.lastCheck(0).consistent);
   EXPECT_TRUE(monitor.mislocalised(0));
   EXPECT_DOUBLE_EQ(monitor.conflictStamp(0), 10.);
   EXPECT_EQ(monitor.mergeable(0), maps[8]);  // the newest at least 2 s older than the conflict
@@ -242,6 +174,59 @@ TEST(LocalisationMonitor, AContradictingUpdateRestartsTheRecoverTime) {
   EXPECT_EQ(monitor.update(0, copy(*held), 29.), Event::Recovered);
 }
 
+TEST(LocalisationMonitor, AWallReobservedUnderDriftIsNoConflict) {
+  LocalisationMonitor monitor(params(10), 1);
+  const auto before = room();
+  EXPECT_EQ(monitor.update(0, before, 0.), Event::None);
+  // The top wall's middle seen again turned by 0.15 rad about the robot at (5, 3) m.
+  auto after = copy(*before);
+  const Eigen::Vector2d robot(5., 3.);
+  fillRect(*after, 3.0, 5.0, 7.0, 5.05, Cell::Free);
+  for (double x = 3.0; x < 7.0; x += 0.01) {
+    const Eigen::Vector2d d = Eigen::Vector2d(x, 5.025) - robot;
+    const double c = std::cos(0.15), s = std::sin(0.15);
+    if (const auto q = after->worldToCell(robot.x() + c * d.x() - s * d.y(),
+                                          robot.y() + s * d.x() + c * d.y()))
+      after->set(*q, Cell::Occupied);
+  }
+  EXPECT_EQ(monitor.update(0, after, 1., robot), Event::None);
+  const ConsistencyCheck& c = monitor.lastCheck(0);
+  EXPECT_GE(c.diff.contradictions, 10u);
+  EXPECT_TRUE(c.aligned);
+  EXPECT_GE(c.alignment.fraction(), 0.5);
+  EXPECT_TRUE(c.consistent);
+  EXPECT_FALSE(monitor.mislocalised(0));
+  EXPECT_DOUBLE_EQ(monitor.minQuietExplained(0), c.alignment.fraction());
+  // No correction allowed: the same update is a conflict.
+  LocalisationMonitorParams strict = params(10);
+  strict.max_yaw = 0.;
+  strict.max_shift = 0.;
+  LocalisationMonitor rigid(strict, 1);
+  rigid.update(0, before, 0.);
+  EXPECT_EQ(rigid.update(0, after, 1., robot), Event::Mislocalised);
+}
+
+TEST(LocalisationMonitor, TheWindowSeesAFlipSplitOverTwoUpdates) {
+  // A log-odds mapper turns a known cell over through unknown: free -> unknown in one update,
+  // unknown -> occupied in the next. Neither update flips a cell; the two together do.
+  auto split = [](LocalisationMonitor& monitor) {
+    Mapping robot;
+    for (int t = 0; t < 10; ++t) monitor.update(0, robot.at(t), t);
+    auto half = copy(*robot.at(10));
+    fillRect(*half, 1.5, 2.5, 3.0, 2.55, Cell::Unknown);
+    fillRect(*half, 1.2, 4.0, 2.1, 4.05, Cell::Unknown);
+    fillRect(*half, 0.95, 2.0, 1.0, 3.0, Cell::Unknown);
+    EXPECT_EQ(monitor.update(0, half, 10.), Event::None);
+    return monitor.update(0, robot.at(11, 11.), 11.);
+  };
+  LocalisationMonitor previous(params(50, 2., 10., 0.), 1);
+  EXPECT_EQ(split(previous), Event::None);
+  EXPECT_EQ(previous.lastCheck(0).diff.flips(), 0u);
+  LocalisationMonitor window(params(50, 2., 10., 2.), 1);
+  EXPECT_EQ(split(window), Event::Mislocalised);
+  EXPECT_EQ(window.lastCheck(0).diff.contradictions, kKidnap);
+}
+
 TEST(LocalisationMonitor, DisabledNeverDeclaresAConflict) {
   LocalisationMonitorParams p = params(1);
   p.enabled = false;
@@ -270,8 +255,15 @@ TEST(LocalisationMonitor, BadParametersAreRefused) {
   EXPECT_THROW(LocalisationMonitor(params(0)), std::invalid_argument);
   EXPECT_THROW(LocalisationMonitor(params(64, -1.)), std::invalid_argument);
   EXPECT_THROW(LocalisationMonitor(params(64, 2., std::nan(""))), std::invalid_argument);
+  EXPECT_THROW(LocalisationMonitor(params(64, 2., 10., -1.)), std::invalid_argument);
   LocalisationMonitorParams p;
   p.wall_margin = -0.1;
+  EXPECT_THROW(LocalisationMonitor{p}, std::invalid_argument);
+  p = {};
+  p.min_explained = 1.1;
+  EXPECT_THROW(LocalisationMonitor{p}, std::invalid_argument);
+  p = {};
+  p.max_yaw = std::numeric_limits<double>::infinity();
   EXPECT_THROW(LocalisationMonitor{p}, std::invalid_argument);
 }
 

@@ -282,21 +282,31 @@ void expectRefused(const std::string& key, std::initializer_list<const char*> ba
 
 TEST(Mislocalisation, ParametersAreValidatedWithTheirKey) {
   expectRefused("relocalisation_check", {"maybe", "[1]"});
+  expectRefused("relocalisation_window", {"-1", ".nan", ".inf", "x"});
   expectRefused("relocalisation_contradictions", {"0", "-3", "2.5", "x"});
   expectRefused("relocalisation_wall_margin", {"-0.1", "1.5", ".nan", ".inf"});
+  expectRefused("relocalisation_max_yaw", {"-0.1", "1.5", ".nan"});
+  expectRefused("relocalisation_max_shift", {"-0.1", "2.5", ".inf"});
+  expectRefused("relocalisation_min_explained", {"-0.1", "1.01", ".nan"});
   expectRefused("relocalisation_rollback", {"-1", ".nan", ".inf"});
   expectRefused("relocalisation_recover_time", {"-1", ".inf", "x"});
   const PipelineConfig c = pipelineConfigFromYamlString(
-      "pipeline:\n  relocalisation_check: false\n  relocalisation_contradictions: 80\n"
-      "  relocalisation_wall_margin: 0.15\n  relocalisation_rollback: 3\n"
+      "pipeline:\n  relocalisation_check: false\n  relocalisation_window: 5\n"
+      "  relocalisation_contradictions: 80\n  relocalisation_wall_margin: 0.15\n"
+      "  relocalisation_max_yaw: 0.2\n  relocalisation_max_shift: 0.5\n"
+      "  relocalisation_min_explained: 0.6\n  relocalisation_rollback: 4\n"
       "  relocalisation_recover_time: 20\n");
-  EXPECT_FALSE(c.pipeline.relocalisation_check);
-  EXPECT_EQ(c.pipeline.relocalisation_contradictions, 80);
-  EXPECT_DOUBLE_EQ(c.pipeline.relocalisation_wall_margin, 0.15);
-  EXPECT_DOUBLE_EQ(c.pipeline.relocalisation_rollback, 3.);
-  EXPECT_DOUBLE_EQ(c.pipeline.relocalisation_recover_time, 20.);
-  const PipelineParams defaults;
-  EXPECT_TRUE(defaults.relocalisation_check);
+  const PipelineParams& p = c.pipeline;
+  EXPECT_FALSE(p.relocalisation_check);
+  EXPECT_DOUBLE_EQ(p.relocalisation_window, 5.);
+  EXPECT_EQ(p.relocalisation_contradictions, 80);
+  EXPECT_DOUBLE_EQ(p.relocalisation_wall_margin, 0.15);
+  EXPECT_DOUBLE_EQ(p.relocalisation_max_yaw, 0.2);
+  EXPECT_DOUBLE_EQ(p.relocalisation_max_shift, 0.5);
+  EXPECT_DOUBLE_EQ(p.relocalisation_min_explained, 0.6);
+  EXPECT_DOUBLE_EQ(p.relocalisation_rollback, 4.);
+  EXPECT_DOUBLE_EQ(p.relocalisation_recover_time, 20.);
+  EXPECT_TRUE(PipelineParams{}.relocalisation_check);  // on by default
 }
 
 }  // namespace

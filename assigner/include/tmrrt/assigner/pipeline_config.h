@@ -36,17 +36,23 @@ struct PipelineParams {
   /// again; each time it fails again its TTL doubles, after that many retries it stays invalid for
   /// good. While a frontier is held off only by an entry that will expire, the system is not done.
   int invalid_retries{1};
-  /// Localisation-failure monitor (localisation_monitor.h, doc/assigner.md): a robot whose map
-  /// update holds at least relocalisation_contradictions contradictions against its previous map
-  /// (confident flips occupied <-> free with no wall within relocalisation_wall_margin) is
-  /// declared lost: its goal is cancelled and released, and the merger holds its newest map at
-  /// least relocalisation_rollback older than that update instead of the new ones. It is taken
-  /// back once its map agrees with the held one again on every update for
+  /// Localisation-failure monitor (localisation_monitor.h, doc/assigner.md "Localisation
+  /// failures"). Each new map of a robot is compared with its map of relocalisation_window
+  /// earlier: at least relocalisation_contradictions flips (occupied <-> free) with no wall within
+  /// relocalisation_wall_margin, of which no pose correction of up to relocalisation_max_yaw about
+  /// the robot and relocalisation_max_shift explains relocalisation_min_explained, declare the
+  /// robot lost: its goal is cancelled and released, and the merger holds its newest map at least
+  /// relocalisation_rollback older than that update instead of the new ones. It is taken back
+  /// once its map passes the same test against the held one on every update for
   /// relocalisation_recover_time.
   bool relocalisation_check{true};
-  int relocalisation_contradictions{64};     ///< [cells per map update], >= 1
-  double relocalisation_wall_margin{0.1};    ///< [m], >= 0
-  double relocalisation_rollback{2.0};       ///< [s], >= 0
+  double relocalisation_window{3.0};         ///< [s], >= 0
+  int relocalisation_contradictions{50};     ///< [cells], >= 1
+  double relocalisation_wall_margin{0.1};    ///< [m], in [0, 1]
+  double relocalisation_max_yaw{0.3};        ///< [rad], in [0, 1]
+  double relocalisation_max_shift{0.4};      ///< [m], in [0, 2]
+  double relocalisation_min_explained{0.5};  ///< share of the flips, in [0, 1]
+  double relocalisation_rollback{3.0};       ///< [s], >= 0
   double relocalisation_recover_time{10.0};  ///< [s], >= 0
 
   void validate() const;  ///< throws ParamError naming the key ("pipeline.merge_rate")
