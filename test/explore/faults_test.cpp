@@ -12,9 +12,10 @@ namespace tmrrt::explore {
 namespace {
 
 // Seed 1 with the fault-tolerant rules (faultTolerantSpec). Over seeds 1-10 every fault kind ends
-// done with >= 99.78 % (kidnap: 9 of 10; seed 3 declared itself done at 86 % with the kidnapped
-// robot's map merged at its old pose); with the paper's permanent invalid list an abort window
-// leaves 58-100 % (its goals' frontiers are refused for good).
+// done with >= 99.77 % (kidnap: before the localisation monitor 9 of 10 - seed 3 declared itself
+// done at 86 % with the kidnapped robot's map merged at its old pose -, with it 10 of 10, noticed
+// 1-2 s after the kidnap); with the paper's permanent invalid list an abort window leaves 58-100 %
+// (its goals' frontiers are refused for good).
 const EpisodeResult& run(const std::string& faults) { return faultTolerantEpisode(1, faults); }
 
 /// Time [s] of the first event containing `text`; -1 if none.
@@ -125,9 +126,15 @@ TEST(Faults, SlowRobotStillFinishes) {
   expectFinished(r);
 }
 
-TEST(Faults, KidnappedRobotDoesNotBreakThePipeline) {
+// Noticed from robot 2's map alone (pipeline.relocalisation_*, doc/assigner.md): its first map
+// after the kidnap arrives at 41 s. kidnap_test.cpp checks the goal, the held map and the merge.
+TEST(Faults, KidnappedRobotIsNoticedAndTheOthersFinish) {
   const EpisodeResult& r = run("kidnap:2@40");
   EXPECT_GE(eventTime(r, "kidnap robot_2"), 40.);
+  const double lost = eventTime(r, "robot_2 lost");
+  ASSERT_GE(lost, 40.) << "robot_2's kidnap was not noticed";
+  EXPECT_LE(lost, 40. + 3.);
+  EXPECT_LT(eventTime(r, "back"), 0.);  // the simulator never relocalises it
   expectFinished(r);
 }
 
