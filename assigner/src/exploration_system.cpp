@@ -73,6 +73,8 @@ void ExplorationSystem::reset() {
   mp.max_yaw = pp.relocalisation_max_yaw;
   mp.max_shift = pp.relocalisation_max_shift;
   mp.min_explained = pp.relocalisation_min_explained;
+  mp.min_near = pp.relocalisation_min_near;
+  mp.min_explained_far = pp.relocalisation_min_explained_far;
   mp.rollback = pp.relocalisation_rollback;
   mp.recover_time = pp.relocalisation_recover_time;
   monitor_ = LocalisationMonitor(mp, n);

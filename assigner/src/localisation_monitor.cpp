@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace tmrrt::assigner {
 
@@ -16,8 +18,11 @@ void LocalisationMonitorParams::validate() const {
   finiteAtLeast0(wall_margin, "wall_margin [m]");
   finiteAtLeast0(max_yaw, "max_yaw [rad]");
   finiteAtLeast0(max_shift, "max_shift [m]");
-  if (!(min_explained >= 0. && min_explained <= 1.))
-    throw std::invalid_argument("min_explained must be in [0, 1]");
+  for (const auto& [v, what] :
+       {std::pair{min_explained, "min_explained"}, std::pair{min_near, "min_near"},
+        std::pair{min_explained_far, "min_explained_far"}})
+    if (!(v >= 0. && v <= 1.))
+      throw std::invalid_argument(std::string(what) + " must be in [0, 1]");
   finiteAtLeast0(rollback, "rollback [s]");
   finiteAtLeast0(recover_time, "recover_time [s]");
 }
@@ -54,10 +59,14 @@ ConsistencyCheck LocalisationMonitor::check(const map2d::Map2D& before, const ma
     AlignmentParams a;
     a.max_yaw = params_.max_yaw;
     a.max_shift = params_.max_shift;
-    a.enough = params_.min_explained;  // the verdict needs no better motion than that
+    // The verdict needs no better motion than that.
+    a.enough = std::max(params_.min_explained, params_.min_explained_far);
     c.aligned = true;
     c.alignment = alignFlips(before, after, c.diff, pivot, a);
-    c.consistent = c.alignment.fraction() >= params_.min_explained;
+    const double needed = c.alignment.identityFraction() < params_.min_near
+                              ? std::max(params_.min_explained, params_.min_explained_far)
+                              : params_.min_explained;
+    c.consistent = c.alignment.fraction() >= needed;
   }
   c.diff.free_to_occupied_cells.clear();
   c.diff.free_to_occupied_cells.shrink_to_fit();

@@ -208,6 +208,7 @@ Alignment alignFlips(const map2d::Map2D& before, const map2d::Map2D& after, cons
       for (const Eigen::Vector2d& q : ahead)
         e += new_walls.at(static_cast<int>(std::lround(q.x() + dx)),
                           static_cast<int>(std::lround(q.y() + dy)));
+      if (first) best.identity = e;  // the identity is tried first
       if (first || e > best.explained) {
         first = false;
         best.explained = e;

@@ -142,6 +142,8 @@ void readPipeline(const YAML::Node& node, PipelineParams& p, const std::string& 
   s.number("relocalisation_max_yaw", p.relocalisation_max_yaw);
   s.number("relocalisation_max_shift", p.relocalisation_max_shift);
   s.number("relocalisation_min_explained", p.relocalisation_min_explained);
+  s.number("relocalisation_min_near", p.relocalisation_min_near);
+  s.number("relocalisation_min_explained_far", p.relocalisation_min_explained_far);
   s.number("relocalisation_rollback", p.relocalisation_rollback);
   s.number("relocalisation_recover_time", p.relocalisation_recover_time);
   s.read(node);
@@ -178,6 +180,9 @@ void PipelineParams::validate() const {
   within("pipeline.relocalisation_max_yaw", relocalisation_max_yaw, 0., 1., "[0, 1] rad");
   within("pipeline.relocalisation_max_shift", relocalisation_max_shift, 0., 2., "[0, 2] m");
   within("pipeline.relocalisation_min_explained", relocalisation_min_explained, 0., 1., "[0, 1]");
+  within("pipeline.relocalisation_min_near", relocalisation_min_near, 0., 1., "[0, 1]");
+  within("pipeline.relocalisation_min_explained_far", relocalisation_min_explained_far, 0., 1.,
+         "[0, 1]");
   atLeast0("pipeline.relocalisation_rollback", relocalisation_rollback);
   atLeast0("pipeline.relocalisation_recover_time", relocalisation_recover_time);
   if (!(global_iterations_per_s >= 0.) || !std::isfinite(global_iterations_per_s))

@@ -206,6 +206,24 @@ TEST(LocalisationMonitor, AWallReobservedUnderDriftIsNoConflict) {
   EXPECT_EQ(rigid.update(0, after, 1., robot), Event::Mislocalised);
 }
 
+TEST(LocalisationMonitor, FlipsAllFarFromWallsNeedTheStricterShare) {
+  // Any correction is enough (min_explained 0) - unless no flip is next to a wall without one,
+  // as for walls written at a wrong pose: then it must explain everything (min_explained_far 1).
+  LocalisationMonitorParams p = params(50);
+  p.min_explained = 0.;
+  p.min_explained_far = 1.;
+  LocalisationMonitor monitor(p, 1);
+  Mapping robot;
+  for (int t = 0; t < 10; ++t) monitor.update(0, robot.at(t), t);
+  EXPECT_EQ(monitor.update(0, robot.at(10, 10.), 10.), Event::Mislocalised);
+  EXPECT_LT(monitor.lastCheck(0).alignment.identityFraction(), 0.1);
+  p.min_near = 0.;  // the stricter share never applies
+  LocalisationMonitor lenient(p, 1);
+  Mapping again;
+  for (int t = 0; t < 10; ++t) lenient.update(0, again.at(t), t);
+  EXPECT_EQ(lenient.update(0, again.at(10, 10.), 10.), Event::None);
+}
+
 TEST(LocalisationMonitor, TheWindowSeesAFlipSplitOverTwoUpdates) {
   // A log-odds mapper turns a known cell over through unknown: free -> unknown in one update,
   // unknown -> occupied in the next. Neither update flips a cell; the two together do.
@@ -261,6 +279,12 @@ TEST(LocalisationMonitor, BadParametersAreRefused) {
   EXPECT_THROW(LocalisationMonitor{p}, std::invalid_argument);
   p = {};
   p.min_explained = 1.1;
+  EXPECT_THROW(LocalisationMonitor{p}, std::invalid_argument);
+  p = {};
+  p.min_near = -0.1;
+  EXPECT_THROW(LocalisationMonitor{p}, std::invalid_argument);
+  p = {};
+  p.min_explained_far = std::nan("");
   EXPECT_THROW(LocalisationMonitor{p}, std::invalid_argument);
   p = {};
   p.max_yaw = std::numeric_limits<double>::infinity();

@@ -132,7 +132,8 @@ TEST(AlignFlips, ATurnedWallIsExplainedByTheTurn) {
   const Alignment a = alignFlips(*before, *after, d, robot);
   EXPECT_EQ(a.cells, d.flips());
   EXPECT_GE(a.fraction(), 0.9);
-  EXPECT_GT(a.yaw, 0.04);  // a turn the same way (within a cell, several turns fit)
+  EXPECT_GE(a.identityFraction(), 0.1);  // near the pivot the wall moved by a cell only
+  EXPECT_GT(a.yaw, 0.04);                // a turn the same way (within a cell, several turns fit)
   // Without corrections, only the flips next to the old or new wall are explained.
   AlignmentParams none;
   none.max_yaw = 0.;
@@ -170,6 +171,7 @@ TEST(AlignFlips, WallsWrittenAtAWrongPoseAreNot) {
   EXPECT_EQ(d.flips(), 68u);
   const Alignment a = alignFlips(*before, *after, d, Eigen::Vector2d(2., 3.));
   EXPECT_LT(a.fraction(), 0.3);
+  EXPECT_LT(a.identityFraction(), 0.1);  // no flip next to a wall without a correction
 }
 
 TEST(AlignFlips, SubsamplesManyFlipsAndStopsWhenEnoughIsExplained) {

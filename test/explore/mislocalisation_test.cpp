@@ -288,6 +288,8 @@ TEST(Mislocalisation, ParametersAreValidatedWithTheirKey) {
   expectRefused("relocalisation_max_yaw", {"-0.1", "1.5", ".nan"});
   expectRefused("relocalisation_max_shift", {"-0.1", "2.5", ".inf"});
   expectRefused("relocalisation_min_explained", {"-0.1", "1.01", ".nan"});
+  expectRefused("relocalisation_min_near", {"-0.1", "1.01", ".inf"});
+  expectRefused("relocalisation_min_explained_far", {"-0.1", "2", "x"});
   expectRefused("relocalisation_rollback", {"-1", ".nan", ".inf"});
   expectRefused("relocalisation_recover_time", {"-1", ".inf", "x"});
   const PipelineConfig c = pipelineConfigFromYamlString(
@@ -295,6 +297,7 @@ TEST(Mislocalisation, ParametersAreValidatedWithTheirKey) {
       "  relocalisation_contradictions: 80\n  relocalisation_wall_margin: 0.15\n"
       "  relocalisation_max_yaw: 0.2\n  relocalisation_max_shift: 0.5\n"
       "  relocalisation_min_explained: 0.6\n  relocalisation_rollback: 4\n"
+      "  relocalisation_min_near: 0.2\n  relocalisation_min_explained_far: 0.8\n"
       "  relocalisation_recover_time: 20\n");
   const PipelineParams& p = c.pipeline;
   EXPECT_FALSE(p.relocalisation_check);
@@ -304,6 +307,8 @@ TEST(Mislocalisation, ParametersAreValidatedWithTheirKey) {
   EXPECT_DOUBLE_EQ(p.relocalisation_max_yaw, 0.2);
   EXPECT_DOUBLE_EQ(p.relocalisation_max_shift, 0.5);
   EXPECT_DOUBLE_EQ(p.relocalisation_min_explained, 0.6);
+  EXPECT_DOUBLE_EQ(p.relocalisation_min_near, 0.2);
+  EXPECT_DOUBLE_EQ(p.relocalisation_min_explained_far, 0.8);
   EXPECT_DOUBLE_EQ(p.relocalisation_rollback, 4.);
   EXPECT_DOUBLE_EQ(p.relocalisation_recover_time, 20.);
   EXPECT_TRUE(PipelineParams{}.relocalisation_check);  // on by default

@@ -10,7 +10,10 @@
 //  - fewer than `contradictions` contradictions (flips with no wall within `wall_margin`): fine;
 //  - else, when a rigid motion of at most `max_yaw` [rad] about the robot and `max_shift` [m]
 //    explains at least `min_explained` of the flips, the robot's old map drifted (a SLAM would
-//    correct it; the simulator's noise does this): fine;
+//    correct it; the simulator's noise does this): fine - but when fewer than `min_near` of the
+//    flips are next to a wall without any motion (drift turns walls about the robot, so some move
+//    by a cell only; a wrong pose moves them all far), the motion must explain
+//    `min_explained_far`;
 //  - else the robot is mislocalised. The merger then holds its newest snapshot at least
 //    `rollback` [s] older than the conflicting one (what it mapped before the conflict: the
 //    contradictions of a kidnap add up over the scans after it), so the merged map keeps the
@@ -48,6 +51,10 @@ struct LocalisationMonitorParams {
   double max_yaw{0.3};             ///< [rad] the pose corrections drift may need ...
   double max_shift{0.4};           ///< [m] ... (rotation about the robot, then shift)
   double min_explained{0.5};       ///< share of the flips a correction must explain, [0, 1]
+  /// ... but when fewer than min_near of the flips are next to a wall without any correction (no
+  /// wall moved by a cell only, unlike drift), it must explain min_explained_far; both in [0, 1].
+  double min_near{0.1};
+  double min_explained_far{0.7};
   double rollback{3.0};       ///< [s] the held map is at least this much older than the conflict
   double recover_time{10.0};  ///< [s] agreeing updates needed to take the robot back
 

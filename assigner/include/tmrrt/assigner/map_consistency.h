@@ -54,13 +54,21 @@ struct AlignmentParams {
 
 /// \brief The best motion found: new map = R(yaw) (old map - pivot) + pivot + shift.
 struct Alignment {
-  std::size_t cells{0};           ///< flips tried (after subsampling)
-  std::size_t explained{0};       ///< of them, explained by the motion (a wall within one cell)
+  std::size_t cells{0};      ///< flips tried (after subsampling)
+  std::size_t explained{0};  ///< of them, explained by the motion (a wall within one cell)
+  /// Of them, explained without any motion: flips next to a wall (a wall moved by a cell). Drift
+  /// turns walls about the robot, so the walls near it barely move and some of its flips are of
+  /// this kind; scans written at a wrong pose have almost none.
+  std::size_t identity{0};
   double yaw{0.};                 ///< [rad]
   Eigen::Vector2d shift{0., 0.};  ///< [m]
   /// Share of the flips explained; 1 when there were none.
   double fraction() const {
     return cells == 0 ? 1. : static_cast<double>(explained) / static_cast<double>(cells);
+  }
+  /// Share of the flips explained without motion; 1 when there were none.
+  double identityFraction() const {
+    return cells == 0 ? 1. : static_cast<double>(identity) / static_cast<double>(cells);
   }
 };
 

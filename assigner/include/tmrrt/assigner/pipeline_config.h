@@ -52,6 +52,10 @@ struct PipelineParams {
   double relocalisation_max_yaw{0.3};        ///< [rad], in [0, 1]
   double relocalisation_max_shift{0.4};      ///< [m], in [0, 2]
   double relocalisation_min_explained{0.5};  ///< share of the flips, in [0, 1]
+  /// When fewer than relocalisation_min_near of the flips are next to a wall without correction,
+  /// the correction must explain relocalisation_min_explained_far; both in [0, 1].
+  double relocalisation_min_near{0.1};
+  double relocalisation_min_explained_far{0.7};
   double relocalisation_rollback{3.0};       ///< [s], >= 0
   double relocalisation_recover_time{10.0};  ///< [s], >= 0
 
