@@ -22,18 +22,8 @@ using Event = LocalisationMonitor::Event;
 
 constexpr double kRes = 0.05;  // [m/cell]
 
-/// A 10 x 6 m map: a room [1, 9] x [1, 5] m mapped free, walls 1 cell thick around it, the rest
-/// unknown.
-std::shared_ptr<map2d::Map2D> room() {
-  auto m = makeMap(200, 120, kRes, Cell::Unknown);
-  fillRect(*m, 0.95, 0.95, 9.05, 5.05, Cell::Occupied);
-  fillRect(*m, 1.0, 1.0, 9.0, 5.0, Cell::Free);
-  return m;
-}
-
-std::shared_ptr<map2d::Map2D> copy(const map2d::Map2D& m) {
-  return std::make_shared<map2d::Map2D>(m);
-}
+using test::copyMap;
+using test::roomMap;
 
 /// The room as mapped up to x = 1 + 0.25 t [m] (a robot driving right at 0.25 m/s).
 void mapUpTo(map2d::Map2D& m, double t) {
@@ -48,7 +38,7 @@ void mapUpTo(map2d::Map2D& m, double t) {
 class Mapping {
  public:
   std::shared_ptr<const map2d::Map2D> at(double t, double kidnap = 1e9) {
-    auto next = copy(*current_);
+    auto next = copyMap(*current_);
     mapUpTo(*next, t);
     if (t >= kidnap) {
       fillRect(*next, 1.5, 2.5, 3.0, 2.55, Cell::Occupied);  // 30 cells of wall in open floor
@@ -142,10 +132,10 @@ TEST(LocalisationMonitor, TakenBackOnlyAfterAgreeingForTheRecoverTime) {
   ASSERT_EQ(monitor.update(0, robot.at(10, 10.), 10.), Event::Mislocalised);
   const auto held = monitor.mergeable(0);
   // The robot relocalises at 20 s and rebuilds its map: the held map and what it maps since.
-  auto rebuilt = copy(*held);
+  auto rebuilt = copyMap(*held);
   EXPECT_EQ(monitor.update(0, robot.at(19, 10.), 19.), Event::None);  // still corrupted
   for (int t = 20; t <= 30; ++t) {
-    rebuilt = copy(*rebuilt);
+    rebuilt = copyMap(*rebuilt);
     mapUpTo(*rebuilt, t);
     const Event e = monitor.update(0, rebuilt, t);
     if (t < 25) {
@@ -167,19 +157,19 @@ TEST(LocalisationMonitor, AContradictingUpdateRestartsTheRecoverTime) {
   for (int t = 0; t < 10; ++t) monitor.update(0, robot.at(t), t);
   ASSERT_EQ(monitor.update(0, robot.at(10, 10.), 10.), Event::Mislocalised);
   const auto held = monitor.mergeable(0);
-  EXPECT_EQ(monitor.update(0, copy(*held), 20.), Event::None);
+  EXPECT_EQ(monitor.update(0, copyMap(*held), 20.), Event::None);
   EXPECT_EQ(monitor.update(0, robot.at(10, 10.), 23.), Event::None);  // wrong again
-  EXPECT_EQ(monitor.update(0, copy(*held), 24.), Event::None);
-  EXPECT_EQ(monitor.update(0, copy(*held), 28.), Event::None);  // 4 s only
-  EXPECT_EQ(monitor.update(0, copy(*held), 29.), Event::Recovered);
+  EXPECT_EQ(monitor.update(0, copyMap(*held), 24.), Event::None);
+  EXPECT_EQ(monitor.update(0, copyMap(*held), 28.), Event::None);  // 4 s only
+  EXPECT_EQ(monitor.update(0, copyMap(*held), 29.), Event::Recovered);
 }
 
 TEST(LocalisationMonitor, AWallReobservedUnderDriftIsNoConflict) {
   LocalisationMonitor monitor(params(10), 1);
-  const auto before = room();
+  const auto before = roomMap();
   EXPECT_EQ(monitor.update(0, before, 0.), Event::None);
   // The top wall's middle seen again turned by 0.15 rad about the robot at (5, 3) m.
-  auto after = copy(*before);
+  auto after = copyMap(*before);
   const Eigen::Vector2d robot(5., 3.);
   fillRect(*after, 3.0, 5.0, 7.0, 5.05, Cell::Free);
   for (double x = 3.0; x < 7.0; x += 0.01) {
@@ -230,7 +220,7 @@ TEST(LocalisationMonitor, TheWindowSeesAFlipSplitOverTwoUpdates) {
   auto split = [](LocalisationMonitor& monitor) {
     Mapping robot;
     for (int t = 0; t < 10; ++t) monitor.update(0, robot.at(t), t);
-    auto half = copy(*robot.at(10));
+    auto half = copyMap(*robot.at(10));
     fillRect(*half, 1.5, 2.5, 3.0, 2.55, Cell::Unknown);
     fillRect(*half, 1.2, 4.0, 2.1, 4.05, Cell::Unknown);
     fillRect(*half, 0.95, 2.0, 1.0, 3.0, Cell::Unknown);
@@ -258,7 +248,7 @@ TEST(LocalisationMonitor, DisabledNeverDeclaresAConflict) {
 
 TEST(LocalisationMonitor, ASnapshotChangedInPlaceRestartsTheHistory) {
   LocalisationMonitor monitor(params(1), 1);
-  auto map = room();
+  auto map = roomMap();
   EXPECT_EQ(monitor.update(0, map, 0.), Event::None);
   fillRect(*map, 3.0, 3.0, 5.0, 3.05, Cell::Occupied);  // in place: the past is gone
   EXPECT_EQ(monitor.update(0, map, 1.), Event::None);

@@ -19,22 +19,12 @@ using test::makeMap;
 
 constexpr double kRes = 0.05;  // [m/cell]
 
-/// A 10 x 6 m map: a room [1, 9] x [1, 5] m mapped free, walls 1 cell thick around it, the rest
-/// unknown.
-std::shared_ptr<map2d::Map2D> room() {
-  auto m = makeMap(200, 120, kRes, Cell::Unknown);
-  fillRect(*m, 0.95, 0.95, 9.05, 5.05, Cell::Occupied);
-  fillRect(*m, 1.0, 1.0, 9.0, 5.0, Cell::Free);
-  return m;
-}
-
-std::shared_ptr<map2d::Map2D> copy(const map2d::Map2D& m) {
-  return std::make_shared<map2d::Map2D>(m);
-}
+using test::copyMap;
+using test::roomMap;
 
 TEST(CompareMaps, AWallMovedByACellFlipsCellsButContradictsNothing) {
-  const auto before = room();
-  auto after = copy(*before);
+  const auto before = roomMap();
+  auto after = copyMap(*before);
   // Drift: the top wall (row y = 5.0 m) is seen one cell lower.
   fillRect(*after, 1.0, 4.95, 9.0, 5.0, Cell::Occupied);
   fillRect(*after, 1.0, 5.0, 9.0, 5.05, Cell::Free);
@@ -47,8 +37,8 @@ TEST(CompareMaps, AWallMovedByACellFlipsCellsButContradictsNothing) {
 }
 
 TEST(CompareMaps, AWallInOpenFloorAndAnErasedWallContradict) {
-  const auto before = room();
-  auto after = copy(*before);
+  const auto before = roomMap();
+  auto after = copyMap(*before);
   fillRect(*after, 3.0, 3.0, 5.0, 3.05, Cell::Occupied);  // 40 cells, 2 m from every wall
   fillRect(*after, 0.95, 2.0, 1.0, 3.0, Cell::Free);      // 20 cells of the left wall erased
   const MapDiff d = compareMaps(*before, *after, 2);
@@ -62,8 +52,8 @@ TEST(CompareMaps, AWallInOpenFloorAndAnErasedWallContradict) {
 }
 
 TEST(CompareMaps, NewlyMappedCellsAreNoConflict) {
-  const auto before = room();
-  auto after = copy(*before);
+  const auto before = roomMap();
+  auto after = copyMap(*before);
   fillRect(*after, 9.05, 1.0, 9.5, 5.0, Cell::Free);  // beyond the right wall, was unknown
   const MapDiff d = compareMaps(*before, *after);
   EXPECT_EQ(d.newly_known, 9u * 80u);
@@ -72,19 +62,19 @@ TEST(CompareMaps, NewlyMappedCellsAreNoConflict) {
 }
 
 TEST(CompareMaps, ReadsOnlyTheTilesWrittenSinceTheMapsParted) {
-  const auto before = room();
-  auto after = copy(*before);
+  const auto before = roomMap();
+  auto after = copyMap(*before);
   after->set(100, 60, Cell::Occupied);  // one cell, in tile (1, 0)
   const MapDiff d = compareMaps(*before, *after);
   EXPECT_EQ(d.compared,
             static_cast<std::size_t>(map2d::Map2D::kTileSize * map2d::Map2D::kTileSize));
   EXPECT_EQ(d.free_to_occupied, 1u);
   EXPECT_EQ(d.contradictions, 1u);
-  EXPECT_EQ(compareMaps(*before, *copy(*before)).compared, 0u);
+  EXPECT_EQ(compareMaps(*before, *copyMap(*before)).compared, 0u);
 }
 
 TEST(CompareMaps, GridsOfDifferentExtentAreComparedOnTheirOverlap) {
-  const auto before = room();
+  const auto before = roomMap();
   // The same room in a grid that starts 1 m further right and is larger (a SLAM map that grew).
   map2d::GridInfo info = before->info();
   info.origin_x = 1.0;
@@ -110,7 +100,7 @@ TEST(CompareMaps, GridsOfDifferentExtentAreComparedOnTheirOverlap) {
 /// old cells read free, the turned ones occupied where the room was free or unknown.
 std::shared_ptr<map2d::Map2D> turnedTopWall(const map2d::Map2D& before, double yaw,
                                             const Eigen::Vector2d& pivot) {
-  auto after = copy(before);
+  auto after = copyMap(before);
   fillRect(*after, 3.0, 5.0, 7.0, 5.05, Cell::Free);
   for (double x = 3.0; x < 7.0; x += 0.01) {
     const Eigen::Vector2d d = Eigen::Vector2d(x, 5.025) - pivot;
@@ -122,7 +112,7 @@ std::shared_ptr<map2d::Map2D> turnedTopWall(const map2d::Map2D& before, double y
 }
 
 TEST(AlignFlips, ATurnedWallIsExplainedByTheTurn) {
-  const auto before = room();
+  const auto before = roomMap();
   const Eigen::Vector2d robot(5., 3.);
   const auto after = turnedTopWall(*before, 0.1, robot);
   const MapDiff d = compareMaps(*before, *after, 2, true);
@@ -149,8 +139,8 @@ TEST(AlignFlips, ATurnedWallIsExplainedByTheTurn) {
 }
 
 TEST(AlignFlips, AShiftedWallIsExplainedByTheShift) {
-  const auto before = room();
-  auto after = copy(*before);
+  const auto before = roomMap();
+  auto after = copyMap(*before);
   fillRect(*after, 3.0, 5.0, 7.0, 5.05, Cell::Free);
   fillRect(*after, 3.0, 4.7, 7.0, 4.75, Cell::Occupied);  // 0.3 m lower
   const MapDiff d = compareMaps(*before, *after, 2, true);
@@ -162,8 +152,8 @@ TEST(AlignFlips, AShiftedWallIsExplainedByTheShift) {
 }
 
 TEST(AlignFlips, WallsWrittenAtAWrongPoseAreNot) {
-  const auto before = room();
-  auto after = copy(*before);
+  const auto before = roomMap();
+  auto after = copyMap(*before);
   fillRect(*after, 1.5, 2.5, 3.0, 2.55, Cell::Occupied);  // in the open floor
   fillRect(*after, 1.2, 4.0, 2.1, 4.05, Cell::Occupied);
   fillRect(*after, 0.95, 2.0, 1.0, 3.0, Cell::Free);  // a piece of wall erased
@@ -175,7 +165,7 @@ TEST(AlignFlips, WallsWrittenAtAWrongPoseAreNot) {
 }
 
 TEST(AlignFlips, SubsamplesManyFlipsAndStopsWhenEnoughIsExplained) {
-  const auto before = room();
+  const auto before = roomMap();
   const Eigen::Vector2d robot(5., 3.);
   const auto after = turnedTopWall(*before, 0.1, robot);
   const MapDiff d = compareMaps(*before, *after, 2, true);
@@ -191,8 +181,8 @@ TEST(AlignFlips, SubsamplesManyFlipsAndStopsWhenEnoughIsExplained) {
 }
 
 TEST(AlignFlips, NoFlipsNothingToExplainAndBadInputIsRefused) {
-  const auto before = room();
-  const MapDiff d = compareMaps(*before, *copy(*before), 2, true);
+  const auto before = roomMap();
+  const MapDiff d = compareMaps(*before, *copyMap(*before), 2, true);
   EXPECT_DOUBLE_EQ(alignFlips(*before, *before, d, Eigen::Vector2d(5., 3.)).fraction(), 1.);
   EXPECT_THROW(alignFlips(*before, *before, d, Eigen::Vector2d(std::nan(""), 3.)),
                std::invalid_argument);

@@ -33,6 +33,20 @@ inline void fillRect(map2d::Map2D& m, double x0, double y0, double x1, double y1
   }
 }
 
+/// A 10 x 6 m map at 0.05 m: a room [1, 9] x [1, 5] m mapped free, walls 1 cell thick around it,
+/// the rest unknown.
+inline std::shared_ptr<map2d::Map2D> roomMap() {
+  auto m = makeMap(200, 120, 0.05, Cell::Unknown);
+  fillRect(*m, 0.95, 0.95, 9.05, 5.05, Cell::Occupied);
+  fillRect(*m, 1.0, 1.0, 9.0, 5.0, Cell::Free);
+  return m;
+}
+
+/// A new map object equal to `m` (a robot's next map snapshot).
+inline std::shared_ptr<map2d::Map2D> copyMap(const map2d::Map2D& m) {
+  return std::make_shared<map2d::Map2D>(m);
+}
+
 inline RobotState idleRobot(double x, double y, const std::string& name = "robot") {
   RobotState r;
   r.name = name;
