@@ -121,6 +121,7 @@ void readMerge(const YAML::Node& node, octomap_merge::MergeParams& m, const std:
   estimation.integer("min_inliers", m.estimation.min_inliers);
   estimation.number("min_inlier_ratio", m.estimation.min_inlier_ratio);
   estimation.number("period_s", m.estimation.period_s);
+  estimation.number("regrow_fraction", m.estimation.regrow_fraction);
   merge.read(node);
   validateAs(m, "merge", file);
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -10,6 +11,7 @@
 #include "tmrrt/assigner/exploration_system.h"
 #include "tmrrt/explore/fault_schedule.h"
 #include "tmrrt/explore/pipeline_render.h"
+#include "tmrrt/octomap_merge/map_merger.h"
 #include "tmrrt/sim/simulation.h"
 
 namespace tmrrt::explore {
@@ -59,6 +61,36 @@ void writeAborts(const sim::Simulation& sim, const std::string& path) {
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 
+octomap_merge::Pose2D toMerge(const sim::Pose2D& p) { return {p.x, p.y, p.yaw}; }
+
+/// The final placement of every robot's map frame against the truth (its start pose).
+void measurePlacements(const sim::Simulation& sim, const assigner::ExplorationSystem& system,
+                       std::vector<RobotPlacement>& out) {
+  const octomap_merge::MergeResult& merge = system.mergeResult();
+  const octomap_merge::MapMerger& merger = system.merger();
+  // Truth <- merged world, from the first robot whose frame anchors the merge.
+  std::optional<octomap_merge::Pose2D> truth_from_world;
+  for (std::size_t i = 0; i < merge.robots.size() && i < sim.robotCount() && !truth_from_world; ++i) {
+    const auto source = merge.robots[i].source;
+    const auto w = merger.worldFromMap(i);
+    if (w && (source == octomap_merge::PoseSource::Known ||
+              source == octomap_merge::PoseSource::Reference))
+      truth_from_world = toMerge(sim.robot(i).start) * w->inverse();
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    RobotPlacement& p = out[i];
+    if (i < merge.robots.size()) p.source = octomap_merge::toString(merge.robots[i].source);
+    const auto w = merger.worldFromMap(i);
+    if (!w || !truth_from_world) continue;
+    const octomap_merge::Pose2D start = toMerge(sim.robot(i).start);
+    const Eigen::Vector2d at(sim.robot(i).truth.x, sim.robot(i).truth.y);  // world frame
+    const Eigen::Vector2d at_map = start.inverse().apply(at);
+    p.error_m = ((*truth_from_world * *w).apply(at_map) - at).norm();
+    p.error_deg = std::abs(octomap_merge::Pose2D::wrapAngle((*truth_from_world * *w).yaw - start.yaw)) *
+                  180. / M_PI;
+  }
+}
+
 }  // namespace
 
 EpisodeResult runEpisode(const EpisodeSpec& spec, bool stop_at_99,
@@ -75,12 +107,21 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, bool stop_at_99,
   assigner::ExplorationSystem system(sim.interface(), spec.config,
                                      static_cast<std::uint32_t>(spec.seed * 2654435761u));
   const double period = 1. / spec.config.exploration.cycle_rate;
+  result.placements.resize(sim.robotCount());
   double next_cycle = 0.;
   std::size_t lost_seen = 0, recovered_seen = 0;
   while (!sim.capReached()) {
     if (sim.time() + 1e-9 >= next_cycle) {
       next_cycle += period;
       const assigner::CycleReport report = system.cycle();
+      const auto& merged = system.mergeResult().robots;
+      bool all = merged.size() == result.placements.size();
+      for (std::size_t i = 0; i < result.placements.size(); ++i) {
+        const bool in = i < merged.size() && merged[i].merged;
+        if (in && result.placements[i].merged_at_s < 0.) result.placements[i].merged_at_s = sim.time();
+        all = all && in;
+      }
+      if (all && result.all_merged_s < 0.) result.all_merged_s = sim.time();
       for (const assigner::Decision& d : report.decisions)
         if (d.type == assigner::Decision::Type::Cancel && d.reason == assigner::DecisionReason::Timeout)
           sim.countGoalTimeout(d.robot);
@@ -119,6 +160,7 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, bool stop_at_99,
   result.aborted = result.metrics.goals_aborted + result.metrics.goals_rejected;
   result.timeouts = system.counters().timeouts;
   result.invalid_left = system.invalidFrontiers().size();
+  measurePlacements(sim, system, result.placements);
   if (!spec.png.empty()) sim.render(spec.png);
   if (!spec.aborts_csv.empty()) writeAborts(sim, spec.aborts_csv);
   if (!spec.pipeline_png.empty() && !system.cleanedMap().empty())

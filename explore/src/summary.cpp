@@ -43,6 +43,17 @@ std::string statsJson(const std::vector<double>& values) {
 /// -1 marks "did not happen" in the metrics; NaN leaves the run out of the statistics.
 double happened(double v) { return v < 0. ? NAN : v; }
 
+/// The largest placement error of a run's robots; NaN if none is placed, +inf if some robot
+/// never was (the worst error is then unbounded).
+double worstPlacement(const EpisodeResult& r, double RobotPlacement::*error) {
+  double worst = NAN;
+  for (const auto& p : r.placements) {
+    if (!std::isfinite(p.*error)) return p.merged_at_s < 0. ? INFINITY : worst;
+    worst = std::isfinite(worst) ? std::max(worst, p.*error) : p.*error;
+  }
+  return worst;
+}
+
 /// \brief One per-run figure of the summary: its summary.json key, its table label ("" = not in
 /// the table) and unit, and how to read it from a run.
 struct Metric {
@@ -80,8 +91,25 @@ const Metric kMetrics[] = {
      [](const EpisodeResult& r) { return static_cast<double>(r.timeouts); }},
     {"t99_over_bound", "T_99 / lower bound", "",
      [](const EpisodeResult& r) { return happened(r.metrics.t99_over_bound); }},
+    {"all_merged_s", "all robots merged at", "s",
+     [](const EpisodeResult& r) { return happened(r.all_merged_s); }},
+    {"placement_error_max_m", "worst placement error", "m",
+     [](const EpisodeResult& r) { return worstPlacement(r, &RobotPlacement::error_m); }},
+    {"placement_error_max_deg", "  in angle", "deg",
+     [](const EpisodeResult& r) { return worstPlacement(r, &RobotPlacement::error_deg); }},
     {"wall_s", "", "s", [](const EpisodeResult& r) { return r.wall_s; }},
 };
+
+/// Table rows printed only when some robot's pose was estimated.
+const char* const kEstimateRows[] = {"all_merged_s", "placement_error_max_m",
+                                     "placement_error_max_deg"};
+
+bool anyEstimated(const std::vector<EpisodeResult>& runs) {
+  for (const auto& r : runs)
+    for (const auto& p : r.placements)
+      if (p.source != "known") return true;
+  return false;
+}
 
 /// The table's rows, by summary.json key.
 const char* const kTableOrder[] = {"t90_s",    "t99_s",   "done_s", "t99_over_bound",
@@ -158,7 +186,14 @@ std::string summaryJson(const BatchInfo& info, const std::vector<EpisodeResult>&
       << ", \"timeouts\": " << r.timeouts
       << ", \"lower_bound_s\": " << num(m.lower_bound)
       << ", \"t99_over_bound\": " << event(m.t99_over_bound) << ", \"wall_s\": " << num(r.wall_s)
-      << ", \"events\": [";
+      << ", \"all_merged_s\": " << event(r.all_merged_s) << ", \"placements\": [";
+    for (std::size_t i = 0; i < r.placements.size(); ++i) {
+      const RobotPlacement& p = r.placements[i];
+      o << (i ? ", " : "") << "{\"source\": " << str(p.source)
+        << ", \"merged_at_s\": " << event(p.merged_at_s) << ", \"error_m\": " << num(p.error_m)
+        << ", \"error_deg\": " << num(p.error_deg) << "}";
+    }
+    o << "], \"events\": [";
     for (std::size_t i = 0; i < r.log.size(); ++i) o << (i ? ", " : "") << str(r.log[i]);
     o << "]}";
   }
@@ -199,6 +234,11 @@ void printTable(std::ostream& out, const BatchInfo& info, const std::vector<Epis
     const Metric& m = metric(key);
     line(m.label, column(runs, m), m.unit);
   }
+  if (anyEstimated(runs))
+    for (const char* key : kEstimateRows) {
+      const Metric& m = metric(key);
+      line(m.label, column(runs, m), m.unit);
+    }
 }
 
 }  // namespace tmrrt::explore

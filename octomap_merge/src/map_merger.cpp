@@ -37,6 +37,8 @@ struct MapMerger::Slot {
   std::uint64_t attempt_map_rev{0};
   std::uint64_t attempt_anchor_version{0};
   const map2d::Map2D* attempt_map_ptr{nullptr};
+  std::size_t attempt_known{0};            ///< [cells] its map's known cells at the last attempt
+  std::size_t attempt_reference_known{0};  ///< [cells] the other merged maps' known cells then
   // Resolved this merge.
   std::optional<Pose2D> pose;
   PoseSource source{PoseSource::Pending};
@@ -55,9 +57,20 @@ struct MapMerger::Slot {
   bool rewarped{false};
   bool in_merge{false};
 
-  bool hasKnownCells() const {
-    return input.map && !input.map->empty() &&
-           input.map->count(map2d::Cell::Unknown) < input.map->raster().size();
+  void forgetEstimate() {
+    estimate.reset();
+    accepted.reset();
+    attempts = 0;
+    attempt_map_ptr = nullptr;
+    attempt_known = attempt_reference_known = 0;
+    best_confidence = 0.;
+    last_attempt_time = -std::numeric_limits<double>::infinity();
+    last_attempt = {};
+  }
+  bool hasKnownCells() const { return knownCells() > 0; }
+  std::size_t knownCells() const {
+    if (!input.map || input.map->empty()) return 0;
+    return input.map->raster().size() - input.map->count(map2d::Cell::Unknown);
   }
 };
 
@@ -109,14 +122,12 @@ void MapMerger::setRobot(std::size_t i, RobotInput input) {
   Slot& s = slots_[i];
   const bool pose_changed = s.input.init_pose.has_value() != input.init_pose.has_value() ||
                             (input.init_pose && !samePose(*s.input.init_pose, *input.init_pose));
-  if (s.input.map != input.map || pose_changed) {
-    // A different map or frame: an earlier estimate no longer applies.
-    s.estimate.reset();
-    s.accepted.reset();
-    s.attempts = 0;
-    s.best_confidence = 0.;
-    s.last_attempt_time = -std::numeric_limits<double>::infinity();
-    s.last_attempt = {};
+  if (pose_changed) {
+    // A different frame: an earlier estimate no longer applies. (A new map object alone is the
+    // robot's next map in the same frame: the pipeline and the ROS node pass a new snapshot on
+    // every update, and each reset cost a global search and dropped the robot from the merge
+    // until it was accepted again.)
+    s.forgetEstimate();
   }
   if (s.input.log_odds != input.log_odds) s.force = true;
   s.input = std::move(input);
@@ -132,6 +143,17 @@ void MapMerger::markChanged(std::size_t i) {
   if (i >= slots_.size())
     throw std::out_of_range("MapMerger::markChanged: robot " + std::to_string(i) + " is not set");
   slots_[i].force = true;
+}
+
+void MapMerger::resetEstimate(std::size_t i) {
+  if (i >= slots_.size())
+    throw std::out_of_range("MapMerger::resetEstimate: robot " + std::to_string(i) + " is not set");
+  Slot& s = slots_[i];
+  s.forgetEstimate();
+  if (s.source == PoseSource::Estimated) {  // not placed any more until the next merge decides
+    s.pose.reset();
+    s.source = PoseSource::Pending;
+  }
 }
 
 void MapMerger::updatePoses() {
@@ -368,21 +390,40 @@ void MapMerger::compose(cv::Mat& state, std::optional<std::size_t> exclude) cons
 
 void MapMerger::estimatePending(double time_s) {
   const EstimationParams& ep = params_.estimation;
+  // Known cells per robot map, counted once per merge and only when needed.
+  std::vector<std::optional<std::size_t>> known(slots_.size());
+  auto knownOf = [&](std::size_t j) {
+    if (!known[j]) known[j] = slots_[j].knownCells();
+    return *known[j];
+  };
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     Slot& s = slots_[i];
     if (!s.set || s.input.init_pose || s.source == PoseSource::Reference) continue;
-    if (!s.hasKnownCells()) continue;
+    const std::size_t own = knownOf(i);
+    if (own == 0) continue;
     const bool first = s.attempts == 0;
     const bool due = time_s - s.last_attempt_time >= ep.period_s;
+    if (!first && !due) continue;
     const bool changed = s.attempt_map_ptr != s.input.map.get() ||
                          s.attempt_map_rev != s.input.map->revision() ||
                          s.attempt_anchor_version != anchored_version_;
-    if (!first && !(due && changed)) continue;
+    if (!first && !changed) continue;
     // The reference: every other robot already in the merge.
     bool any_other = false;
+    std::size_t reference_known = 0;
     for (std::size_t j = 0; j < slots_.size(); ++j)
-      any_other |= j != i && slots_[j].in_merge && !slots_[j].roi.empty();
+      if (j != i && slots_[j].in_merge && !slots_[j].roi.empty()) {
+        any_other = true;
+        reference_known += knownOf(j);
+      }
     if (!any_other) continue;  // nothing to match against yet (not an attempt)
+    // New evidence: either side grew by regrow_fraction (0: any change is enough).
+    const double grow = 1. + ep.regrow_fraction;
+    const bool grown = ep.regrow_fraction <= 0. ||
+                       static_cast<double>(own) >= grow * static_cast<double>(s.attempt_known) ||
+                       static_cast<double>(reference_known) >=
+                           grow * static_cast<double>(s.attempt_reference_known);
+    if (!first && !grown) continue;
     cv::Mat others;
     compose(others, i);
     const map2d::Map2D& m = *s.input.map;
@@ -392,6 +433,8 @@ void MapMerger::estimatePending(double time_s) {
     s.attempt_map_ptr = s.input.map.get();
     s.attempt_map_rev = m.revision();
     s.attempt_anchor_version = anchored_version_;
+    s.attempt_known = own;
+    s.attempt_reference_known = reference_known;
     s.best_confidence = std::max(s.best_confidence, est.quality.confidence);
     s.last_attempt = est;
     // Keep the last accepted transform unless the new one is at least as well supported.

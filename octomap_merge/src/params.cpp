@@ -51,6 +51,8 @@ void EstimationParams::validate(const std::string& prefix) const {
   if (wall_thickness_cells < 0 || wall_thickness_cells > 10)
     fail(prefix, "wall_thickness_cells", "must be in [0, 10]");
   if (!(period_s >= 0.) || !std::isfinite(period_s)) fail(prefix, "period_s", "must be finite and >= 0");
+  if (!(regrow_fraction >= 0. && regrow_fraction <= 10.))
+    fail(prefix, "regrow_fraction", "must be in [0, 10]");
   if (!(sweep_step_deg > 0. && sweep_step_deg <= 90.))
     fail(prefix, "sweep_step_deg", "must be in (0, 90]");
   if (coarse_factor < 1 || coarse_factor > 16) fail(prefix, "coarse_factor", "must be in [1, 16]");

@@ -325,6 +325,16 @@ TEST(MapMerger, BadInputsGetClearErrors) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("merge.estimation.min_agreement"), std::string::npos);
   }
+  for (const double bad : {-0.1, 11., std::nan("")}) {
+    MergeParams r;
+    r.estimation.regrow_fraction = bad;
+    try {
+      MapMerger m(r);
+      FAIL() << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("merge.estimation.regrow_fraction"), std::string::npos);
+    }
+  }
   MergeParams c;
   c.cleanup.kernel_size = 4;
   try {

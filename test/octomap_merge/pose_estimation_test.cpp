@@ -230,6 +230,49 @@ TEST(PoseEstimation, SimulatedRobotMapsAreRightOrRefused) {
   EXPECT_GE(accepted, 5);  // all 6 are accepted with fastParams()
 }
 
+/// Marks `n` unknown cells of `m` free, in place (the same map object, a new revision).
+void growMap(Map2D& m, std::size_t n) {
+  for (int y = 0; y < m.height() && n > 0; ++y)
+    for (int x = 0; x < m.width() && n > 0; ++x)
+      if (m.get(x, y) == map2d::Cell::Unknown) {
+        m.set(x, y, map2d::Cell::Free);
+        --n;
+      }
+}
+
+std::size_t knownCells(const Map2D& m) { return m.raster().size() - m.count(map2d::Cell::Unknown); }
+
+// A robot that cannot be placed yet is matched again only once its map (or the maps it is matched
+// against) has grown by regrow_fraction since its last attempt, not on every change: an attempt
+// is a global search.
+TEST(PoseEstimation, MergerRetriesOnlyOnceAMapHasGrown) {
+  const Pose2D gt_from_a{0., 0., 0.};
+  auto a = std::make_shared<Map2D>(window(5., 5., 30., 30., gt_from_a));
+  auto c = std::make_shared<Map2D>(window(2., 40., 15., 55., Pose2D{3., 3., 2.0}));  // no overlap
+  for (const double fraction : {0.25, 0.}) {
+    MergeParams p;
+    p.resolution = 0.1;
+    p.estimation = fastParams();
+    p.estimation.regrow_fraction = fraction;
+    MapMerger merger(p);
+    merger.setRobot(0, a, gt_from_a);
+    merger.setRobot(1, c, std::nullopt);
+    merger.merge(0.);
+    ASSERT_EQ(merger.result().robots[1].attempts, 1) << merger.result().robots[1].reason;
+    const std::size_t known = knownCells(*c);
+    growMap(*c, known / 10);  // +10 %
+    merger.merge(10.);
+    EXPECT_EQ(merger.result().robots[1].attempts, fraction > 0. ? 1 : 2) << "fraction " << fraction;
+    if (fraction == 0.) continue;
+    growMap(*c, known / 5);  // +30 % since the attempt
+    merger.merge(20.);
+    EXPECT_EQ(merger.result().robots[1].attempts, 2);
+    merger.merge(30.);  // unchanged
+    EXPECT_EQ(merger.result().robots[1].attempts, 2);
+    EXPECT_FALSE(merger.result().robots[1].merged);
+  }
+}
+
 TEST(PoseEstimation, MergerMixesKnownAndEstimatedPoses) {
   const Pose2D gt_from_a{0., 0., 0.}, gt_from_b{-5.0, 4.0, 37. * M_PI / 180.};
   auto a = std::make_shared<Map2D>(window(5., 5., 30., 30., gt_from_a));
@@ -260,6 +303,22 @@ TEST(PoseEstimation, MergerMixesKnownAndEstimatedPoses) {
   EXPECT_EQ(merger.result().robots[2].attempts, 1);  // nothing changed since the last attempt
   EXPECT_EQ(merger.result().robots[1].source, PoseSource::Estimated);
   EXPECT_FALSE(merger.worldFromMap(2).has_value());
+  // The robot's next map snapshot (a new map object in the same frame) keeps its transform and
+  // is not searched again: it has not grown.
+  const int attempts = merger.result().robots[1].attempts;
+  merger.setRobot(1, std::make_shared<Map2D>(*b), std::nullopt);
+  merger.merge(20.);
+  EXPECT_EQ(merger.result().robots[1].source, PoseSource::Estimated);
+  EXPECT_TRUE(merger.result().robots[1].merged);
+  EXPECT_EQ(merger.result().robots[1].attempts, attempts);
+  EXPECT_EQ(merger.result().robots[1].last_attempt_time, 0.);  // the attempt at merge(0.)
+  // A new frame (resetEstimate): estimated again from scratch.
+  merger.resetEstimate(1);
+  EXPECT_FALSE(merger.worldFromMap(1).has_value());
+  merger.merge(30.);
+  EXPECT_EQ(merger.result().robots[1].attempts, 1);
+  EXPECT_EQ(merger.result().robots[1].source, PoseSource::Estimated);
+  EXPECT_THROW(merger.resetEstimate(7), std::out_of_range);
 }
 
 }  // namespace

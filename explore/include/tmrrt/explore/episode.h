@@ -3,6 +3,7 @@
 // the simulated clock. Used by tmrrt_explore, the benchmarks and the end-to-end tests.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -32,6 +33,16 @@ struct EpisodeSpec {
 };
 
 /// \brief What an episode produced (the fields of summary.json's "runs").
+/// \brief How one robot's map frame was placed in the merged map (known or estimated pose).
+struct RobotPlacement {
+  std::string source;       ///< octomap_merge::PoseSource at the end: known, reference, estimated, pending
+  double merged_at_s{-1.};  ///< first time its map was in the merged map [s]; -1 = never
+  /// Error of its final transform against the truth, at its final position [m] / [deg]; NaN
+  /// while it is not placed. The merged frame is aligned to the truth on the first robot with a
+  /// known pose or the reference robot (0 for known poses).
+  double error_m{NAN}, error_deg{NAN};
+};
+
 struct EpisodeResult {
   std::uint64_t seed{0};
   sim::EpisodeMetrics metrics;
@@ -42,6 +53,8 @@ struct EpisodeResult {
   std::size_t invalid_left{0};  ///< invalid frontiers still listed at the end
   double wall_s{0.};      ///< wall-clock duration of the episode [s] (measured by the caller)
   std::vector<std::string> log;  ///< notable events (faults noticed, robots lost/recovered)
+  std::vector<RobotPlacement> placements;  ///< one per robot
+  double all_merged_s{-1.};  ///< first time every robot's map was in the merged map [s]; -1 = never
 };
 
 /// Run one episode to the system's "done", to 99 % coverage when `stop_at_99` is set, or to the

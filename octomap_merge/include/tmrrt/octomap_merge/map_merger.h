@@ -98,6 +98,8 @@ class MapMerger {
   MapMerger& operator=(const MapMerger&) = delete;
 
   /// Set or replace robot i's input (slots grow as needed; unset slots are left out and reported).
+  /// A new map object is the robot's next map in the same map frame (a SLAM map snapshot): an
+  /// estimated transform is kept. A changed init_pose, or resetEstimate(), starts over.
   /// Throws std::invalid_argument naming the robot and the field on a non-finite pose or a
   /// log-odds layer that is not CV_32F of the map's size.
   void setRobot(std::size_t i, RobotInput input);
@@ -106,6 +108,9 @@ class MapMerger {
                 std::shared_ptr<const cv::Mat> log_odds = nullptr);
   /// Force a re-warp of robot i at the next merge (e.g. its log-odds layer changed in place).
   void markChanged(std::size_t i);
+  /// Robot i's map frame changed (e.g. its SLAM restarted): forget its estimated transform and
+  /// attempts; it is left out until a new estimate is accepted. No effect on a known pose.
+  void resetEstimate(std::size_t i);
   std::size_t robotCount() const;
 
   /// Merge at time `time_s` [s] (drives the estimation period; never read from a clock).

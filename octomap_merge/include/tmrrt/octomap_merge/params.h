@@ -78,6 +78,11 @@ struct EstimationParams {
   int wall_thickness_cells{1};       ///< walls are dilated by this radius [cells] for rendering
   bool render_unknown_grey{true};    ///< render unknown grey (else like free)
   double period_s{2.0};              ///< [s] MapMerger: minimum time between two attempts per robot
+  /// MapMerger: a robot is matched again only once its map's known cells, or those of the maps it
+  /// is matched against (the other merged robots'), have grown by this fraction since its last
+  /// attempt, [0, 10]; 0 = on any change. An attempt is a global search (~0.3-1 s on a building),
+  /// and a map that grew by a few cells seldom answers differently.
+  double regrow_fraction{0.25};
   bool map_search{true};             ///< candidates (features + rotation sweep) scored on the maps
   double sweep_step_deg{1.0};        ///< [deg] rotation sweep step, (0, 90]
   int coarse_factor{4};              ///< [cells] per coarse cell of the sweep, [1, 16]
