@@ -53,6 +53,30 @@ TEST(Episode, SameSeedSameResult) {
   EXPECT_EQ(a.metrics.coverage_curve, b.metrics.coverage_curve);
 }
 
+// Unknown initial poses (pipeline.poses = estimate): the merger places every robot by matching its
+// map against the others' (the first robot's map frame is the world). Every robot is merged, at
+// its true pose, and map_a is explored. With known poses every placement is exact.
+TEST(Episode, EstimatedPosesPlaceEveryRobotRight) {
+  EpisodeSpec spec = mapASpec(1);
+  spec.config.pipeline.poses = assigner::PoseMode::Estimate;
+  const EpisodeResult r = runEpisode(spec, /*stop_at_99=*/true);
+  EXPECT_TRUE(r.completed);
+  EXPECT_GE(r.all_merged_s, 0.);
+  ASSERT_EQ(r.placements.size(), 3u);
+  EXPECT_EQ(r.placements[0].source, "reference");
+  for (const RobotPlacement& p : r.placements) {
+    EXPECT_NE(p.source, "pending");
+    EXPECT_GE(p.merged_at_s, 0.);
+    EXPECT_LT(p.error_m, 0.2);
+    EXPECT_LT(p.error_deg, 2.);
+  }
+  for (const RobotPlacement& p : mapAEpisode(1).placements) {
+    EXPECT_EQ(p.source, "known");
+    EXPECT_EQ(p.merged_at_s, 0.);
+    EXPECT_LT(p.error_m, 1e-9);
+  }
+}
+
 TEST(Episode, BadMapIsRefusedWithItsName) {
   EpisodeSpec spec = mapASpec(1);
   spec.map = "no_such_map";

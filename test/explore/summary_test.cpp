@@ -37,5 +37,21 @@ TEST(Summary, JsonHasTheFieldsOfTheIssue) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
 }
 
+// Each robot's placement (estimated poses): the run lists them; the summary's worst error is
+// left out of the statistics while a robot was never placed.
+TEST(Summary, PlacementsAreListedAndTheWorstErrorSummarised) {
+  EpisodeResult placed, unplaced;
+  placed.placements = {{"reference", 0., 0., 0.}, {"estimated", 12.5, 0.04, 0.3}};
+  placed.all_merged_s = 12.5;
+  unplaced.placements = {{"reference", 0., 0., 0.}, {"pending", -1., NAN, NAN}};
+  const std::string json = summaryJson(BatchInfo{}, {placed, unplaced});
+  for (const char* key : {"\"all_merged_s\": 12.5", "\"all_merged_s\": null",
+                          "{\"source\": \"estimated\", \"merged_at_s\": 12.5, \"error_m\": 0.04, "
+                          "\"error_deg\": 0.3}",
+                          "{\"source\": \"pending\", \"merged_at_s\": null, \"error_m\": null",
+                          "\"placement_error_max_m\": {\"mean\": 0.04"})
+    EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
+}
+
 }  // namespace
 }  // namespace tmrrt::explore
