@@ -34,6 +34,6 @@ target_include_directories(tmrrt_assigner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 # driven through the robot interface, and its combined configuration.
 tmrrt_add_library(tmrrt_pipeline
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include
-  SOURCES src/pipeline_config.cpp src/exploration_system.cpp
+  SOURCES src/pipeline_config.cpp src/exploration_system.cpp src/solo_explorer.cpp
   PUBLIC_DEPS tmrrt_assigner tmrrt_octomap_merge tmrrt_ompl_frontier
   PRIVATE_DEPS yaml-cpp)

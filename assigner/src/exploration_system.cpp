@@ -78,6 +78,13 @@ void ExplorationSystem::reset() {
   mp.rollback = pp.relocalisation_rollback;
   mp.recover_time = pp.relocalisation_recover_time;
   monitor_ = LocalisationMonitor(mp, n);
+  SoloParams sp;
+  sp.enabled = pp.solo_exploration;
+  sp.min_frontier_cells = pp.solo_min_frontier_cells;
+  sp.goal_timeout = pp.solo_goal_timeout;
+  sp.blacklist_radius = pp.solo_blacklist_radius;
+  sp.min_goal_distance = pp.solo_min_goal_distance;
+  solo_ = SoloExplorer(sp, n);
   local_budget_.assign(n, 0.);
   frontiers_.clear();
   invalid_.clear();
@@ -240,8 +247,33 @@ void ExplorationSystem::refreshRobots(double now) {
   }
 }
 
+void ExplorationSystem::exploreSolo(double now) {
+  for (std::size_t i = 0; i < states_.size(); ++i) {
+    if (world_poses_[i] || lost_[i]) {
+      // Placed (the strategy's next goal replaces a solo one) or lost: no solo goal of its own.
+      solo_.release(i);
+      continue;
+    }
+    if (!config_.pipeline.solo_exploration) continue;
+    const std::optional<PoseStamped2D> pose = robots_.pose(i);
+    const MapSnapshot snap = robots_.map(i);
+    if (!pose || !finitePose(pose->pose) || !snap.map) continue;
+    const StatusStamped status = robots_.goalStatus(i);
+    const std::optional<Eigen::Vector2d> goal =
+        solo_.step(i, *snap.map, Eigen::Vector2d(pose->pose.x, pose->pose.y), status.status,
+                   status.stamp, now);
+    if (!goal) continue;
+    const Pose2D g{goal->x(), goal->y(), std::atan2(goal->y() - pose->pose.y, goal->x() - pose->pose.x)};
+    if (robots_.sendGoal(i, g))
+      ++counters_.solo_goals;
+    else
+      ++counters_.send_failures;
+  }
+}
+
 std::vector<Decision> ExplorationSystem::assign(double now) {
   refreshRobots(now);
+  exploreSolo(now);
   if (!have_map_) return {};
   AssignmentInput input;
   input.now = now;
@@ -257,6 +289,7 @@ std::vector<Decision> ExplorationSystem::assign(double now) {
   // none, as in rrt) decides how long.
   bool any_busy = false;
   for (const RobotState& r : input.robots) any_busy = any_busy || (r.has_pose && r.busy());
+  for (std::size_t i = 0; i < input.robots.size(); ++i) any_busy = any_busy || solo_.active(i);
   std::size_t open = strategy_->openFrontiers(input);
   if (any_busy || frontierAwaitsRetry()) open = std::max<std::size_t>(open, 1);
   if (termination_.update(now, open) && done_time_ < 0.) done_time_ = now;

@@ -13,5 +13,6 @@ tmrrt_add_gtest(test_assigner
     invalid_lifetimes_test.cpp
     map_consistency_test.cpp
     localisation_monitor_test.cpp
-  DEPS tmrrt_assigner
+    solo_explorer_test.cpp
+  DEPS tmrrt_assigner tmrrt_pipeline
   TIMEOUT 120)

@@ -314,5 +314,19 @@ TEST(Mislocalisation, ParametersAreValidatedWithTheirKey) {
   EXPECT_TRUE(PipelineParams{}.relocalisation_check);  // on by default
 }
 
+TEST(SoloExploration, ParametersAreValidatedWithTheirKey) {
+  expectRefused("solo_exploration", {"maybe"});
+  expectRefused("solo_min_frontier_cells", {"0", "-1", "2.5"});
+  expectRefused("solo_goal_timeout", {"0", "-1", ".nan", ".inf"});
+  expectRefused("solo_blacklist_radius", {"-0.1", "6", ".nan"});
+  expectRefused("solo_min_goal_distance", {"-0.1", "5.5", ".inf"});
+  const PipelineParams p =
+      pipelineConfigFromYamlString("pipeline:\n  solo_exploration: false\n  solo_goal_timeout: 12\n")
+          .pipeline;
+  EXPECT_FALSE(p.solo_exploration);
+  EXPECT_DOUBLE_EQ(p.solo_goal_timeout, 12.);
+  EXPECT_TRUE(PipelineParams{}.solo_exploration);
+}
+
 }  // namespace
 }  // namespace tmrrt::assigner

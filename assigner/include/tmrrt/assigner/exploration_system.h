@@ -28,6 +28,7 @@
 #include "tmrrt/assigner/localisation_monitor.h"
 #include "tmrrt/assigner/pipeline_config.h"
 #include "tmrrt/assigner/robot_interface.h"
+#include "tmrrt/assigner/solo_explorer.h"
 #include "tmrrt/assigner/strategy.h"
 #include "tmrrt/assigner/termination.h"
 #include "tmrrt/map2d/map2d.h"
@@ -54,6 +55,7 @@ struct ExplorationCounters {
   std::size_t robots_lost{0};         ///< times a robot was declared lost
   std::size_t mislocalisations{0};    ///< ... of them because its map updates contradicted its map
   std::size_t robots_recovered{0};    ///< times a lost robot came back
+  std::size_t solo_goals{0};          ///< goals of robots not placed yet (solo_explorer.h)
 };
 
 /// \brief What one cycle did (for logs and the ROS wrapper's topics).
@@ -139,6 +141,8 @@ class ExplorationSystem {
   /// A frontier is held off only by an invalid entry that will expire (it will be tried again).
   bool frontierAwaitsRetry() const;
   void execute(const std::vector<Decision>& decisions);
+  /// Robots not placed in the merged map explore their own map (pipeline.solo_exploration).
+  void exploreSolo(double now);
   std::shared_ptr<const map2d::Map2D> cleanedSnapshot() const;
 
   RobotInterface& robots_;
@@ -156,6 +160,7 @@ class ExplorationSystem {
   std::vector<std::optional<Pose2D>> world_poses_;
   std::vector<const map2d::Map2D*> fed_maps_;  ///< map pointer last handed to the merger
   LocalisationMonitor monitor_;                ///< pipeline.relocalisation_*
+  SoloExplorer solo_{SoloParams{}, 0};         ///< pipeline.solo_*
   std::vector<Frontier> frontiers_;
   std::vector<Eigen::Vector2d> invalid_;
   InvalidLifetimes lifetimes_;  ///< pipeline.invalid_ttl / invalid_retries of invalid_'s entries

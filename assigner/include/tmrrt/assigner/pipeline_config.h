@@ -58,6 +58,16 @@ struct PipelineParams {
   double relocalisation_min_explained_far{0.7};
   double relocalisation_rollback{3.0};       ///< [s], >= 0
   double relocalisation_recover_time{10.0};  ///< [s], >= 0
+  /// Solo exploration (solo_explorer.h): a robot whose map frame is not placed in the merged map
+  /// (poses: estimate, no accepted estimate yet) drives to the nearest frontier of its own map
+  /// (clusters of >= solo_min_frontier_cells, farther than solo_min_goal_distance, not within
+  /// solo_blacklist_radius of a goal it failed or did not reach in solo_goal_timeout), so that its
+  /// map grows until it can be placed. Never used with known poses.
+  bool solo_exploration{true};
+  int solo_min_frontier_cells{8};      ///< [cells], >= 1
+  double solo_goal_timeout{30.0};      ///< [s], > 0
+  double solo_blacklist_radius{0.5};   ///< [m], in [0, 5]
+  double solo_min_goal_distance{0.5};  ///< [m], in [0, 5]
 
   void validate() const;  ///< throws ParamError naming the key ("pipeline.merge_rate")
 };
