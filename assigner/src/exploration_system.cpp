@@ -78,13 +78,7 @@ void ExplorationSystem::reset() {
   mp.rollback = pp.relocalisation_rollback;
   mp.recover_time = pp.relocalisation_recover_time;
   monitor_ = LocalisationMonitor(mp, n);
-  SoloParams sp;
-  sp.enabled = pp.solo_exploration;
-  sp.min_frontier_cells = pp.solo_min_frontier_cells;
-  sp.goal_timeout = pp.solo_goal_timeout;
-  sp.blacklist_radius = pp.solo_blacklist_radius;
-  sp.min_goal_distance = pp.solo_min_goal_distance;
-  solo_ = SoloExplorer(sp, n);
+  solo_ = SoloExplorer(pp.solo, n);
   local_budget_.assign(n, 0.);
   frontiers_.clear();
   invalid_.clear();
@@ -254,7 +248,7 @@ void ExplorationSystem::exploreSolo(double now) {
       solo_.release(i);
       continue;
     }
-    if (!config_.pipeline.solo_exploration) continue;
+    if (!config_.pipeline.solo.enabled) continue;
     const std::optional<PoseStamped2D> pose = robots_.pose(i);
     const MapSnapshot snap = robots_.map(i);
     if (!pose || !finitePose(pose->pose) || !snap.map) continue;
@@ -263,7 +257,8 @@ void ExplorationSystem::exploreSolo(double now) {
         solo_.step(i, *snap.map, Eigen::Vector2d(pose->pose.x, pose->pose.y), status.status,
                    status.stamp, now);
     if (!goal) continue;
-    const Pose2D g{goal->x(), goal->y(), std::atan2(goal->y() - pose->pose.y, goal->x() - pose->pose.x)};
+    const Pose2D g{goal->x(), goal->y(),
+                   std::atan2(goal->y() - pose->pose.y, goal->x() - pose->pose.x)};
     if (robots_.sendGoal(i, g))
       ++counters_.solo_goals;
     else

@@ -147,11 +147,11 @@ void readPipeline(const YAML::Node& node, PipelineParams& p, const std::string& 
   s.number("relocalisation_min_explained_far", p.relocalisation_min_explained_far);
   s.number("relocalisation_rollback", p.relocalisation_rollback);
   s.number("relocalisation_recover_time", p.relocalisation_recover_time);
-  s.flag("solo_exploration", p.solo_exploration);
-  s.integer("solo_min_frontier_cells", p.solo_min_frontier_cells);
-  s.number("solo_goal_timeout", p.solo_goal_timeout);
-  s.number("solo_blacklist_radius", p.solo_blacklist_radius);
-  s.number("solo_min_goal_distance", p.solo_min_goal_distance);
+  s.flag("solo_exploration", p.solo.enabled);
+  s.integer("solo_min_frontier_cells", p.solo.min_frontier_cells);
+  s.number("solo_goal_timeout", p.solo.goal_timeout);
+  s.number("solo_blacklist_radius", p.solo.blacklist_radius);
+  s.number("solo_min_goal_distance", p.solo.min_goal_distance);
   s.read(node);
   try {
     p.validate();
@@ -191,12 +191,12 @@ void PipelineParams::validate() const {
          "[0, 1]");
   atLeast0("pipeline.relocalisation_rollback", relocalisation_rollback);
   atLeast0("pipeline.relocalisation_recover_time", relocalisation_recover_time);
-  if (solo_min_frontier_cells < 1)
+  if (solo.min_frontier_cells < 1)
     throw ParamError("pipeline.solo_min_frontier_cells", "must be >= 1 [cells]");
-  if (!(solo_goal_timeout > 0.) || !std::isfinite(solo_goal_timeout))
+  if (!(solo.goal_timeout > 0.) || !std::isfinite(solo.goal_timeout))
     throw ParamError("pipeline.solo_goal_timeout", "must be finite and > 0 [s]");
-  within("pipeline.solo_blacklist_radius", solo_blacklist_radius, 0., 5., "[0, 5] m");
-  within("pipeline.solo_min_goal_distance", solo_min_goal_distance, 0., 5., "[0, 5] m");
+  within("pipeline.solo_blacklist_radius", solo.blacklist_radius, 0., 5., "[0, 5] m");
+  within("pipeline.solo_min_goal_distance", solo.min_goal_distance, 0., 5., "[0, 5] m");
   if (!(global_iterations_per_s >= 0.) || !std::isfinite(global_iterations_per_s))
     throw ParamError("pipeline.global_iterations_per_s", "must be finite and >= 0");
   if (!(local_iterations_per_s >= 0.) || !std::isfinite(local_iterations_per_s))

@@ -18,7 +18,7 @@ EpisodeResult mapCEstimated(bool solo) {
   spec.robots = 3;
   spec.config = assigner::loadPipelineConfig(std::string(TMRRT_SOURCE_DIR) + "/config/sim.yaml");
   spec.config.pipeline.poses = assigner::PoseMode::Estimate;
-  spec.config.pipeline.solo_exploration = solo;
+  spec.config.pipeline.solo.enabled = solo;
   spec.sim.time_cap = 300.;  // seeds 1-2 placed every robot by 110-165 s (c4a7460 + solo)
   spec.sim.cache_dir = std::string(TMRRT_BINARY_DIR) + "/cache";
   spec.seed = 1;

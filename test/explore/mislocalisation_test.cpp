@@ -323,9 +323,9 @@ TEST(SoloExploration, ParametersAreValidatedWithTheirKey) {
   const PipelineParams p =
       pipelineConfigFromYamlString("pipeline:\n  solo_exploration: false\n  solo_goal_timeout: 12\n")
           .pipeline;
-  EXPECT_FALSE(p.solo_exploration);
-  EXPECT_DOUBLE_EQ(p.solo_goal_timeout, 12.);
-  EXPECT_TRUE(PipelineParams{}.solo_exploration);
+  EXPECT_FALSE(p.solo.enabled);
+  EXPECT_DOUBLE_EQ(p.solo.goal_timeout, 12.);
+  EXPECT_TRUE(PipelineParams{}.solo.enabled);
 }
 
 }  // namespace

@@ -141,7 +141,7 @@ class ExplorationSystem {
   /// A frontier is held off only by an invalid entry that will expire (it will be tried again).
   bool frontierAwaitsRetry() const;
   void execute(const std::vector<Decision>& decisions);
-  /// Robots not placed in the merged map explore their own map (pipeline.solo_exploration).
+  /// Robots not placed in the merged map explore their own map (pipeline.solo.enabled).
   void exploreSolo(double now);
   std::shared_ptr<const map2d::Map2D> cleanedSnapshot() const;
 

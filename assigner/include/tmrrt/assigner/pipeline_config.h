@@ -8,6 +8,7 @@
 #include <string>
 
 #include "tmrrt/assigner/params.h"
+#include "tmrrt/assigner/solo_explorer.h"
 #include "tmrrt/octomap_merge/params.h"
 
 namespace tmrrt::assigner {
@@ -63,11 +64,9 @@ struct PipelineParams {
   /// (clusters of >= solo_min_frontier_cells, farther than solo_min_goal_distance, not within
   /// solo_blacklist_radius of a goal it failed or did not reach in solo_goal_timeout), so that its
   /// map grows until it can be placed. Never used with known poses.
-  bool solo_exploration{true};
-  int solo_min_frontier_cells{8};      ///< [cells], >= 1
-  double solo_goal_timeout{30.0};      ///< [s], > 0
-  double solo_blacklist_radius{0.5};   ///< [m], in [0, 5]
-  double solo_min_goal_distance{0.5};  ///< [m], in [0, 5]
+  /// Keys pipeline.solo_exploration (enabled), solo_min_frontier_cells (>= 1), solo_goal_timeout
+  /// (> 0 s), solo_blacklist_radius and solo_min_goal_distance (in [0, 5] m).
+  SoloParams solo;
 
   void validate() const;  ///< throws ParamError naming the key ("pipeline.merge_rate")
 };

@@ -16,7 +16,7 @@
 
 namespace tmrrt::assigner {
 
-/// \brief Parameters (validated by PipelineParams::validate as pipeline.solo_*).
+/// \brief Parameters (PipelineParams::solo, validated there as pipeline.solo_*).
 struct SoloParams {
   bool enabled{true};             ///< pipeline.solo_exploration
   int min_frontier_cells{8};      ///< a frontier cluster needs this many cells (8-connected)
