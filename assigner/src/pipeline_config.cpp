@@ -122,6 +122,7 @@ void readMerge(const YAML::Node& node, octomap_merge::MergeParams& m, const std:
   estimation.number("min_inlier_ratio", m.estimation.min_inlier_ratio);
   estimation.number("period_s", m.estimation.period_s);
   estimation.number("regrow_fraction", m.estimation.regrow_fraction);
+  estimation.flag("background", m.estimation.background);
   merge.read(node);
   validateAs(m, "merge", file);
 }

@@ -1,6 +1,7 @@
 #include "tmrrt/octomap_merge/map_merger.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -39,6 +40,7 @@ struct MapMerger::Slot {
   const map2d::Map2D* attempt_map_ptr{nullptr};
   std::size_t attempt_known{0};            ///< [cells] its map's known cells at the last attempt
   std::size_t attempt_reference_known{0};  ///< [cells] the other merged maps' known cells then
+  std::uint64_t generation{0};             ///< bumps when the estimate is forgotten
   // Resolved this merge.
   std::optional<Pose2D> pose;
   PoseSource source{PoseSource::Pending};
@@ -58,6 +60,7 @@ struct MapMerger::Slot {
   bool in_merge{false};
 
   void forgetEstimate() {
+    ++generation;
     estimate.reset();
     accepted.reset();
     attempts = 0;
@@ -110,7 +113,9 @@ MapMerger::MapMerger(MergeParams params) : params_(std::move(params)) {
   result_.cleaned = params_.cleanup.enabled ? &cleaned_ : nullptr;
 }
 
-MapMerger::~MapMerger() = default;
+MapMerger::~MapMerger() {
+  if (job_ && job_->result.valid()) job_->result.wait();
+}
 
 std::size_t MapMerger::robotCount() const { return slots_.size(); }
 
@@ -174,6 +179,9 @@ void MapMerger::updatePoses() {
       if (slots_[i].set && slots_[i].hasKnownCells()) reference = i;
     reference_frame_ = reference.has_value();
   }
+  if (any_known != frame_known_ || reference != frame_owner_) ++world_version_;
+  frame_known_ = any_known;
+  frame_owner_ = reference;
   for (std::size_t i = 0; i < slots_.size(); ++i) {
     Slot& s = slots_[i];
     s.pose.reset();
@@ -388,79 +396,137 @@ void MapMerger::compose(cv::Mat& state, std::optional<std::size_t> exclude) cons
   state.setTo(cv::Scalar(kStateOccupied), sum > params_.occupied_logodds);
 }
 
-void MapMerger::estimatePending(double time_s) {
-  const EstimationParams& ep = params_.estimation;
-  // Known cells per robot map, counted once per merge and only when needed.
-  std::vector<std::optional<std::size_t>> known(slots_.size());
+std::optional<MapMerger::Evidence> MapMerger::attemptDue(
+    std::size_t i, double time_s, std::vector<std::optional<std::size_t>>& known) const {
   auto knownOf = [&](std::size_t j) {
     if (!known[j]) known[j] = slots_[j].knownCells();
     return *known[j];
   };
+  const Slot& s = slots_[i];
+  if (!s.set || s.input.init_pose || s.source == PoseSource::Reference) return std::nullopt;
+  Evidence ev;
+  ev.own = knownOf(i);
+  if (ev.own == 0) return std::nullopt;
+  // The reference: every other robot already in the merge.
+  bool any_other = false;
+  for (std::size_t j = 0; j < slots_.size(); ++j)
+    if (j != i && slots_[j].in_merge && !slots_[j].roi.empty()) {
+      any_other = true;
+      ev.reference_known += knownOf(j);
+    }
+  if (!any_other) return std::nullopt;  // nothing to match against yet (not an attempt)
+  if (s.attempts == 0) return ev;
+  const EstimationParams& ep = params_.estimation;
+  if (time_s - s.last_attempt_time < ep.period_s) return std::nullopt;
+  const bool changed = s.attempt_map_ptr != s.input.map.get() ||
+                       s.attempt_map_rev != s.input.map->revision() ||
+                       s.attempt_anchor_version != anchored_version_;
+  if (!changed) return std::nullopt;
+  // New evidence: either side grew by regrow_fraction (0: any change is enough).
+  const double grow = 1. + ep.regrow_fraction;
+  const bool grown = ep.regrow_fraction <= 0. ||
+                     static_cast<double>(ev.own) >= grow * static_cast<double>(s.attempt_known) ||
+                     static_cast<double>(ev.reference_known) >=
+                         grow * static_cast<double>(s.attempt_reference_known);
+  if (!grown) return std::nullopt;
+  return ev;
+}
+
+void MapMerger::startAttempt(Slot& s, double time_s, const Evidence& ev) {
+  s.last_attempt_time = time_s;
+  s.attempt_map_ptr = s.input.map.get();
+  s.attempt_map_rev = s.input.map->revision();
+  s.attempt_anchor_version = anchored_version_;
+  s.attempt_known = ev.own;
+  s.attempt_reference_known = ev.reference_known;
+}
+
+void MapMerger::finishAttempt(std::size_t i, const TransformEstimate& est) {
+  Slot& s = slots_[i];
+  ++s.attempts;
+  s.best_confidence = std::max(s.best_confidence, est.quality.confidence);
+  s.last_attempt = est;
+  // Keep the last accepted transform unless the new one is at least as well supported.
+  if (!est.accepted || (s.accepted && est.quality.confidence < s.accepted->confidence)) return;
+  s.estimate = est.reference_from_moving;
+  s.accepted = est.quality;
+  s.pose = s.estimate;
+  s.source = PoseSource::Estimated;
+  // Place it now so that the robots after it can match against it in this same merge.
+  s.in_merge = true;
+  const bool grew = updateGrid();
+  bool changed_any = false;
+  for (Slot& o : slots_) {
+    if (o.in_merge && refreshLayer(o, grew) != Refresh::None) {
+      o.rewarped = true;
+      changed_any = true;
+    }
+  }
+  if (changed_any) ++anchored_version_;
+  s.attempt_anchor_version = anchored_version_;  // its own placement is no news to itself
+}
+
+void MapMerger::estimatePending(double time_s) {
+  if (params_.estimation.background) {
+    estimateInBackground(time_s);
+    return;
+  }
+  std::vector<std::optional<std::size_t>> known(slots_.size());
   for (std::size_t i = 0; i < slots_.size(); ++i) {
+    const std::optional<Evidence> ev = attemptDue(i, time_s, known);
+    if (!ev) continue;
     Slot& s = slots_[i];
-    if (!s.set || s.input.init_pose || s.source == PoseSource::Reference) continue;
-    const std::size_t own = knownOf(i);
-    if (own == 0) continue;
-    const bool first = s.attempts == 0;
-    const bool due = time_s - s.last_attempt_time >= ep.period_s;
-    if (!first && !due) continue;
-    const bool changed = s.attempt_map_ptr != s.input.map.get() ||
-                         s.attempt_map_rev != s.input.map->revision() ||
-                         s.attempt_anchor_version != anchored_version_;
-    if (!first && !changed) continue;
-    // The reference: every other robot already in the merge.
-    bool any_other = false;
-    std::size_t reference_known = 0;
-    for (std::size_t j = 0; j < slots_.size(); ++j)
-      if (j != i && slots_[j].in_merge && !slots_[j].roi.empty()) {
-        any_other = true;
-        reference_known += knownOf(j);
-      }
-    if (!any_other) continue;  // nothing to match against yet (not an attempt)
-    // New evidence: either side grew by regrow_fraction (0: any change is enough).
-    const double grow = 1. + ep.regrow_fraction;
-    const bool grown = ep.regrow_fraction <= 0. ||
-                       static_cast<double>(own) >= grow * static_cast<double>(s.attempt_known) ||
-                       static_cast<double>(reference_known) >=
-                           grow * static_cast<double>(s.attempt_reference_known);
-    if (!first && !grown) continue;
     cv::Mat others;
     compose(others, i);
     const map2d::Map2D& m = *s.input.map;
-    TransformEstimate est = estimateTransform(others, grid_, toStateImage(m), m.info(), ep);
-    ++s.attempts;
-    s.last_attempt_time = time_s;
-    s.attempt_map_ptr = s.input.map.get();
-    s.attempt_map_rev = m.revision();
-    s.attempt_anchor_version = anchored_version_;
-    s.attempt_known = own;
-    s.attempt_reference_known = reference_known;
-    s.best_confidence = std::max(s.best_confidence, est.quality.confidence);
-    s.last_attempt = est;
-    // Keep the last accepted transform unless the new one is at least as well supported.
-    if (est.accepted && (!s.accepted || est.quality.confidence >= s.accepted->confidence)) {
-      s.estimate = est.reference_from_moving;
-      s.accepted = est.quality;
-      s.pose = s.estimate;
-      s.source = PoseSource::Estimated;
-      // Place it now so that the robots after it can match against it in this same merge.
-      s.in_merge = true;
-      const bool grew = updateGrid();
-      bool changed_any = false;
-      for (Slot& o : slots_) {
-        if (o.in_merge && refreshLayer(o, grew) != Refresh::None) {
-          o.rewarped = true;
-          changed_any = true;
-        }
-      }
-      if (changed_any) ++anchored_version_;
-      s.attempt_anchor_version = anchored_version_;  // its own placement is no news to itself
-    }
+    startAttempt(s, time_s, *ev);
+    finishAttempt(i,
+                  estimateTransform(others, grid_, toStateImage(m), m.info(), params_.estimation));
+  }
+}
+
+void MapMerger::estimateInBackground(double time_s) {
+  if (job_) {
+    if (job_->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    Job done = std::move(*job_);
+    job_.reset();
+    const TransformEstimate est = done.result.get();
+    const Slot& s = slots_[done.robot];
+    // Applies only to the frames it was made in (not reset, same world, pose still unknown).
+    if (s.set && !s.input.init_pose && s.source != PoseSource::Reference &&
+        s.generation == done.generation && world_version_ == done.world_version)
+      finishAttempt(done.robot, est);
+  }
+  std::vector<std::optional<std::size_t>> known(slots_.size());
+  const std::size_t n = slots_.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = (next_job_robot_ + k) % n;
+    const std::optional<Evidence> ev = attemptDue(i, time_s, known);
+    if (!ev) continue;
+    Slot& s = slots_[i];
+    // Copies: the worker reads nothing the merger or the caller may change meanwhile.
+    cv::Mat others;
+    compose(others, i);
+    cv::Mat moving = toStateImage(*s.input.map);
+    startAttempt(s, time_s, *ev);
+    Job job;
+    job.robot = i;
+    job.generation = s.generation;
+    job.world_version = world_version_;
+    job.result = std::async(
+        std::launch::async,
+        [others, grid = grid_, moving, info = s.input.map->info(), ep = params_.estimation]() {
+          return estimateTransform(others, grid, moving, info, ep);
+        });
+    job_ = std::move(job);
+    next_job_robot_ = (i + 1) % n;
+    return;
   }
 }
 
 const MergeResult& MapMerger::merge(double time_s) {
-  if (!std::isfinite(time_s)) throw std::invalid_argument("MapMerger::merge: time_s must be finite");
+  if (!std::isfinite(time_s))
+    throw std::invalid_argument("MapMerger::merge: time_s must be finite");
   updatePoses();
   const std::uint64_t grid_before = grid_version_;
   updateGrid();
@@ -635,6 +701,7 @@ void MapMerger::publish(bool /*grid_changed*/) {
     st.last_attempt = s.last_attempt;
     st.accepted = s.accepted;
     st.best_confidence = s.best_confidence;
+    st.estimating = job_ && job_->robot == i;
     st.merged = s.in_merge;
     if (s.in_merge && s.input.map)
       st.extends_outside = extendsOutside(s.input.map->info(), *s.pose, grid_);
@@ -645,6 +712,9 @@ void MapMerger::publish(bool /*grid_changed*/) {
     } else if (!s.pose) {
       if (!s.hasKnownCells())
         st.reason = "pose unknown and the map has no known cell to match";
+      else if (st.estimating)
+        st.reason = "pose unknown: estimating in the background (best confidence so far " +
+                    std::to_string(s.best_confidence) + ")";
       else if (s.attempts == 0)
         st.reason = "pose unknown: no other map in the merge to match against yet";
       else

@@ -64,6 +64,16 @@ RosPipelineConfig readPipelineConfig(YAML::Node params, const std::string& ns) {
     root.remove("strategy");
   }
 
+  // The nodes run on the wall clock: pose estimation on a worker thread unless told otherwise (an
+  // attempt of seconds would stall the merge and the decision cycle). Not where `merge` or
+  // `merge/estimation` is no namespace: the loader refuses that by name.
+  const YAML::Node merge = root["merge"];
+  if (!merge || merge.IsMap()) {
+    const YAML::Node estimation = merge ? merge["estimation"] : YAML::Node();
+    if (!estimation || (estimation.IsMap() && !estimation["background"]))
+      root["merge"]["estimation"]["background"] = true;
+  }
+
   // Unknown keys: warn-and-drop, one at a time (the loader names the first it finds).
   for (int attempt = 0; attempt < 10000; ++attempt) {
     std::ostringstream text;

@@ -1,7 +1,9 @@
 #include "tmrrt/octomap_merge/pose_estimation.h"
 
+#include <chrono>
 #include <memory>
 #include <random>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -319,6 +321,91 @@ TEST(PoseEstimation, MergerMixesKnownAndEstimatedPoses) {
   EXPECT_EQ(merger.result().robots[1].attempts, 1);
   EXPECT_EQ(merger.result().robots[1].source, PoseSource::Estimated);
   EXPECT_THROW(merger.resetEstimate(7), std::out_of_range);
+}
+
+/// Merge every 10 ms (merge time +0.01 s each) until `done` holds or 60 s of wall time passed.
+template <typename Done>
+bool mergeUntil(MapMerger& merger, double& t, Done done) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!done(merger.result())) {
+    if (std::chrono::steady_clock::now() > give_up) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    t += 0.01;
+    merger.merge(t);
+  }
+  return true;
+}
+
+TEST(PoseEstimation, BackgroundEstimationDoesNotHoldUpTheMergeAndGivesTheSameTransform) {
+  const Pose2D gt_from_a{0., 0., 0.}, gt_from_b{-5.0, 4.0, 37. * M_PI / 180.};
+  auto a = std::make_shared<Map2D>(window(5., 5., 30., 30., gt_from_a));
+  auto b = std::make_shared<Map2D>(window(15., 12., 40., 37., gt_from_b));
+  MergeParams p;
+  p.resolution = 0.1;
+  p.estimation = fastParams();
+  MapMerger sync(p);
+  sync.setRobot(0, a, gt_from_a);
+  sync.setRobot(1, b, std::nullopt);
+  ASSERT_EQ(sync.merge(0.).robots[1].source, PoseSource::Estimated);
+  const Pose2D expected = *sync.worldFromMap(1);
+
+  p.estimation.background = true;
+  MapMerger merger(p);
+  merger.setRobot(0, a, gt_from_a);
+  merger.setRobot(1, b, std::nullopt);
+  double t = 0.;
+  const MergeResult& r = merger.merge(t);
+  // The attempt runs on its own thread: this merge places only the known robot and says so.
+  EXPECT_TRUE(r.robots[0].merged);
+  EXPECT_EQ(r.robots[1].source, PoseSource::Pending);
+  EXPECT_TRUE(r.robots[1].estimating);
+  EXPECT_FALSE(r.robots[1].merged);
+  EXPECT_NE(r.robots[1].reason.find("background"), std::string::npos) << r.robots[1].reason;
+  ASSERT_TRUE(mergeUntil(merger, t, [](const MergeResult& m) { return m.robots[1].merged; }));
+  const RobotStatus& st = merger.result().robots[1];
+  EXPECT_EQ(st.source, PoseSource::Estimated);
+  EXPECT_FALSE(st.estimating);
+  EXPECT_EQ(st.attempts, 1);
+  EXPECT_EQ(st.last_attempt_time, 0.);  // the merge that started it
+  EXPECT_DOUBLE_EQ(st.world_from_map->x, expected.x);
+  EXPECT_DOUBLE_EQ(st.world_from_map->y, expected.y);
+  EXPECT_DOUBLE_EQ(st.world_from_map->yaw, expected.yaw);
+  // Nothing changed: no second attempt.
+  merger.merge(t + 10.);
+  EXPECT_FALSE(merger.result().robots[1].estimating);
+  EXPECT_EQ(merger.result().robots[1].attempts, 1);
+}
+
+TEST(PoseEstimation, BackgroundResultForAFrameThatIsGoneIsDropped) {
+  const Pose2D gt_from_a{0., 0., 0.}, gt_from_b{-5.0, 4.0, 37. * M_PI / 180.};
+  auto a = std::make_shared<Map2D>(window(5., 5., 30., 30., gt_from_a));
+  auto b = std::make_shared<Map2D>(window(15., 12., 40., 37., gt_from_b));
+  MergeParams p;
+  p.resolution = 0.1;
+  p.estimation = fastParams();
+  p.estimation.background = true;
+  MapMerger merger(p);
+  merger.setRobot(0, a, gt_from_a);
+  merger.setRobot(1, b, std::nullopt);
+  double t = 0.;
+  ASSERT_TRUE(merger.merge(t).robots[1].estimating);
+  // Its pose becomes known while the attempt runs (here 1 m off the truth, so that an applied
+  // estimate would show): the known pose stands.
+  const Pose2D known{gt_from_b.x + 1., gt_from_b.y, gt_from_b.yaw};
+  merger.setRobot(1, b, known);
+  ASSERT_TRUE(mergeUntil(merger, t, [](const MergeResult& m) { return !m.robots[1].estimating; }));
+  merger.merge(t + 0.01);
+  const RobotStatus& st = merger.result().robots[1];
+  EXPECT_EQ(st.source, PoseSource::Known);
+  EXPECT_EQ(st.attempts, 0);
+  EXPECT_DOUBLE_EQ(st.world_from_map->x, known.x);
+  // A merger destroyed while an attempt runs waits for it (no thread outlives what it reads).
+  {
+    MapMerger short_lived(p);
+    short_lived.setRobot(0, a, gt_from_a);
+    short_lived.setRobot(1, b, std::nullopt);
+    EXPECT_TRUE(short_lived.merge(0.).robots[1].estimating);
+  }
 }
 
 }  // namespace

@@ -71,8 +71,20 @@ TEST(PipelineParams, RosparamTreeReadsLikeTheYamlConfig) {
   EXPECT_EQ(rc.config.exploration.strategy, "greedy");
   ASSERT_EQ(rc.unknown.size(), 1u);
   EXPECT_EQ(rc.unknown[0], "/direct/filter/bogus");
-  // Defaults are those of the YAML loader.
+  // Defaults are those of the YAML loader, but for pose estimation in the background.
   EXPECT_DOUBLE_EQ(rc.config.exploration.tmrrt.t_pm, tmrrt::assigner::TmrrtParams{}.t_pm);
+  EXPECT_TRUE(rc.config.merge.estimation.background);
+  EXPECT_FALSE(tmrrt::octomap_merge::EstimationParams{}.background);
+  ros::param::set("/direct/merge/estimation/background", false);
+  ros::param::set("/direct/merge/estimation/period_s", 5.0);
+  const auto off = tmrrt::plugins::readPipelineConfig(
+      tmrrt::plugins::readNamespace(ros::NodeHandle("/direct")), "/direct");
+  EXPECT_FALSE(off.config.merge.estimation.background);
+  EXPECT_DOUBLE_EQ(off.config.merge.estimation.period_s, 5.0);
+  ros::param::del("/direct/merge/estimation/background");
+  const auto on = tmrrt::plugins::readPipelineConfig(
+      tmrrt::plugins::readNamespace(ros::NodeHandle("/direct")), "/direct");
+  EXPECT_TRUE(on.config.merge.estimation.background);  // merge/estimation given, background not
   ros::param::set("/direct/pipeline/merge_rate", 0.0);
   try {
     tmrrt::plugins::readPipelineConfig(tmrrt::plugins::readNamespace(ros::NodeHandle("/direct")),

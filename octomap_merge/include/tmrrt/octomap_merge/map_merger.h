@@ -16,11 +16,14 @@
 // Anything else (first merge, new transform, grid growth, log-odds fusion) recomposes the whole
 // grid. Either way only changed cells are written to the merged Map2Ds.
 //
-// Not thread-safe: the caller must not write the robots' maps while merge() runs.
+// Not thread-safe: the caller must not write the robots' maps while merge() runs. With
+// EstimationParams::background an estimation attempt runs on a worker thread on copies of the
+// maps it needs (the caller may go on writing its maps); the destructor waits for it.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -70,6 +73,7 @@ struct RobotStatus {
   TransformEstimate last_attempt;       ///< the last attempt, accepted or not
   std::optional<EstimateQuality> accepted;  ///< quality of the accepted (kept) estimate
   double best_confidence{0.};           ///< best confidence of any attempt so far
+  bool estimating{false};               ///< an attempt is running (EstimationParams::background)
 };
 
 /// \brief The outcome of merge(). The map pointers are owned by the merger and stay valid (and
@@ -132,6 +136,21 @@ class MapMerger {
   enum class Refresh { None, Partial, Full };
   void updatePoses();
   void estimatePending(double time_s);
+  /// \brief What an attempt is made on [known cells].
+  struct Evidence {
+    std::size_t own{0};              ///< of the robot's map
+    std::size_t reference_known{0};  ///< of the other merged maps
+  };
+  /// The evidence of robot i's next attempt if one is due at `time_s` (a first attempt, or the
+  /// period passed and a map grew by regrow_fraction); `known` caches known cells per robot.
+  std::optional<Evidence> attemptDue(std::size_t i, double time_s,
+                                     std::vector<std::optional<std::size_t>>& known) const;
+  /// Record that an attempt on `s` starts at `time_s` on `ev`.
+  void startAttempt(Slot& s, double time_s, const Evidence& ev);
+  /// Apply a finished attempt on robot i (keep, accept and place it).
+  void finishAttempt(std::size_t i, const TransformEstimate& est);
+  /// Background mode: apply the attempt in flight if it finished, start the next one if none runs.
+  void estimateInBackground(double time_s);
   bool updateGrid();
   void resetGrid();
   Refresh refreshLayer(Slot& s, bool force);
@@ -151,6 +170,20 @@ class MapMerger {
   map2d::GridInfo grid_;
   std::uint64_t grid_version_{0};
   std::uint64_t anchored_version_{0};  ///< bumps whenever a merged layer changes
+  /// Bumps whenever the world frame changes (another reference robot, or known poses appear):
+  /// an attempt started before matched against a frame that is gone.
+  std::uint64_t world_version_{0};
+  std::optional<std::size_t> frame_owner_;  ///< reference robot (nullopt: known poses or none)
+  bool frame_known_{false};                 ///< the world is the known poses' frame
+  /// \brief A background attempt in flight.
+  struct Job {
+    std::size_t robot{0};
+    std::uint64_t generation{0};     ///< the slot's estimate generation when it started
+    std::uint64_t world_version{0};  ///< world_version_ when it started
+    std::future<TransformEstimate> result;
+  };
+  std::optional<Job> job_;
+  std::size_t next_job_robot_{0};  ///< round robin over the robots due
   bool reference_frame_{false};        ///< the world is a reference robot's map frame
   cv::Mat state_;                      ///< composed merged states
   cv::Mat cleaned_state_;              ///< state_ after the cleanup (cleanup enabled only)

@@ -83,6 +83,12 @@ struct EstimationParams {
   /// attempt, [0, 10]; 0 = on any change. An attempt is a global search (~0.3-1 s on a building),
   /// and a map that grew by a few cells seldom answers differently.
   double regrow_fraction{0.25};
+  /// MapMerger: run each attempt on a worker thread, one at a time, and apply its result at the
+  /// first merge() after it finished (merge() never waits for it), instead of inside the merge()
+  /// that starts it. For wall-clock callers (the ROS nodes default to true): an attempt takes
+  /// ~0.3-4 s on a building and would stall the merge and the decision cycle. Off (default) for
+  /// simulated time: the result then depends on how long the attempt took on this machine.
+  bool background{false};
   bool map_search{true};             ///< candidates (features + rotation sweep) scored on the maps
   double sweep_step_deg{1.0};        ///< [deg] rotation sweep step, (0, 90]
   int coarse_factor{4};              ///< [cells] per coarse cell of the sweep, [1, 16]

@@ -2,10 +2,12 @@
 // defaults and validation as the YAML configs of tmrrt_explore (config/*.yaml), because the
 // namespace is converted to YAML and handed to assigner::pipelineConfigFromYamlString.
 //
-// Differences to a config file, both asked for by the ROS interface:
+// Differences to a config file, asked for by the ROS interface:
 //  - a key the loader does not know is warned about (by its ROS name) and dropped, not refused;
 //  - `strategy` may name any pluginlib strategy ("tmrrt", "rrt", ... or "other_pkg/name"), so it
-//    is taken out before validation and returned separately.
+//    is taken out before validation and returned separately;
+//  - merge.estimation.background defaults to true (wall-clock nodes: an estimation attempt of
+//    seconds must not stall the merge and the decision cycle; the simulator keeps false).
 // Every other problem (wrong type, out of range) is refused with the parameter's ROS name.
 #pragma once
 
