@@ -336,23 +336,33 @@ bool mergeUntil(MapMerger& merger, double& t, Done done) {
   return true;
 }
 
+/// Robot a with its pose known and robot b, 37 deg turned and overlapping a, to estimate.
+struct KnownAndUnknown {
+  Pose2D gt_from_a{0., 0., 0.}, gt_from_b{-5.0, 4.0, 37. * M_PI / 180.};
+  std::shared_ptr<Map2D> a = std::make_shared<Map2D>(window(5., 5., 30., 30., gt_from_a));
+  std::shared_ptr<Map2D> b = std::make_shared<Map2D>(window(15., 12., 40., 37., gt_from_b));
+  static MergeParams params(bool background) {
+    MergeParams p;
+    p.resolution = 0.1;
+    p.estimation = fastParams();
+    p.estimation.background = background;
+    return p;
+  }
+  void set(MapMerger& merger) const {
+    merger.setRobot(0, a, gt_from_a);
+    merger.setRobot(1, b, std::nullopt);
+  }
+};
+
 TEST(PoseEstimation, BackgroundEstimationDoesNotHoldUpTheMergeAndGivesTheSameTransform) {
-  const Pose2D gt_from_a{0., 0., 0.}, gt_from_b{-5.0, 4.0, 37. * M_PI / 180.};
-  auto a = std::make_shared<Map2D>(window(5., 5., 30., 30., gt_from_a));
-  auto b = std::make_shared<Map2D>(window(15., 12., 40., 37., gt_from_b));
-  MergeParams p;
-  p.resolution = 0.1;
-  p.estimation = fastParams();
-  MapMerger sync(p);
-  sync.setRobot(0, a, gt_from_a);
-  sync.setRobot(1, b, std::nullopt);
+  const KnownAndUnknown robots;
+  MapMerger sync(KnownAndUnknown::params(false));
+  robots.set(sync);
   ASSERT_EQ(sync.merge(0.).robots[1].source, PoseSource::Estimated);
   const Pose2D expected = *sync.worldFromMap(1);
 
-  p.estimation.background = true;
-  MapMerger merger(p);
-  merger.setRobot(0, a, gt_from_a);
-  merger.setRobot(1, b, std::nullopt);
+  MapMerger merger(KnownAndUnknown::params(true));
+  robots.set(merger);
   double t = 0.;
   const MergeResult& r = merger.merge(t);
   // The attempt runs on its own thread: this merge places only the known robot and says so.
@@ -377,22 +387,16 @@ TEST(PoseEstimation, BackgroundEstimationDoesNotHoldUpTheMergeAndGivesTheSameTra
 }
 
 TEST(PoseEstimation, BackgroundResultForAFrameThatIsGoneIsDropped) {
-  const Pose2D gt_from_a{0., 0., 0.}, gt_from_b{-5.0, 4.0, 37. * M_PI / 180.};
-  auto a = std::make_shared<Map2D>(window(5., 5., 30., 30., gt_from_a));
-  auto b = std::make_shared<Map2D>(window(15., 12., 40., 37., gt_from_b));
-  MergeParams p;
-  p.resolution = 0.1;
-  p.estimation = fastParams();
-  p.estimation.background = true;
+  const KnownAndUnknown robots;
+  const MergeParams p = KnownAndUnknown::params(true);
   MapMerger merger(p);
-  merger.setRobot(0, a, gt_from_a);
-  merger.setRobot(1, b, std::nullopt);
+  robots.set(merger);
   double t = 0.;
   ASSERT_TRUE(merger.merge(t).robots[1].estimating);
   // Its pose becomes known while the attempt runs (here 1 m off the truth, so that an applied
   // estimate would show): the known pose stands.
-  const Pose2D known{gt_from_b.x + 1., gt_from_b.y, gt_from_b.yaw};
-  merger.setRobot(1, b, known);
+  const Pose2D known{robots.gt_from_b.x + 1., robots.gt_from_b.y, robots.gt_from_b.yaw};
+  merger.setRobot(1, robots.b, known);
   ASSERT_TRUE(mergeUntil(merger, t, [](const MergeResult& m) { return !m.robots[1].estimating; }));
   merger.merge(t + 0.01);
   const RobotStatus& st = merger.result().robots[1];
@@ -402,8 +406,7 @@ TEST(PoseEstimation, BackgroundResultForAFrameThatIsGoneIsDropped) {
   // A merger destroyed while an attempt runs waits for it (no thread outlives what it reads).
   {
     MapMerger short_lived(p);
-    short_lived.setRobot(0, a, gt_from_a);
-    short_lived.setRobot(1, b, std::nullopt);
+    robots.set(short_lived);
     EXPECT_TRUE(short_lived.merge(0.).robots[1].estimating);
   }
 }
