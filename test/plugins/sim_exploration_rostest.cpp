@@ -2,7 +2,9 @@
 // parameters of this test node:
 //   ~check = complete           the exploration ends (pipeline done or the sim's time limit) with
 //                               coverage >= ~min_coverage and T_99 <= ~time_limit, and the result
-//                               file (tmrrt_explore's summary.json format) says the same
+//                               file (tmrrt_explore's summary.json format) says the same;
+//                               with ~placements (e.g. "reference,estimated,estimated") each
+//                               robot ends in the merged map with that pose source
 //   ~check = missing_move_base  robot ~missing has no action server: it is reported by name, the
 //                               pipeline marks it lost, and the other robots keep exploring
 //   ~check = map_rate           /a/map and /b/map arrive at ~rate_a and ~rate_b [Hz, sim time]
@@ -119,6 +121,19 @@ TEST_F(SimExploration, Run) {
     EXPECT_EQ(r["robots"].as<int>(), 3);
     EXPECT_NEAR(r["runs"][0]["coverage"].as<double>(), num(m, "coverage"), 1e-6);
     EXPECT_TRUE(r["summary"]) << "not the summary.json format";
+    // ~placements: the expected source of each robot's map frame, e.g. "reference,estimated,...";
+    // each must also be in the merged map at the end.
+    const std::string expected = pnh_.param<std::string>("placements", "");
+    if (!expected.empty()) {
+      const auto s = status();
+      ASSERT_TRUE(s && s["placements"]) << "no placements in the status: " << s;
+      std::string sources;
+      for (const auto& p : s["placements"]) {
+        sources += (sources.empty() ? "" : ",") + p["source"].as<std::string>();
+        EXPECT_TRUE(p["merged"].as<bool>()) << p;
+      }
+      EXPECT_EQ(sources, expected) << s;
+    }
   } else if (check == "missing_move_base") {
     const std::string missing = pnh_.param<std::string>("missing", "robot_2");
     const double explore_s = pnh_.param("explore_s", 60.);

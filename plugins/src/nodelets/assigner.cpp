@@ -332,6 +332,16 @@ class AssignerNodelet : public nodelet::Nodelet {
         s << (first ? "" : ", ") << r.name;
         first = false;
       }
+      // Where each robot's map frame stands in the merge (known / reference / estimated /
+      // pending, and whether a background estimation attempt runs).
+      s << "], placements: [";
+      const auto& merged = system_->mergeResult().robots;
+      for (std::size_t i = 0; i < merged.size(); ++i)
+        s << (i ? ", " : "") << "{robot: '" << robots_->robotName(i)
+          << "', source: " << octomap_merge::toString(merged[i].source)
+          << ", merged: " << (merged[i].merged ? "true" : "false")
+          << ", attempts: " << merged[i].attempts
+          << ", estimating: " << (merged[i].estimating ? "true" : "false") << "}";
       s << "]";
     } else {
       s << ", done: false";
