@@ -441,13 +441,42 @@ void MapMerger::startAttempt(Slot& s, double time_s, const Evidence& ev) {
   s.attempt_reference_known = ev.reference_known;
 }
 
-void MapMerger::finishAttempt(std::size_t i, const TransformEstimate& est) {
+MapMerger::Attempt MapMerger::runAttempt(const cv::Mat& reference,
+                                         const map2d::GridInfo& reference_grid,
+                                         const cv::Mat& moving, const map2d::GridInfo& moving_grid,
+                                         const EstimationParams& params,
+                                         const std::optional<Pose2D>& kept) {
+  Attempt out;
+  EstimateDiagnostics diag;
+  diag.probe = kept;
+  out.estimate = estimateTransform(reference, reference_grid, moving, moving_grid, params,
+                                   kept ? &diag : nullptr);
+  if (diag.probe_result) out.kept_score = diag.probe_result->score;
+  return out;
+}
+
+void MapMerger::finishAttempt(std::size_t i, const Attempt& attempt) {
   Slot& s = slots_[i];
+  const TransformEstimate& est = attempt.estimate;
   ++s.attempts;
   s.best_confidence = std::max(s.best_confidence, est.quality.confidence);
   s.last_attempt = est;
-  // Keep the last accepted transform unless the new one is at least as well supported.
-  if (!est.accepted || (s.accepted && est.quality.confidence < s.accepted->confidence)) return;
+  if (!est.accepted) return;
+  if (s.estimate && s.accepted && s.input.map) {
+    // Where the two transforms put the middle of the robot's map, and how they are turned.
+    const map2d::Map2D& m = *s.input.map;
+    const Eigen::Vector2d mid = m.cellToWorld(m.width() / 2, m.height() / 2);
+    const EstimationParams& ep = params_.estimation;
+    const bool elsewhere =
+        (est.reference_from_moving.apply(mid) - s.estimate->apply(mid)).norm() > ep.distinct_m ||
+        std::abs(Pose2D::wrapAngle(est.reference_from_moving.yaw - s.estimate->yaw)) >
+            ep.distinct_deg * M_PI / 180.;
+    // A placement elsewhere must explain the maps as they are now better than the kept one (a
+    // small map accepted along a repeated corridor, corrected once the maps grew).
+    const bool better = attempt.kept_score ? est.quality.score > *attempt.kept_score
+                                           : est.quality.confidence >= s.accepted->confidence;
+    if (elsewhere && !better) return;
+  }
   s.estimate = est.reference_from_moving;
   s.accepted = est.quality;
   s.pose = s.estimate;
@@ -480,8 +509,8 @@ void MapMerger::estimatePending(double time_s) {
     compose(others, i);
     const map2d::Map2D& m = *s.input.map;
     startAttempt(s, time_s, *ev);
-    finishAttempt(i,
-                  estimateTransform(others, grid_, toStateImage(m), m.info(), params_.estimation));
+    finishAttempt(
+        i, runAttempt(others, grid_, toStateImage(m), m.info(), params_.estimation, s.estimate));
   }
 }
 
@@ -490,12 +519,12 @@ void MapMerger::estimateInBackground(double time_s) {
     if (job_->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
     Job done = std::move(*job_);
     job_.reset();
-    const TransformEstimate est = done.result.get();
+    const Attempt attempt = done.result.get();
     const Slot& s = slots_[done.robot];
     // Applies only to the frames it was made in (not reset, same world, pose still unknown).
     if (s.set && !s.input.init_pose && s.source != PoseSource::Reference &&
         s.generation == done.generation && world_version_ == done.world_version)
-      finishAttempt(done.robot, est);
+      finishAttempt(done.robot, attempt);
   }
   std::vector<std::optional<std::size_t>> known(slots_.size());
   const std::size_t n = slots_.size();
@@ -515,9 +544,8 @@ void MapMerger::estimateInBackground(double time_s) {
     job.world_version = world_version_;
     job.result = std::async(
         std::launch::async,
-        [others, grid = grid_, moving, info = s.input.map->info(), ep = params_.estimation]() {
-          return estimateTransform(others, grid, moving, info, ep);
-        });
+        [others, grid = grid_, moving, info = s.input.map->info(), ep = params_.estimation,
+         kept = s.estimate]() { return runAttempt(others, grid, moving, info, ep, kept); });
     job_ = std::move(job);
     next_job_robot_ = (i + 1) % n;
     return;

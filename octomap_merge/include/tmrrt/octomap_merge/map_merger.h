@@ -147,8 +147,20 @@ class MapMerger {
                                      std::vector<std::optional<std::size_t>>& known) const;
   /// Record that an attempt on `s` starts at `time_s` on `ev`.
   void startAttempt(Slot& s, double time_s, const Evidence& ev);
-  /// Apply a finished attempt on robot i (keep, accept and place it).
-  void finishAttempt(std::size_t i, const TransformEstimate& est);
+  /// \brief A finished attempt, and how its robot's kept transform scored on the same maps.
+  struct Attempt {
+    TransformEstimate estimate;
+    std::optional<double> kept_score;  ///< map score of the kept transform, refined (map search)
+  };
+  /// One attempt: estimate `moving` in `reference`, scoring `kept` (if any) on the same maps.
+  static Attempt runAttempt(const cv::Mat& reference, const map2d::GridInfo& reference_grid,
+                            const cv::Mat& moving, const map2d::GridInfo& moving_grid,
+                            const EstimationParams& params, const std::optional<Pose2D>& kept);
+  /// Apply a finished attempt on robot i: the newest accepted estimate replaces the kept one,
+  /// unless it places the map elsewhere (beyond distinct_m / distinct_deg) and the kept transform
+  /// scores at least as well on the current maps (without the map search: unless its confidence
+  /// is lower). Places the robot.
+  void finishAttempt(std::size_t i, const Attempt& attempt);
   /// Background mode: apply the attempt in flight if it finished, start the next one if none runs.
   void estimateInBackground(double time_s);
   bool updateGrid();
@@ -180,7 +192,7 @@ class MapMerger {
     std::size_t robot{0};
     std::uint64_t generation{0};     ///< the slot's estimate generation when it started
     std::uint64_t world_version{0};  ///< world_version_ when it started
-    std::future<TransformEstimate> result;
+    std::future<Attempt> result;
   };
   std::optional<Job> job_;
   std::size_t next_job_robot_{0};  ///< round robin over the robots due
