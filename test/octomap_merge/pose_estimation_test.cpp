@@ -323,10 +323,11 @@ TEST(PoseEstimation, MergerMixesKnownAndEstimatedPoses) {
   EXPECT_THROW(merger.resetEstimate(7), std::out_of_range);
 }
 
-/// Merge every 10 ms (merge time +0.01 s each) until `done` holds or 60 s of wall time passed.
+/// Merge every 10 ms (merge time +0.01 s each) until `done` holds or 300 s of wall time passed
+/// (an attempt takes ~1 s here, ~10 s under ASan on a loaded machine).
 template <typename Done>
 bool mergeUntil(MapMerger& merger, double& t, Done done) {
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(300);
   while (!done(merger.result())) {
     if (std::chrono::steady_clock::now() > give_up) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
