@@ -4,6 +4,7 @@ tmrrt_add_library(tmrrt_octomap_merge
   SOURCES src/params.cpp src/warp.cpp src/cleanup.cpp src/pose_estimation.cpp src/map_score.cpp
           src/map_fit.cpp src/map_search.cpp src/bnb_search.cpp
           src/map_merger.cpp
+          src/map_merger_estimation.cpp
   PUBLIC_DEPS tmrrt_map2d opencv_core
   PRIVATE_DEPS opencv_imgproc opencv_features2d opencv_calib3d)
 target_include_directories(tmrrt_octomap_merge SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
