@@ -110,7 +110,7 @@ void MapMerger::resetEstimate(std::size_t i) {
 void MapMerger::updatePoses() {
   bool any_known = false;
   for (const Slot& s : slots_) any_known |= s.set && s.input.init_pose.has_value();
-  if (any_known && reference_frame_) {
+  if (any_known && frame_owner_) {
     // The world switches from a reference robot's frame to the known poses' frame: estimates made
     // in the old frame are void.
     for (Slot& s : slots_) {
@@ -118,12 +118,10 @@ void MapMerger::updatePoses() {
       s.accepted.reset();
     }
   }
-  reference_frame_ = false;
   std::optional<std::size_t> reference;
   if (!any_known) {
     for (std::size_t i = 0; i < slots_.size() && !reference; ++i)
       if (slots_[i].set && slots_[i].hasKnownCells()) reference = i;
-    reference_frame_ = reference.has_value();
   }
   if (any_known != frame_known_ || reference != frame_owner_) ++world_version_;
   frame_known_ = any_known;

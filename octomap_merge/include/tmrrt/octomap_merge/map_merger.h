@@ -185,7 +185,8 @@ class MapMerger {
   /// Bumps whenever the world frame changes (another reference robot, or known poses appear):
   /// an attempt started before matched against a frame that is gone.
   std::uint64_t world_version_{0};
-  std::optional<std::size_t> frame_owner_;  ///< reference robot (nullopt: known poses or none)
+  /// The reference robot whose map frame is the world (nullopt: known poses, or no map yet).
+  std::optional<std::size_t> frame_owner_;
   bool frame_known_{false};                 ///< the world is the known poses' frame
   /// \brief A background attempt in flight.
   struct Job {
@@ -196,7 +197,6 @@ class MapMerger {
   };
   std::optional<Job> job_;
   std::size_t next_job_robot_{0};  ///< round robin over the robots due
-  bool reference_frame_{false};        ///< the world is a reference robot's map frame
   cv::Mat state_;                      ///< composed merged states
   cv::Mat cleaned_state_;              ///< state_ after the cleanup (cleanup enabled only)
   int tiles_x_{0}, tiles_y_{0};        ///< merged grid tiles
