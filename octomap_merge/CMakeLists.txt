@@ -10,6 +10,6 @@ tmrrt_add_library(tmrrt_octomap_merge
 target_include_directories(tmrrt_octomap_merge SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 tmrrt_add_executable(map_merge_benchmark
-  SOURCES bench/map_merge_benchmark.cpp bench/robot_view.cpp
+  SOURCES bench/map_merge_benchmark.cpp bench/robot_view.cpp bench/estimate_pairs.cpp
   DEPS tmrrt_octomap_merge opencv_imgproc opencv_imgcodecs)
 target_include_directories(map_merge_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)

@@ -10,7 +10,7 @@
 //                                 [--bnb-cell-factor F] [--bnb-step DEG] [--distinct-m M]
 //                                 [--distinct-deg DEG] [--verbose]
 //                                 [--dump-dir DIR]
-//                                 [--only I,J,...]
+//                                 [--only I,J,...] [--pairs-cache DIR]
 //
 // The estimation figures include, at overlap >= 30 %, the causes of the failures (the refined
 // candidates are compared with the truth: none near it, a wrong one scored higher, or the near
@@ -18,6 +18,8 @@
 // truth scores >= (1 - min_margin) x the truth's score, so the margin rule refuses them even
 // when the search is perfect). --verbose prints every pair to stderr, --dump-dir writes overlay
 // PNGs of the failures, --only estimates just those pair numbers (debugging; figures partial).
+// --pairs-cache DIR saves the generated pairs there, or loads them when DIR holds pairs of the same
+// seed and pairs per bucket (generation takes minutes; for comparing estimator parameters).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -36,6 +38,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "estimate_pairs.h"
 #include "robot_view.h"
 #include "tmrrt/map2d/map_io.h"
 #include "tmrrt/octomap_merge/cleanup.h"
@@ -195,13 +198,7 @@ MergeFigures mergeTiming(const om::bench::GroundTruth& gt, int repeats) {
 }
 
 // --- pose estimation over simulated pairs ----------------------------------------------------------
-struct Pair {
-  std::string map;
-  double overlap{0};
-  m2::Map2D a, b;
-  om::Pose2D a_from_b;
-  Eigen::Vector2d b_centre;  ///< centroid of b's known cells in b's frame [m]
-};
+using om::bench::Pair;
 
 const std::vector<double> kBucketEdges = {0.1, 0.2, 0.3, 0.4, 0.5, 0.65, 0.8};
 
@@ -563,7 +560,7 @@ int main(int argc, char** argv) {
   unsigned seed = 7;
   std::string feature = "both";
   bool verbose = false, map_search = true;
-  std::string dump_dir;
+  std::string dump_dir, pairs_cache;
   std::vector<int> only;  // debugging: estimate only these pair numbers (figures then partial)
   om::EstimationParams ep;
   for (int i = 1; i < argc; ++i) {
@@ -579,6 +576,7 @@ int main(int argc, char** argv) {
     else if (a == "--feature") feature = next();
     else if (a == "--verbose") verbose = true;
     else if (a == "--dump-dir") dump_dir = next();  // overlay PNGs of the failures (>= 30 %)
+    else if (a == "--pairs-cache") pairs_cache = next();
     else if (a == "--no-map-search") map_search = false;  // the feature-only estimator
     else if (a == "--only") {
       std::stringstream ss(next());
@@ -620,13 +618,18 @@ int main(int argc, char** argv) {
       if (name == std::string("map_c")) gts.push_back(gt_c);
       else if (fileExists(path)) gts.push_back(om::bench::makeGroundTruth(name, m2::loadMap(path)));
     }
-    std::mt19937 rng(seed);
-    std::vector<Pair> pairs;
     std::string names;
-    for (const auto& gt : gts) {
-      auto p = makePairs(gt, per_bucket, rng);
-      names += (names.empty() ? "\"" : ", \"") + gt.name + "\"";
-      for (auto& x : p) pairs.push_back(std::move(x));
+    for (const auto& gt : gts) names += (names.empty() ? "\"" : ", \"") + gt.name + "\"";
+    const std::string cache_key = "seed " + std::to_string(seed) + " pairs_per_bucket " +
+                                  std::to_string(per_bucket) + " maps " + names;
+    std::vector<Pair> pairs;
+    if (pairs_cache.empty() || !om::bench::loadPairs(pairs_cache, cache_key, pairs)) {
+      std::mt19937 rng(seed);
+      for (const auto& gt : gts) {
+        auto p = makePairs(gt, per_bucket, rng);
+        for (auto& x : p) pairs.push_back(std::move(x));
+      }
+      if (!pairs_cache.empty()) om::bench::savePairs(pairs_cache, cache_key, pairs);
     }
 
     std::cout << "{\n"
