@@ -1,6 +1,6 @@
 // The map pairs of the pose-estimation benchmark, and a cache of them on disk: generating the
 // pairs (random walks and ray-cast views on three buildings) takes about 4 minutes per seed and
-// estimating them about 1, so repeated runs with other estimator parameters can load the same pairs.
+// estimating them about 1, so runs with other estimator parameters can load the same pairs.
 #pragma once
 
 #include <string>
