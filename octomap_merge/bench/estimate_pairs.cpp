@@ -54,8 +54,7 @@ void savePairs(const std::string& dir, const std::string& key, const std::vector
     o << '\n';
   }
   std::ofstream f(dir + "/pairs.txt");
-  if (!(f << o.str()))
-    throw std::runtime_error("pair cache: cannot write " + dir + "/pairs.txt");
+  if (!(f << o.str())) throw std::runtime_error("pair cache: cannot write " + dir + "/pairs.txt");
 }
 
 bool loadPairs(const std::string& dir, const std::string& key, std::vector<Pair>& pairs) {
@@ -68,8 +67,8 @@ bool loadPairs(const std::string& dir, const std::string& key, std::vector<Pair>
   if (magic != kMagic || !(f >> n))
     throw std::runtime_error("pair cache: " + dir + "/pairs.txt is not a pair cache");
   if (stored_key != key)
-    throw std::runtime_error("pair cache: " + dir + " holds pairs for '" + stored_key +
-                             "', not '" + key + "'; use another directory");
+    throw std::runtime_error("pair cache: " + dir + " holds pairs for '" + stored_key + "', not '" +
+                             key + "'; use another directory");
   pairs.clear();
   for (std::size_t i = 0; i < n; ++i) {
     Pair p;

@@ -15,8 +15,8 @@ namespace tmrrt::octomap_merge::bench {
 
 /// \brief Two robot maps of one building, each in its own frame, and the true transform.
 struct Pair {
-  std::string map;           ///< ground-truth map name
-  double overlap{0};         ///< |A and B seen cells| / min(|A|, |B|)
+  std::string map;    ///< ground-truth map name
+  double overlap{0};  ///< |A and B seen cells| / min(|A|, |B|)
   map2d::Map2D a, b;
   Pose2D a_from_b;           ///< true transform, b frame -> a frame
   Eigen::Vector2d b_centre;  ///< centroid of b's known cells in b's frame [m]
