@@ -6,34 +6,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <opencv2/imgcodecs.hpp>
-
-#include "tmrrt/octomap_merge/warp.h"
+#include "tmrrt/map2d/map_io.h"
 
 namespace tmrrt::octomap_merge::bench {
 namespace {
 
-constexpr const char* kMagic = "tmrrt-estimate-pairs 1";
-
-void writeGrid(std::ostream& o, const map2d::GridInfo& g) {
-  o << ' ' << g.width << ' ' << g.height << ' ' << g.resolution << ' ' << g.origin_x << ' '
-    << g.origin_y;
-}
-
-map2d::Map2D readMap(std::istream& in, const std::string& png) {
-  map2d::GridInfo g;
-  if (!(in >> g.width >> g.height >> g.resolution >> g.origin_x >> g.origin_y))
-    throw std::runtime_error("pair cache: malformed grid for " + png);
-  const cv::Mat state = cv::imread(png, cv::IMREAD_UNCHANGED);
-  if (state.empty() || state.type() != CV_8U || state.cols != g.width || state.rows != g.height)
-    throw std::runtime_error("pair cache: cannot read " + png + " as a " + std::to_string(g.width) +
-                             " x " + std::to_string(g.height) + " state image");
-  map2d::Map2D m(g);
-  std::vector<std::int8_t> cells;
-  stateToOccupancy(state, cells);
-  m.assign(cells);
-  return m;
-}
+constexpr const char* kMagic = "tmrrt-estimate-pairs 2";
 
 }  // namespace
 
@@ -44,14 +22,10 @@ void savePairs(const std::string& dir, const std::string& key, const std::vector
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     const Pair& p = pairs[i];
     const std::string stem = dir + "/pair" + std::to_string(i);
-    if (!cv::imwrite(stem + "_a.png", toStateImage(p.a)) ||
-        !cv::imwrite(stem + "_b.png", toStateImage(p.b)))
-      throw std::runtime_error("pair cache: cannot write " + stem + "_{a,b}.png");
+    map2d::saveMap(p.a, stem + "_a");
+    map2d::saveMap(p.b, stem + "_b");
     o << p.map << ' ' << p.overlap << ' ' << p.a_from_b.x << ' ' << p.a_from_b.y << ' '
-      << p.a_from_b.yaw << ' ' << p.b_centre.x() << ' ' << p.b_centre.y();
-    writeGrid(o, p.a.info());
-    writeGrid(o, p.b.info());
-    o << '\n';
+      << p.a_from_b.yaw << ' ' << p.b_centre.x() << ' ' << p.b_centre.y() << '\n';
   }
   std::ofstream f(dir + "/pairs.txt");
   if (!(f << o.str())) throw std::runtime_error("pair cache: cannot write " + dir + "/pairs.txt");
@@ -78,8 +52,8 @@ bool loadPairs(const std::string& dir, const std::string& key, std::vector<Pair>
                                dir + "/pairs.txt");
     p.b_centre = Eigen::Vector2d(bx, by);
     const std::string stem = dir + "/pair" + std::to_string(i);
-    p.a = readMap(f, stem + "_a.png");
-    p.b = readMap(f, stem + "_b.png");
+    p.a = map2d::loadMap(stem + "_a.yaml");
+    p.b = map2d::loadMap(stem + "_b.yaml");
     pairs.push_back(std::move(p));
   }
   return true;

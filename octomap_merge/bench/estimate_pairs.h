@@ -1,5 +1,5 @@
 // The map pairs of the pose-estimation benchmark, and a cache of them on disk: generating the
-// pairs (random walks and ray-cast views on three buildings) takes about 4 minutes per seed and
+// pairs (random walks and ray-cast views on three buildings) takes 2-4 minutes per seed and
 // estimating them about 1, so runs with other estimator parameters can load the same pairs.
 #pragma once
 
@@ -23,12 +23,13 @@ struct Pair {
 };
 
 /// Writes `pairs` to directory `dir` (created if missing): `pairs.txt` (a header with `key`, then
-/// one line per pair) and lossless PNG state images. Throws std::runtime_error on I/O failure.
+/// one line per pair: map, overlap, a_from_b, b_centre) and each map as map_server trinary files
+/// (map2d::saveMap, `pair<i>_a` / `_b`). Throws on I/O failure.
 void savePairs(const std::string& dir, const std::string& key, const std::vector<Pair>& pairs);
 
 /// Loads the pairs saved in `dir`; false when `dir/pairs.txt` does not exist. Throws
 /// std::runtime_error when it exists but was written for another `key` (seed, pairs per bucket,
-/// maps) or is malformed.
+/// maps) or is malformed, map2d::MapFileError for a bad map file.
 bool loadPairs(const std::string& dir, const std::string& key, std::vector<Pair>& pairs);
 
 }  // namespace tmrrt::octomap_merge::bench
