@@ -163,6 +163,7 @@ void Lidar::scan(const World& world, const Pose2D& pose, const std::vector<Disc>
   out.range_max = params_.range_max;
   out.ranges.assign(static_cast<std::size_t>(n), static_cast<float>(params_.range_max));
   out.hit.assign(static_cast<std::size_t>(n), 0);
+  out.true_ranges.assign(static_cast<std::size_t>(n), static_cast<float>(params_.range_max));
   const double res = world.resolution();
   const double ox = (pose.x - world.info().origin_x) / res;
   const double oy = (pose.y - world.info().origin_y) / res;
@@ -211,6 +212,7 @@ void Lidar::scan(const World& world, const Pose2D& pose, const std::vector<Disc>
         on_robot = true;
       }
     }
+    out.true_ranges[k] = static_cast<float>(std::min(range, params_.range_max));
     if (hit && params_.range_noise_std > 0. && rng != nullptr) range += noise(*rng);
     if (hit && range < params_.range_min) continue;  // too close: no return
     if (range > params_.range_max) {

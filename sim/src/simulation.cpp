@@ -49,12 +49,9 @@ Simulation::Simulation(std::shared_ptr<const World> world, SimConfig config, std
   obs_options.opening = config_.observable_opening;
   obs_options.cache_dir = config_.cache_dir;
   obs_ = computeObservability(*world_, config_.starts, config_.lidar, obs_options);
-  std::vector<map2d::GridInfo> geoms;
-  for (std::size_t i = 0; i < config_.starts.size(); ++i) {
+  for (std::size_t i = 0; i < config_.starts.size(); ++i)
     robots_.push_back(std::make_unique<SimRobot>(i, config_.starts[i], *world_, config_, splitmix64(seed + i)));
-    geoms.push_back(robots_.back()->mapper.info());
-  }
-  coverage_ = std::make_unique<CoverageTracker>(*world_, obs_, config_.starts, geoms);
+  coverage_ = std::make_unique<CoverageTracker>(*world_, obs_, robots_.size(), config_.lidar);
   interface_ = std::make_unique<SimRobotInterface>(*this);
   lidar_period_ = periodSteps(config_.lidar.rate, config_.step);
   publish_period_ = periodSteps(config_.mapping.publish_rate, config_.step);
@@ -157,7 +154,7 @@ void Simulation::sense(SimRobot& r) {
   r.mapper.integrate(r.believed(), r.scan, r.changes);
   r.costmap.apply(r.changes);
   r.publisher.noteChanges(r.changes);
-  coverage_->apply(r.index, r.changes);
+  coverage_->observe(r.index, r.truth, r.scan);
   r.navigator.checkPathBlocked();
 }
 
@@ -345,14 +342,12 @@ EpisodeMetrics Simulation::metrics() const {
   m.t90 = t90_;
   m.t99 = t99_;
   m.done_time = done_time_;
-  double sum = 0.;
   for (const auto& r : robots_) {
     m.robot_coverage.push_back(coverage_->robotCoverage(r->index));
-    sum += m.robot_coverage.back();
     m.distance.push_back(r->distance);
     m.total_distance += r->distance;
   }
-  m.overlap = sum - 1.;
+  m.overlap = coverage_->overlap();
   m.goals_sent = goals_sent_;
   m.goals_succeeded = goals_succeeded_;
   for (const auto& r : robots_)

@@ -82,6 +82,47 @@ TEST(Simulation, ThoroughScanOfARoomReachesFullCoverage) {
   EXPECT_GT(sim.t99(), 0.);
 }
 
+TEST(Simulation, RoomSeenWholeFromTheStartIsCoveredAtTimeZero) {
+  // 5.6 x 4 m room, robot in the middle at a cell centre (its map grid is half a cell off the
+  // truth's). Its far corners are 3.44 m away, where neighbouring beams are 1.2 cells apart.
+  test::Builder b(116, 84);
+  b.room(2, 2, 114, 82);
+  SimConfig c;
+  c.starts = {{2.925, 2.125, 0.3}};
+  c.time_cap = 10.;
+  Simulation sim(b.world(), c);
+  EXPECT_DOUBLE_EQ(sim.metrics().lower_bound, 0.);
+  EXPECT_GE(sim.metrics().coverage, 0.99);
+  EXPECT_DOUBLE_EQ(sim.t99(), 0.);
+}
+
+TEST(Simulation, CoverageCountsWhatTheBeamsSweptWhereverTheMapPutsIt) {
+  // A room with a staircase wall (a wall at 1:3, as a slightly turned SLAM map draws it) explored
+  // by a robot whose map grid is half a cell off the truth's and whose localisation drifts fast:
+  // its map puts walls and free cells a few cells off, yet coverage counts what its beams swept.
+  test::Builder b(104, 84);
+  b.room(2, 2, 102, 82);
+  for (int x = 30; x < 90; ++x) b.fill(x, 50 + (x - 30) / 3, x + 1, 52 + (x - 30) / 3, tmrrt::map2d::Cell::Occupied);
+  SimConfig c;
+  c.starts = {{1.025, 1.025, 0.}};
+  c.time_cap = 120.;
+  c.localisation_noise.enabled = true;
+  c.localisation_noise.xy_std_per_m = 0.05;
+  c.localisation_noise.yaw_std_per_m = 0.02;
+  Simulation sim(b.world(), c, 3);
+  auto& io = sim.interface();
+  const Pose2D to_map = inverse(c.starts[0]);
+  for (const auto& [x, y] : {std::pair{1.0, 3.5}, {4.5, 3.5}, {4.5, 1.0}, {1.0, 1.0}}) {  // world [m]
+    ASSERT_TRUE(io.sendGoal(0, compose(to_map, {x, y, 0.})));
+    do sim.step();
+    while (tmrrt::assigner::isBusy(io.goalStatus(0).status) && !sim.capReached());
+  }
+  for (int k = 0; k < 40; ++k) sim.step();
+  const Pose2D drift = sim.robot(0).drift_error;
+  EXPECT_GT(std::hypot(drift.x, drift.y) + 3.5 * std::abs(drift.yaw), 0.1);  // [m] at full range
+  EXPECT_GE(sim.metrics().coverage, 0.99);
+}
+
 TEST(Simulation, HeadOnRobotsWaitInsteadOfPassingThrough) {
   // Corridor 6 x 0.6 m: two robots swap ends; they can never pass, so they must stop.
   test::Builder b(140, 40);
@@ -142,7 +183,12 @@ TEST(Simulation, InterfaceFramesAndCoverage) {
   EXPECT_GT(m.coverage, 0.05);
   EXPECT_LT(m.coverage, 0.6);
   EXPECT_GT(m.lower_bound, 5.);
-  EXPECT_NEAR(m.overlap, m.robot_coverage[0] + m.robot_coverage[1] + m.robot_coverage[2] - 1., 1e-12);
+  // Overlap: the robots' own coverages over the union, minus one; never negative (the sum of the
+  // own coverages alone, minus one, is -0.47 here).
+  const double own = m.robot_coverage[0] + m.robot_coverage[1] + m.robot_coverage[2];
+  EXPECT_NEAR(m.overlap, own / m.coverage - 1., 1e-12);
+  EXPECT_GE(m.overlap, 0.);
+  EXPECT_LT(own - 1., 0.);
   EXPECT_THROW(io.pose(3), std::out_of_range);
   sim.countGoalTimeout(2);
   sim.markDone();

@@ -15,6 +15,9 @@ struct Scan {
   double range_max{0.};         ///< [m]
   std::vector<float> ranges;    ///< [m]; range_max where nothing was hit
   std::vector<std::uint8_t> hit;  ///< kHitObstacle / kHitRobot where the beam ended, else 0
+  /// [m] where the beam really ended (no range noise; range_max where nothing was hit): the
+  /// simulator's own bookkeeping of what was seen, not a sensor reading.
+  std::vector<float> true_ranges;
 };
 
 constexpr std::uint8_t kHitObstacle = 1;  ///< a beam ended on the world

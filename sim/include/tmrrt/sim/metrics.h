@@ -9,14 +9,17 @@ namespace tmrrt::sim {
 /// \brief Episode metrics. Times are simulated seconds; -1 when the event did not happen.
 struct EpisodeMetrics {
   double time{0.};            ///< simulated time so far [s]
-  double coverage{0.};        ///< union coverage of the observable (explorable) area [0, 1]
+  /// Share of the explorable area some robot's LiDAR swept (CoverageTracker) [0, 1].
+  double coverage{0.};
   double seen_coverage{0.};   ///< union coverage of every cell a reachable pose sees [0, 1]
   double t90{-1.}, t99{-1.};  ///< first time coverage reached 90 % / 99 % [s]
   double done_time{-1.};      ///< when the exploration system declared itself done [s]
   std::vector<double> robot_coverage;  ///< each robot's own coverage
   std::vector<double> distance;        ///< per robot [m]
   double total_distance{0.};           ///< [m]
-  double overlap{0.};                  ///< sum of robot coverages - 1 (Explore-Bench)
+  /// Explorable cells observed by more than one robot, over those observed by any:
+  /// sum of the robots' observed cells / observed cells - 1, in [0, robots - 1].
+  double overlap{0.};
   std::size_t goals_sent{0}, goals_succeeded{0}, goals_aborted{0}, goals_rejected{0}, goals_preempted{0};
   std::size_t goals_timed_out{0};      ///< reported by the exploration system
   /// Of goals_aborted: no plan for the planner's patience / no progress; the rest are faults.
