@@ -24,6 +24,7 @@ tmrrt_add_library(tmrrt_assigner
     src/strategy_registry.cpp
     src/termination.cpp
     src/invalid_lifetimes.cpp
+    src/goal_progress.cpp
     src/map_consistency.cpp
     src/localisation_monitor.cpp
   PUBLIC_DEPS tmrrt_robot_interface tmrrt_map2d Eigen3::Eigen

@@ -20,6 +20,7 @@ tmrrt:
   interrupt_near_factor: 1.5
   interrupt_far_factor: 1.5
   non_interrupt_time: 1.2    # [s]
+  memory: fallback       # paper: histories and invalid list never forget (can end early)
 
 rrt:                     # rrt_exploration's defaults
   info_multiplier: 3.0

@@ -8,6 +8,7 @@
 #include "tmrrt/assigner/map_queries.h"
 #include "tmrrt/assigner/strategy_registry.h"
 #include "tmrrt/octomap_merge/map_merger.h"
+#include "tmrrt/ompl_frontier/frontier_extraction.h"
 #include "tmrrt/ompl_frontier/rrt_frontier.h"
 
 namespace tmrrt::assigner {
@@ -82,8 +83,18 @@ void ExplorationSystem::reset() {
   local_budget_.assign(n, 0.);
   frontiers_.clear();
   invalid_.clear();
-  lifetimes_ = InvalidLifetimes(config_.pipeline.invalid_ttl, config_.pipeline.invalid_retries,
-                                config_.exploration.invalid_distance);
+  lifetimes_ =
+      InvalidLifetimes(strategy_->invalidEntriesExpire() ? config_.pipeline.invalid_ttl : 0.,
+                       config_.pipeline.invalid_retries, config_.exploration.invalid_distance);
+  GoalProgressParams gp;
+  gp.strikes = config_.pipeline.livelock_strikes;
+  gp.min_progress = config_.pipeline.livelock_min_progress;
+  gp.info_radius = config_.exploration.info_radius;
+  gp.min_info_gain = config_.exploration.filter.min_info_gain;
+  gp.spot_radius = config_.exploration.invalid_distance;
+  progress_ = GoalProgressMonitor(gp, n);
+  swept_.clear();
+  last_sweep_ = -1e300;
   last_detections_.clear();
   counters_ = {};
   last_merge_ = -1e300;
@@ -206,7 +217,14 @@ std::vector<Eigen::Vector2d> ExplorationSystem::detect(double now) {
 const std::vector<Frontier>& ExplorationSystem::filter(const std::vector<Eigen::Vector2d>& points,
                                                        double now) {
   if (!have_map_) return frontiers_;
-  frontiers_ = filter_.update(points, cleanedMap(), now, invalid_);
+  if (swept_.empty()) {
+    frontiers_ = filter_.update(points, cleanedMap(), now, invalid_);
+  } else {
+    std::vector<Eigen::Vector2d> all = points;
+    all.insert(all.end(), swept_.begin(), swept_.end());
+    swept_.clear();
+    frontiers_ = filter_.update(all, cleanedMap(), now, invalid_);
+  }
   return frontiers_;
 }
 
@@ -287,12 +305,40 @@ std::vector<Decision> ExplorationSystem::assign(double now) {
   for (std::size_t i = 0; i < input.robots.size(); ++i) any_busy = any_busy || solo_.active(i);
   std::size_t open = strategy_->openFrontiers(input);
   if (any_busy || frontierAwaitsRetry()) open = std::max<std::size_t>(open, 1);
+  // Nothing open: make sure the detectors missed nothing before the settle time runs out.
+  if (open == 0 && sweepForMissedFrontiers(now) > 0) open = 1;
   if (termination_.update(now, open) && done_time_ < 0.) done_time_ = now;
   states_ = std::move(input.robots);
   invalid_ = std::move(input.invalid);
+  counters_.livelocks += progress_.update(states_, cleanedMap(), invalid_);
   lifetimes_.update(invalid_, now);
   execute(decisions);
   return decisions;
+}
+
+std::size_t ExplorationSystem::sweepForMissedFrontiers(double now) {
+  const double period = config_.pipeline.frontier_sweep_period;
+  if (period <= 0. || !have_map_ || now - last_sweep_ < period) return swept_.size();
+  last_sweep_ = now;
+  swept_.clear();
+  const map2d::Map2D& map = cleanedMap();
+  if (map.empty()) return 0;
+  constexpr std::size_t kTries = 16;  // cells of a cluster tried against the filter's rules
+  const double near = config_.exploration.filter.bandwidth + map.resolution();
+  for (const ompl_frontier::FrontierCluster& cluster : ompl_frontier::extractFrontiers(map)) {
+    const std::size_t stride = std::max<std::size_t>(1, cluster.size() / kTries);
+    bool covered = false;
+    std::optional<Eigen::Vector2d> pick;
+    for (std::size_t k = 0; k < cluster.size() && !covered; ++k) {
+      const Eigen::Vector2d p = map.cellToWorld(cluster.cells[k]);
+      for (const Frontier& f : frontiers_) covered = covered || (f.position - p).norm() <= near;
+      if (!pick && k % stride == 0 && filter_.classify(p, map, invalid_) == DropReason::Count)
+        pick = p;
+    }
+    if (!covered && pick) swept_.push_back(*pick);
+  }
+  counters_.swept_frontiers += swept_.size();
+  return swept_.size();
 }
 
 bool ExplorationSystem::frontierAwaitsRetry() const {

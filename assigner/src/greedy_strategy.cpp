@@ -9,6 +9,7 @@ namespace tmrrt::assigner {
 void GreedyStrategy::configure(const ExplorationParams& params) {
   params.validate();
   p_ = params.greedy;
+  invalid_distance_ = params.invalid_distance;
 }
 
 void GreedyStrategy::reset() {
@@ -60,6 +61,10 @@ void GreedyStrategy::plan(const AssignmentInput& input, std::size_t i, std::vect
     m.frontiers = 0;
     for (std::size_t k : order) {
       if (onBlacklist(m, all[k].centroid, map->resolution())) continue;
+      bool invalid = false;
+      for (const auto& q : input.invalid)
+        invalid = invalid || (q - all[k].centroid).norm() <= invalid_distance_;
+      if (invalid) continue;
       ++m.frontiers;
       if (!best) best = &all[k];
     }

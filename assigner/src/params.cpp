@@ -145,9 +145,10 @@ FieldTable makeTable(ExplorationParams& p, const std::string& file) {
   t.number("tmrrt.interrupt_near_factor", p.tmrrt.interrupt_near_factor);
   t.number("tmrrt.interrupt_far_factor", p.tmrrt.interrupt_far_factor);
   t.number("tmrrt.non_interrupt_time", p.tmrrt.non_interrupt_time);
-  t.flag("tmrrt.memory_fallback", p.tmrrt.memory_fallback);
   t.choice<Interruption>("tmrrt.interruption", p.tmrrt.interruption,
                          {{"paper", Interruption::Paper}, {"code", Interruption::Code}});
+  t.choice<TmrrtMemory>("tmrrt.memory", p.tmrrt.memory,
+                        {{"paper", TmrrtMemory::Paper}, {"fallback", TmrrtMemory::Fallback}});
 
   t.number("rrt.info_multiplier", p.rrt.info_multiplier);
   t.number("rrt.hysteresis_radius", p.rrt.hysteresis_radius);
@@ -342,6 +343,9 @@ const char* toString(CostMode m) {
 }
 const char* toString(Interruption i) {
   return i == Interruption::Code ? "code" : "paper";
+}
+const char* toString(TmrrtMemory m) {
+  return m == TmrrtMemory::Paper ? "paper" : "fallback";
 }
 const char* toString(MeanShiftKernel k) {
   return k == MeanShiftKernel::Gaussian ? "gaussian" : "flat";

@@ -137,6 +137,9 @@ void readPipeline(const YAML::Node& node, PipelineParams& p, const std::string& 
   s.number("robot_timeout", p.robot_timeout);
   s.number("invalid_ttl", p.invalid_ttl);
   s.integer("invalid_retries", p.invalid_retries);
+  s.integer("livelock_strikes", p.livelock_strikes);
+  s.number("livelock_min_progress", p.livelock_min_progress);
+  s.number("frontier_sweep_period", p.frontier_sweep_period);
   s.flag("relocalisation_check", p.relocalisation_check);
   s.number("relocalisation_window", p.relocalisation_window);
   s.integer("relocalisation_contradictions", p.relocalisation_contradictions);
@@ -173,6 +176,12 @@ void PipelineParams::validate() const {
     throw ParamError("pipeline.invalid_ttl", "must be finite and >= 0 (0 = never forget)");
   if (invalid_retries < 0 || invalid_retries > 30)
     throw ParamError("pipeline.invalid_retries", "must be in [0, 30]");
+  if (livelock_strikes < 0 || livelock_strikes > 1000)
+    throw ParamError("pipeline.livelock_strikes", "must be in [0, 1000] (0 = off)");
+  if (!(livelock_min_progress >= 0. && livelock_min_progress <= 1.))
+    throw ParamError("pipeline.livelock_min_progress", "must be in [0, 1]");
+  if (!(frontier_sweep_period >= 0.) || !std::isfinite(frontier_sweep_period))
+    throw ParamError("pipeline.frontier_sweep_period", "must be finite and >= 0 (0 = off)");
   auto within = [](const char* key, double v, double lo, double hi, const char* range) {
     if (!(v >= lo && v <= hi) || !std::isfinite(v))
       throw ParamError(key, std::string("must be finite and in ") + range);

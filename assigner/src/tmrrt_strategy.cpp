@@ -98,7 +98,7 @@ bool TmrrtStrategy::passesMemory(const AssignmentInput& input, std::size_t robot
 std::size_t TmrrtStrategy::openFrontiers(const AssignmentInput& input) const {
   std::size_t n = 0;
   for (const Frontier& f : input.frontiers) {
-    if (p_.memory_fallback) {  // only the invalid list can close a frontier
+    if (p_.memory == TmrrtMemory::Fallback) {  // only the invalid list can close a frontier
       n += !within(input.invalid, f.position, invalid_distance_);
       continue;
     }
@@ -130,6 +130,9 @@ std::vector<Decision> TmrrtStrategy::assign(const AssignmentInput& input) {
   std::iota(order.begin(), order.end(), 0);
   std::shuffle(order.begin(), order.end(), *input.rng);
   std::vector<bool> taken(input.frontiers.size(), false);
+  // Robots with a goal to work on: busy ones, and those assigned earlier in this cycle.
+  std::vector<bool> working(n, false);
+  for (std::size_t j = 0; j < n; ++j) working[j] = input.robots[j].busy();
 
   for (std::size_t i : order) {
     const RobotState& r = input.robots[i];
@@ -163,22 +166,29 @@ std::vector<Decision> TmrrtStrategy::assign(const AssignmentInput& input) {
       const double deadline = input.now + adaptiveDuration(d, p_);  // Eq. 5, real seconds
       history_[i].push_back(c);
       goals[i] = c;
+      working[i] = true;
       taken[k] = true;
       out.push_back(Decision::sendGoal(
           i, c, deadline, busy ? DecisionReason::Reassigned : DecisionReason::Assigned));
       assigned = true;
       break;
     }
-    // Optional fallback (tmrrt.memory_fallback): an idle robot whose every candidate was refused
-    // by the memory takes the best one that is not invalid, so that frontiers abandoned by an
-    // interruption cannot end the exploration early.
-    if (!assigned && !busy && p_.memory_fallback) {
+    // tmrrt.memory: fallback: an idle robot whose every candidate was refused by the memory takes
+    // the best one that is not invalid, so that frontiers abandoned by an interruption cannot end
+    // the exploration early.
+    if (!assigned && !busy && p_.memory == TmrrtMemory::Fallback) {
       for (std::size_t k : ranked) {
         if (!std::isfinite(R[k]) || taken[k]) continue;
         const Eigen::Vector2d& c = input.frontiers[k].position;
         if (within(input.invalid, c, invalid_distance_)) continue;
+        // Never the frontier another robot works on or was just given.
+        bool held = false;
+        for (std::size_t j = 0; j < n; ++j)
+          held = held || (j != i && working[j] && (goals[j] - c).norm() <= p_.other_history_radius);
+        if (held) continue;
         history_[i].push_back(c);
         goals[i] = c;
+        working[i] = true;
         taken[k] = true;
         out.push_back(Decision::sendGoal(i, c, input.now + adaptiveDuration((r.position() - c).norm(), p_),
                                          DecisionReason::Assigned));

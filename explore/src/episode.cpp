@@ -10,6 +10,7 @@
 
 #include "tmrrt/assigner/exploration_system.h"
 #include "tmrrt/explore/fault_schedule.h"
+#include "tmrrt/explore/leftover.h"
 #include "tmrrt/explore/pipeline_render.h"
 #include "tmrrt/octomap_merge/map_merger.h"
 #include "tmrrt/sim/simulation.h"
@@ -68,15 +69,7 @@ void measurePlacements(const sim::Simulation& sim, const assigner::ExplorationSy
                        std::vector<RobotPlacement>& out) {
   const octomap_merge::MergeResult& merge = system.mergeResult();
   const octomap_merge::MapMerger& merger = system.merger();
-  // Truth <- merged world, from the first robot whose frame anchors the merge.
-  std::optional<octomap_merge::Pose2D> truth_from_world;
-  for (std::size_t i = 0; i < merge.robots.size() && i < sim.robotCount() && !truth_from_world; ++i) {
-    const auto source = merge.robots[i].source;
-    const auto w = merger.worldFromMap(i);
-    if (w && (source == octomap_merge::PoseSource::Known ||
-              source == octomap_merge::PoseSource::Reference))
-      truth_from_world = toMerge(sim.robot(i).start) * w->inverse();
-  }
+  const std::optional<octomap_merge::Pose2D> truth_from_world = truthFromMerged(sim, system);
   for (std::size_t i = 0; i < out.size(); ++i) {
     RobotPlacement& p = out[i];
     if (i < merge.robots.size()) p.source = octomap_merge::toString(merge.robots[i].source);
@@ -160,7 +153,10 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, bool stop_at_99,
   result.aborted = result.metrics.goals_aborted + result.metrics.goals_rejected;
   result.timeouts = system.counters().timeouts;
   result.invalid_left = system.invalidFrontiers().size();
+  result.livelocks = system.counters().livelocks;
+  result.swept = system.counters().swept_frontiers;
   measurePlacements(sim, system, result.placements);
+  result.leftover = analyseLeftover(sim, system);
   if (!spec.png.empty()) sim.render(spec.png);
   if (!spec.aborts_csv.empty()) writeAborts(sim, spec.aborts_csv);
   if (!spec.pipeline_png.empty() && !system.cleanedMap().empty())

@@ -129,14 +129,33 @@ const Metric& metric(const std::string& key) {
   throw std::logic_error("summary: no metric '" + key + "'");
 }
 
+/// A run's unexplored regions: {"cells", "by_reason": {...}, "regions": [{cells, x_m, y_m,
+/// reason}]}.
+std::string leftoverJson(const Leftover& l) {
+  std::ostringstream o;
+  o << "{\"cells\": " << l.cells << ", \"by_reason\": {";
+  for (int k = 0; k < 4; ++k)
+    o << (k ? ", " : "") << str(toString(static_cast<LeftoverReason>(k))) << ": "
+      << l.cells_by_reason[k];
+  o << "}, \"regions\": [";
+  for (std::size_t i = 0; i < l.regions.size(); ++i) {
+    const LeftoverRegion& g = l.regions[i];
+    o << (i ? ", " : "") << "{\"cells\": " << g.cells << ", \"x_m\": " << num(g.centroid.x())
+      << ", \"y_m\": " << num(g.centroid.y()) << ", \"reason\": " << str(toString(g.reason)) << "}";
+  }
+  o << "]}";
+  return o.str();
+}
+
 /// \brief Counts over a batch.
 struct Totals {
-  std::size_t stuck{0}, completed{0};
+  std::size_t stuck{0}, completed{0}, ended_early{0};
   double simulated{0.}, wall{0.};  ///< [s]
   explicit Totals(const std::vector<EpisodeResult>& runs) {
     for (const auto& r : runs) {
       stuck += r.stuck;
       completed += r.completed;
+      ended_early += r.endedEarly();
       simulated += r.metrics.time;
       wall += r.wall_s;
     }
@@ -178,12 +197,13 @@ std::string summaryJson(const BatchInfo& info, const std::vector<EpisodeResult>&
       << ", \"t99_s\": " << event(m.t99) << ", \"done_s\": " << event(r.done_s)
       << ", \"end_s\": " << num(m.time) << ", \"distance_m\": [";
     for (std::size_t i = 0; i < m.distance.size(); ++i) o << (i ? ", " : "") << num(m.distance[i]);
-    o << "], \"total_distance_m\": " << num(m.total_distance) << ", \"coverage\": " << num(m.coverage)
-      << ", \"seen_coverage\": " << num(m.seen_coverage) << ", \"overlap\": " << num(m.overlap) << ", \"goals\": " << r.goals
-      << ", \"aborted\": " << r.aborted
-      << ", \"aborted_no_plan\": " << m.goals_aborted_no_plan
+    o << "], \"total_distance_m\": " << num(m.total_distance)
+      << ", \"coverage\": " << num(m.coverage) << ", \"seen_coverage\": " << num(m.seen_coverage)
+      << ", \"overlap\": " << num(m.overlap) << ", \"goals\": " << r.goals
+      << ", \"aborted\": " << r.aborted << ", \"aborted_no_plan\": " << m.goals_aborted_no_plan
       << ", \"aborted_no_progress\": " << m.goals_aborted_no_progress
-      << ", \"timeouts\": " << r.timeouts
+      << ", \"timeouts\": " << r.timeouts << ", \"invalid_left\": " << r.invalid_left
+      << ", \"livelocks\": " << r.livelocks << ", \"swept_frontiers\": " << r.swept
       << ", \"lower_bound_s\": " << num(m.lower_bound)
       << ", \"t99_over_bound\": " << event(m.t99_over_bound) << ", \"wall_s\": " << num(r.wall_s)
       << ", \"all_merged_s\": " << event(r.all_merged_s) << ", \"placements\": [";
@@ -193,13 +213,16 @@ std::string summaryJson(const BatchInfo& info, const std::vector<EpisodeResult>&
         << ", \"merged_at_s\": " << event(p.merged_at_s) << ", \"error_m\": " << num(p.error_m)
         << ", \"error_deg\": " << num(p.error_deg) << "}";
     }
-    o << "], \"events\": [";
+    o << "], \"ended_early\": " << (r.endedEarly() ? "true" : "false")
+      << ", \"leftover\": " << leftoverJson(r.leftover) << ", \"events\": [";
     for (std::size_t i = 0; i < r.log.size(); ++i) o << (i ? ", " : "") << str(r.log[i]);
     o << "]}";
   }
   const Totals t(runs);
-  o << "\n  ],\n  \"summary\": {\n    \"runs\": " << runs.size() << ",\n    \"completed\": " << t.completed
-    << ",\n    \"stuck\": " << t.stuck << ",\n    \"speedup\": " << num(t.wall > 0. ? t.simulated / t.wall : NAN);
+  o << "\n  ],\n  \"summary\": {\n    \"runs\": " << runs.size()
+    << ",\n    \"completed\": " << t.completed << ",\n    \"stuck\": " << t.stuck
+    << ",\n    \"ended_early\": " << t.ended_early
+    << ",\n    \"speedup\": " << num(t.wall > 0. ? t.simulated / t.wall : NAN);
   for (const Metric& m : kMetrics) o << ",\n    \"" << m.key << "\": " << statsJson(column(runs, m));
   o << "\n  }\n}\n";
   return o.str();
@@ -226,8 +249,10 @@ void printTable(std::ostream& out, const BatchInfo& info, const std::vector<Epis
         << s.std << "  median " << std::setw(9) << s.median << " " << unit << "  (n=" << s.n << ")\n";
   };
   const Totals t(runs);
-  out << "\n" << info.strategy << " on " << info.map << ", " << info.robots << " robots, " << runs.size()
-      << " runs: " << t.completed << " reached 99 %, " << t.stuck << " stuck";
+  out << "\n"
+      << info.strategy << " on " << info.map << ", " << info.robots << " robots, " << runs.size()
+      << " runs: " << t.completed << " reached 99 %, " << t.ended_early << " ended early, "
+      << t.stuck << " stuck";
   if (t.wall > 0.) out << ", " << std::fixed << std::setprecision(0) << t.simulated / t.wall << "x real time";
   out << "\n";
   for (const char* key : kTableOrder) {

@@ -19,7 +19,8 @@ namespace {
 // 1: dense rays (half a cell at full range). 2: the LiDAR's own beams at several yaw offsets,
 // range_min, beam count in the key. 3: the seen set, robust views and opening. 4: a start on the
 // pose lattice no longer empties that pose's lattice view (same sets on map_a, map_b, willow-full).
-constexpr std::uint32_t kCacheVersion = 4;
+// 5: the opening keeps only what grows back from cores that hold a reachable pose.
+constexpr std::uint32_t kCacheVersion = 5;
 
 std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -90,14 +91,31 @@ void finalise(Observability& o) {
 }
 
 // The opening of the pipeline's cleanup (octomap_merge/cleanup.h: 3 x 3 ellipse, cells outside
-// the map count as not free) on the observable mask; removed cells lose their reach distance.
-void openObservable(Observability& o, int w, int h, int iterations) {
+// the map count as not free) on the observable mask, keeping only what grows back from the cores
+// (the eroded mask's 8-connected regions) that hold a reachable pose. A region whose core is cut
+// off from where the robots stand was seen only through a gap narrower than the cleanup keeps (a
+// slit, a glass gap, a crack in a SLAM map's wall): no frontier of the cleaned merged map leads
+// there. Removed cells lose their reach distance.
+void openObservable(Observability& o, int w, int h, int iterations,
+                    const std::vector<int>& reachable) {
   if (iterations <= 0) return;
   cv::Mat mask(h, w, CV_8U, o.observable.data());
-  cv::Mat opened;
+  cv::Mat core;
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(3, 3));
-  cv::erode(mask, opened, kernel, cv::Point(-1, -1), iterations, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::dilate(opened, opened, kernel, cv::Point(-1, -1), iterations, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::erode(mask, core, kernel, cv::Point(-1, -1), iterations, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::Mat labels;
+  const int count = cv::connectedComponents(core, labels, 8, CV_32S);
+  std::vector<std::uint8_t> keep(static_cast<std::size_t>(count), 0);
+  for (int c : reachable) {
+    const int label = labels.at<int>(c / w, c % w);
+    if (label > 0) keep[static_cast<std::size_t>(label)] = 1;
+  }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (!keep[static_cast<std::size_t>(labels.at<int>(y, x))]) core.at<std::uint8_t>(y, x) = 0;
+  cv::Mat opened;
+  cv::dilate(core, opened, kernel, cv::Point(-1, -1), iterations, cv::BORDER_CONSTANT,
+             cv::Scalar(0));
   for (std::size_t i = 0; i < o.observable.size(); ++i)
     if (o.observable[i] && !opened.data[i]) {
       o.observable[i] = 0;
@@ -320,7 +338,7 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
       }
     }
   }
-  openObservable(o, w, h, static_cast<int>(std::lround(opt.opening / res)));
+  openObservable(o, w, h, static_cast<int>(std::lround(opt.opening / res)), reachable);
   if (!cache_file.empty()) writeCache(cache_file, o);
   finalise(o);
   return o;

@@ -11,6 +11,7 @@ tmrrt_add_gtest(test_assigner
     termination_test.cpp
     episode_test.cpp
     invalid_lifetimes_test.cpp
+    goal_progress_test.cpp
     map_consistency_test.cpp
     localisation_monitor_test.cpp
     solo_explorer_test.cpp

@@ -35,6 +35,9 @@ TEST(Params, DefaultsAreValidAndThePapers) {
   EXPECT_DOUBLE_EQ(p.rrt.delay_after_assignment, 0.5);
   EXPECT_DOUBLE_EQ(p.greedy.progress_timeout, 30.0);
   EXPECT_EQ(p.cost_mode, CostMode::Euclidean);
+  EXPECT_EQ(p.tmrrt.memory,
+            TmrrtMemory::Fallback);  // the paper's (never forgets): tmrrt.memory paper
+  EXPECT_EQ(paramsFromYamlString("tmrrt:\n  memory: paper\n").tmrrt.memory, TmrrtMemory::Paper);
 }
 
 TEST(Params, LoadsTheShippedConfigs) {
@@ -92,6 +95,8 @@ TEST(Params, RefusesWrongTypes) {
   EXPECT_EQ(refusedKey("tmrrt:\n  t_pm: [1, 2]\n"), "tmrrt.t_pm");
   EXPECT_EQ(refusedKey("tmrrt: 3\n"), "tmrrt");
   EXPECT_EQ(refusedKey("cost_mode: straight\n"), "cost_mode");
+  EXPECT_EQ(refusedKey("tmrrt:\n  memory: forever\n"), "tmrrt.memory");
+  EXPECT_EQ(refusedKey("tmrrt:\n  memory_fallback: true\n"), "tmrrt.memory_fallback");
   EXPECT_EQ(refusedKey("strategy: {a: 1}\n"), "strategy");
   EXPECT_EQ(refusedKey("[1, 2]\n"), "");
   EXPECT_EQ(refusedKey("tmrrt: {rp_dist: 3\n"), "");  // syntax error

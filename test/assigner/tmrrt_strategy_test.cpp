@@ -131,6 +131,8 @@ TEST(TmrrtStrategy, MemoryChecksRefuseInvalidOwnAndOtherGoals) {
 
 TEST(TmrrtStrategy, OpenFrontiersLeaveOutThoseEveryRobotRefuses) {
   Fixture f;
+  f.params.tmrrt.memory = TmrrtMemory::Paper;
+  f.reconfigure();
   f.in.robots = {idleRobot(0., 0.), idleRobot(0., 1.)};
   f.in.frontiers = {frontier(3., 0., 5.), frontier(-3., 0., 5.), frontier(0., 8., 5.)};
   f.in.invalid = {V(0., 8.)};
@@ -158,7 +160,7 @@ TEST(TmrrtStrategy, RankedFallbackSkipsRefusedCandidates) {
 TEST(TmrrtStrategy, MemoryFallbackTakesARefusedFrontierButNeverAnInvalidOne) {
   for (bool fallback : {false, true}) {
     Fixture f;
-    f.params.tmrrt.memory_fallback = fallback;
+    f.params.tmrrt.memory = fallback ? TmrrtMemory::Fallback : TmrrtMemory::Paper;
     f.reconfigure();
     f.in.robots = {idleRobot(0., 0.), idleRobot(0., 1.)};
     f.in.frontiers = {frontier(3., 0., 5.)};
@@ -173,6 +175,16 @@ TEST(TmrrtStrategy, MemoryFallbackTakesARefusedFrontierButNeverAnInvalidOne) {
     EXPECT_TRUE(f.s.assign(f.in).empty());
     EXPECT_EQ(f.s.openFrontiers(f.in), 0u);
   }
+}
+
+TEST(TmrrtStrategy, FallbackMemoryIsTheDefaultAndLetsInvalidEntriesExpire) {
+  Fixture f;
+  EXPECT_EQ(f.params.tmrrt.memory, TmrrtMemory::Fallback);
+  EXPECT_TRUE(f.s.invalidEntriesExpire());
+  Fixture paper;
+  paper.params.tmrrt.memory = TmrrtMemory::Paper;
+  paper.reconfigure();
+  EXPECT_FALSE(paper.s.invalidEntriesExpire());
 }
 
 TEST(TmrrtStrategy, TwoIdleRobotsNeverGetTheSameFrontier) {

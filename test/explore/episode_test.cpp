@@ -12,12 +12,10 @@
 namespace tmrrt::explore {
 namespace {
 
-// Every run ends by itself with every robot taking part. The fault-tolerant rules
-// (faultTolerantSpec) explore map_a completely: over seeds 1-10, 100 % with 0-1 aborts (b66f3c6).
-// The paper's rules (config/sim.yaml: the invalid list is permanent and the memory holds
-// frontiers off for good) can end a run short of 99 %: over seeds 1-10, 9 runs reached
-// 99.28-100 % and seed 2 ended at 96.57 %; over 25 runs (seeds 1-25) 4 ended early (2 at
-// 52d9c76, before the navigator's robot memory; a chaotic count, see README).
+// Every run ends by itself with every robot taking part. The default rules (config/sim.yaml:
+// tmrrt.memory fallback, invalid entries expire) explore map_a completely. The paper's rules (the
+// invalid list is permanent and the memory holds frontiers off for good) can end a run short of
+// 99 %: over seeds 1-10, 9 runs reached 99.28-100 % and seed 2 ended at 96.57 %.
 void expectDoneByItselfWithEveryRobot(const EpisodeResult& r, double min_coverage) {
   EXPECT_GE(r.metrics.coverage, min_coverage);
   EXPECT_FALSE(r.stuck);
@@ -30,14 +28,15 @@ void expectDoneByItselfWithEveryRobot(const EpisodeResult& r, double min_coverag
 TEST(Episode, ThreeRobotsExploreMapAWithThePapersRules) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    expectDoneByItselfWithEveryRobot(mapAEpisode(seed), seed == 2 ? 0.95 : 0.99);
+    expectDoneByItselfWithEveryRobot(mapAEpisode(seed, "", Rules::Paper), seed == 2 ? 0.95 : 0.99);
   }
 }
 
-TEST(Episode, FaultTolerantRulesExploreMapACompletely) {
+TEST(Episode, DefaultRulesExploreMapACompletely) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    expectDoneByItselfWithEveryRobot(faultTolerantEpisode(seed), 0.99);
+    expectDoneByItselfWithEveryRobot(mapAEpisode(seed), 0.99);
+    EXPECT_FALSE(mapAEpisode(seed).endedEarly());
   }
 }
 

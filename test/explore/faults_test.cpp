@@ -11,12 +11,14 @@
 namespace tmrrt::explore {
 namespace {
 
-// Seed 1 with the fault-tolerant rules (faultTolerantSpec). Over seeds 1-10 every fault kind ends
+// Seed 1 with the default rules (config/sim.yaml). Over seeds 1-10 every fault kind ends
 // done with >= 99.77 % (kidnap: before the localisation monitor 9 of 10 - seed 3 declared itself
 // done at 86 % with the kidnapped robot's map merged at its old pose -, with it 10 of 10, noticed
 // 1-2 s after the kidnap); with the paper's permanent invalid list an abort window leaves 58-100 %
 // (its goals' frontiers are refused for good).
-const EpisodeResult& run(const std::string& faults) { return faultTolerantEpisode(1, faults); }
+const EpisodeResult& run(const std::string& faults) {
+  return mapAEpisode(1, faults);
+}
 
 /// Time [s] of the first event containing `text`; -1 if none.
 double eventTime(const EpisodeResult& r, const std::string& text) {
@@ -73,13 +75,13 @@ TEST(Faults, InvalidFrontiersAreForgottenAfterTheirTtl) {
   bool compared = false;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const EpisodeResult& forgotten = mapAEpisode(seed, faults, kTtl);
+    const EpisodeResult& forgotten = mapAEpisode(seed, faults, Rules::Default, kTtl);
     EXPECT_GT(forgotten.done_s, 0.) << "the system never declared itself done";
     EXPECT_FALSE(forgotten.stuck);
     best = std::max(best, forgotten.metrics.coverage);
     if (compared || forgotten.done_s < kWindowEnd + kTtl) continue;
     compared = true;
-    const EpisodeResult& kept = mapAEpisode(seed, faults);  // the paper's permanent list
+    const EpisodeResult& kept = mapAEpisode(seed, faults, Rules::Paper);  // a permanent list
     EXPECT_GT(kept.aborted, 3u);
     EXPECT_GE(kept.invalid_left, 3u);  // the paper's list only grows
     EXPECT_LT(forgotten.invalid_left, kept.invalid_left);
@@ -88,12 +90,12 @@ TEST(Faults, InvalidFrontiersAreForgottenAfterTheirTtl) {
   EXPECT_GE(best, 0.97);
 }
 
-// Seed 10, abort window 20-50 s, fault-tolerant rules: without the rule that the system is not done
+// Seed 10, abort window 20-50 s, default rules: without the rule that the system is not done
 // while a frontier is held off by an invalid entry that will expire, it declared itself done at
 // 73.9 s with 56.1 % (every open frontier on the list, none of them permanent); with it, done at
 // 214 s with 100 %.
 TEST(Faults, NotDoneWhileAnInvalidFrontierAwaitsItsRetry) {
-  const EpisodeResult& r = faultTolerantEpisode(10, "abort:3@20-50");
+  const EpisodeResult& r = mapAEpisode(10, "abort:3@20-50");
   EXPECT_GT(r.done_s, 20. + 60.);  // no entry of the window expires before 80 s
   expectFinished(r);
   EXPECT_GE(r.metrics.coverage, 0.99);

@@ -42,7 +42,7 @@ std::size_t wrongCells(const map2d::Map2D& merged, const sim::World& world) {
   return wrong;
 }
 
-/// One episode of faultTolerantSpec(seed, faults) with the pipeline in view.
+/// One episode of mapASpec(seed, faults) with the pipeline in view.
 struct KidnapRun {
   double lost{-1.};             ///< [s] robot 2 first declared lost
   double held_stamp{-1.};       ///< [s] stamp of the robot 2 map the merger held then
@@ -58,7 +58,7 @@ struct KidnapRun {
 
 KidnapRun run(std::uint64_t seed, const std::string& faults, double fault_time, bool check = true,
               bool noise = false) {
-  EpisodeSpec spec = faultTolerantSpec(seed, faults);
+  EpisodeSpec spec = mapASpec(seed, faults);
   spec.config.pipeline.relocalisation_check = check;
   spec.sim.localisation_noise.enabled = noise;
   sim::Scenario scenario =

@@ -1,8 +1,7 @@
-# config/sim.yaml with the fault-tolerant rules (tmrrt.memory_fallback on, pipeline.invalid_ttl =
-# 60 s, pipeline.invalid_retries 1 by default), for the ROS end-to-end test of map_a: ROS runs are
-# not deterministic, and these rules do not leave a frontier refused for good after one transient
-# failure. In the simulator (tmrrt_explore --map map_a --runs 10 --set tmrrt.memory_fallback=true
-# --set pipeline.invalid_ttl=60) all of seeds 1-10 reach 99.996-100 % and end done.
+# config/sim.yaml spelled out with the rules that finish a building (tmrrt.memory fallback,
+# pipeline.invalid_ttl 60 s: the defaults), for the ROS end-to-end test of map_a: ROS runs are not
+# deterministic, and these rules do not leave a frontier refused for good after one transient
+# failure.
 # TM-RRT exploration parameters of the paper's simulation (Lau et al., RA-L 2022, Sec. IV-A:
 # "[rp_dist = 18.0 m, k = 8.0, h = 3.0]"; k is t_pm [s/m], h is h_gain). Keys not given keep the
 # defaults of tmrrt::assigner::ExplorationParams (doc/assigner.md lists them all with sources).
@@ -25,7 +24,7 @@ tmrrt:
   interrupt_near_factor: 1.5
   interrupt_far_factor: 1.5
   non_interrupt_time: 1.2    # [s]
-  memory_fallback: true
+  memory: fallback
 
 rrt:                     # rrt_exploration's defaults
   info_multiplier: 3.0

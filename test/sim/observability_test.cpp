@@ -130,3 +130,32 @@ TEST(Observability, ViewsThroughACrackAreNotRobust) {
                                     }()),
                std::invalid_argument);
 }
+
+TEST(Observability, RoomSeenOnlyThroughASlitIsNotExplorable) {
+  // Room A (2.25 x 2.25 m) holds the start; room B beside it is seen through a 0.3 m slit in the
+  // wall between them, wide enough that poses a stride apart keep the view (robust) but narrower
+  // than the cleanup keeps: B is cut off from where the robots can stand, as a glass gap in a
+  // SLAM map's outer wall cuts off what the LiDAR saw outside.
+  test::Builder b(110, 50);
+  b.room(2, 2, 47, 47).room(49, 2, 94, 47).room(47, 21, 49, 27);
+  auto world = b.world();
+  ObservabilityOptions opt;
+  opt.robust_views = true;
+  const auto seen_through = computeObservability(*world, {{1.2, 1.2, 0.}}, LidarParams{}, opt);
+  opt.opening = 0.30;
+  const auto explorable = computeObservability(*world, {{1.2, 1.2, 0.}}, LidarParams{}, opt);
+  std::size_t b_robust = 0, b_explorable = 0, a_explorable = 0;
+  for (int y = 2; y < 47; ++y)
+    for (int x = 2; x < 94; ++x) {
+      const auto i = static_cast<std::size_t>(y) * 110 + x;
+      if (x >= 49) {
+        b_robust += seen_through.observable[i];
+        b_explorable += explorable.observable[i];
+      } else {
+        a_explorable += explorable.observable[i];
+      }
+    }
+  EXPECT_GT(b_robust, 200u);     // seen robustly through the slit ...
+  EXPECT_LT(b_explorable, 10u);  // ... but not explorable, but for the cells at the slit's exit
+  EXPECT_GT(a_explorable, 45u * 45u - 4u * 21u - 10u);
+}

@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 
 #include "tmrrt/assigner/frontier_filter.h"
+#include "tmrrt/assigner/goal_progress.h"
 #include "tmrrt/assigner/invalid_lifetimes.h"
 #include "tmrrt/assigner/localisation_monitor.h"
 #include "tmrrt/assigner/pipeline_config.h"
@@ -56,6 +57,8 @@ struct ExplorationCounters {
   std::size_t mislocalisations{0};    ///< ... of them because its map updates contradicted its map
   std::size_t robots_recovered{0};    ///< times a lost robot came back
   std::size_t solo_goals{0};          ///< goals of robots not placed yet (solo_explorer.h)
+  std::size_t livelocks{0};  ///< goal spots listed invalid by the livelock guard (goal_progress.h)
+  std::size_t swept_frontiers{0};  ///< frontiers the exhaustive sweep found the detectors missed
 };
 
 /// \brief What one cycle did (for logs and the ROS wrapper's topics).
@@ -106,8 +109,10 @@ class ExplorationSystem {
   /// Monitor and assign; executes the decisions on the robots.
   std::vector<Decision> assign(double now);
 
-  /// The exploration is done: the strategy had no frontier it could still assign
-  /// (AssignmentStrategy::openFrontiers) for exploration.settle_time, after the first merged map.
+  /// The exploration is done: for exploration.settle_time, after the first merged map, no robot
+  /// worked on a goal, the strategy had no frontier it could still assign
+  /// (AssignmentStrategy::openFrontiers), and the exhaustive frontier sweep found no frontier the
+  /// detectors had missed.
   bool done() const { return termination_.done(); }
   /// Time the system declared itself done [s]; < 0 while not done.
   double doneTime() const { return done_time_; }
@@ -140,6 +145,10 @@ class ExplorationSystem {
   void refreshRobots(double now);
   /// A frontier is held off only by an invalid entry that will expire (it will be tried again).
   bool frontierAwaitsRetry() const;
+  /// pipeline.frontier_sweep_period: search the cleaned merged map for frontier clusters with no
+  /// filtered frontier near them; one point of each that passes the filter's rules goes to the
+  /// next filter update. Returns how many are waiting.
+  std::size_t sweepForMissedFrontiers(double now);
   void execute(const std::vector<Decision>& decisions);
   /// Robots not placed in the merged map explore their own map (pipeline.solo.enabled).
   void exploreSolo(double now);
@@ -164,6 +173,9 @@ class ExplorationSystem {
   std::vector<Frontier> frontiers_;
   std::vector<Eigen::Vector2d> invalid_;
   InvalidLifetimes lifetimes_;  ///< pipeline.invalid_ttl / invalid_retries of invalid_'s entries
+  GoalProgressMonitor progress_;        ///< pipeline.livelock_*
+  std::vector<Eigen::Vector2d> swept_;  ///< frontiers the last sweep found, for the next filter
+  double last_sweep_{-1e300};           ///< [s]
   std::vector<Eigen::Vector2d> last_detections_;
   ExplorationCounters counters_;
   double last_merge_{-1e300};  ///< [s]

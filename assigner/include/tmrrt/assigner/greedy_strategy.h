@@ -25,7 +25,9 @@ namespace tmrrt::assigner {
 /// (exact equality, as explore_lite) is not re-sent; progress = the frontier's min_distance
 /// decreasing; a goal without progress for progress_timeout is blacklisted and the robot re-plans;
 /// a goal the navigator ABORTED (or REJECTED / LOST) is blacklisted. Blacklists are per robot and
-/// never shared (no MarkInvalid decisions); the filter's frontiers and input.invalid are not used.
+/// never shared (no MarkInvalid decisions); the filter's frontiers are not used. The pipeline's
+/// invalid list (input.invalid: its livelock guard, goal_progress.h) is honoured like the
+/// blacklist: a frontier whose centroid is within invalid_distance of an entry is skipped.
 class GreedyStrategy : public AssignmentStrategy {
  public:
   GreedyStrategy() = default;
@@ -61,6 +63,7 @@ class GreedyStrategy : public AssignmentStrategy {
   void plan(const AssignmentInput& input, std::size_t i, std::vector<Decision>& out);
 
   GreedyParams p_;
+  double invalid_distance_{0.5};  ///< [m]
   std::vector<RobotMemory> robots_;
 };
 

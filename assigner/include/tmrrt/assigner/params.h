@@ -36,6 +36,16 @@ enum class CostMode { Euclidean, Path };
 ///    near robot can only be re-assigned right after it got its goal); a new goal for a busy robot
 ///    must lie within 2 h_rad of its current goal.
 enum class Interruption { Paper, Code };
+/// When TM-RRT's temporal memory refuses a frontier.
+///  - Paper: the goal histories and the invalid list only grow (Algorithm 2 and the public code):
+///    a frontier once given to a robot, or once timed out or aborted, is refused for the rest of
+///    the episode, so the exploration can end before the building is explored.
+///  - Fallback (not in the paper nor the public code): the histories refuse candidates as in the
+///    paper, but an idle robot whose every candidate they refuse takes the best one that is not on
+///    the invalid list and not another robot's current goal, and the invalid entries the strategy
+///    adds expire as pipeline.invalid_ttl says. Only the invalid list can close a frontier, so the
+///    system is not done while a frontier the memory merely holds off is left.
+enum class TmrrtMemory { Paper, Fallback };
 /// Kernel of the mean-shift clustering of detected points.
 enum class MeanShiftKernel { Flat, Gaussian };
 /// How Burgard et al.'s utility of targets near an assigned target is reduced.
@@ -62,10 +72,7 @@ struct TmrrtParams {
   /// not in the paper; 0 disables).
   double non_interrupt_time{1.2};
   Interruption interruption{Interruption::Paper};
-  /// Not in the paper nor the public code: an idle robot whose every candidate is refused by the
-  /// own/other memory takes the best candidate that is not invalid (and termination then counts
-  /// every frontier not in the invalid list). Off by default.
-  bool memory_fallback{false};
+  TmrrtMemory memory{TmrrtMemory::Fallback};
 
   /// The lower bound of Eq. 4's middle branch [m].
   double durationMinDistance() const { return duration_min_distance.value_or(h_rad); }
@@ -142,6 +149,7 @@ std::string toYamlString(const ExplorationParams& params);
 
 const char* toString(CostMode m);
 const char* toString(Interruption i);
+const char* toString(TmrrtMemory m);
 const char* toString(MeanShiftKernel k);
 const char* toString(UtilityDiscount d);
 const char* toString(UtilityInit u);

@@ -31,12 +31,23 @@ struct PipelineParams {
   double robot_timeout{5.0};
   /// An invalid frontier (a goal the navigator aborted) is forgotten after this long [s], so that
   /// a frontier that was unreachable only for a while (a robot in the doorway, a map still
-  /// unresolved) can be assigned again. 0 = never (the paper: the invalid list only grows).
-  double invalid_ttl{0.0};
+  /// unresolved) can be assigned again. 0 = never (the paper: the invalid list only grows; so does
+  /// TM-RRT's with tmrrt.memory: paper, whatever this says).
+  double invalid_ttl{60.0};
   /// With invalid_ttl > 0: how many times a spot (within invalid_distance) is forgotten and tried
   /// again; each time it fails again its TTL doubles, after that many retries it stays invalid for
   /// good. While a frontier is held off only by an entry that will expire, the system is not done.
   int invalid_retries{1};
+  /// Livelock guard (goal_progress.h): a goal spot (within invalid_distance) whose goals ended
+  /// livelock_strikes times without the unknown area around it falling by livelock_min_progress
+  /// (a share) goes on the invalid list. 0 strikes = off.
+  int livelock_strikes{3};
+  double livelock_min_progress{0.1};
+  /// Before the system declares itself done (and while no frontier is open), the cleaned merged
+  /// map is searched exhaustively for frontier clusters that the detectors and the filter have no
+  /// frontier near, at most every frontier_sweep_period [s]; one point of each that passes the
+  /// filter is handed to the filter. 0 = off.
+  double frontier_sweep_period{1.0};
   /// Localisation-failure monitor (localisation_monitor.h, doc/assigner.md "Localisation
   /// failures"). Each new map of a robot is compared with its map of relocalisation_window
   /// earlier: at least relocalisation_contradictions flips (occupied <-> free) with no wall within

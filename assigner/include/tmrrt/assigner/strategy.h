@@ -125,6 +125,10 @@ class AssignmentStrategy {
   /// greedy reports its own frontier search.
   virtual std::size_t openFrontiers(const AssignmentInput& input) const;
 
+  /// Do the entries this strategy adds to the invalid list expire as pipeline.invalid_ttl says?
+  /// (false: they stay for good whatever the pipeline's setting, as in TM-RRT's published rules).
+  virtual bool invalidEntriesExpire() const { return true; }
+
   /// The pipeline lost robot `robot` (no fresh pose, no navigator) while it held `goal` [m, world]:
   /// forget that goal in the strategy's memory so that the other robots may take it. Default: none.
   virtual void releaseRobot(std::size_t robot, const Eigen::Vector2d& goal) {

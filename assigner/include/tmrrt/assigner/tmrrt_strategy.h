@@ -29,7 +29,9 @@ namespace tmrrt::assigner {
 /// other_history_radius of another robot's history or current goal - is sent with t_ge = now + k
 /// and added to the robot's history. f uses the other robots' current goals (an idle robot's goal
 /// is its position) including goals assigned earlier in the same cycle; a frontier is given to at
-/// most one robot per cycle.
+/// most one robot per cycle. With tmrrt.memory: fallback (the default) an idle robot whose every
+/// candidate the histories refuse takes the best one not on the invalid list, whose entries then
+/// expire; tmrrt.memory: paper refuses them for good, as published.
 class TmrrtStrategy : public AssignmentStrategy {
  public:
   TmrrtStrategy() = default;
@@ -38,10 +40,13 @@ class TmrrtStrategy : public AssignmentStrategy {
   void reset() override;
   std::vector<Decision> monitor(const AssignmentInput& input) override;
   std::vector<Decision> assign(const AssignmentInput& input) override;
-  /// Frontiers that pass the memory checks for at least one robot. A frontier in some robot's
-  /// history is refused to everyone for the rest of the episode, so it must not hold off
-  /// termination.
+  /// Frontiers that pass the memory checks for at least one robot: with the paper's memory a
+  /// frontier in some robot's history is refused to everyone for the rest of the episode, so it
+  /// must not hold off termination. With tmrrt.memory: fallback every frontier not on the
+  /// invalid list.
   std::size_t openFrontiers(const AssignmentInput& input) const override;
+  /// The paper's memory keeps its invalid entries for good.
+  bool invalidEntriesExpire() const override { return p_.memory == TmrrtMemory::Fallback; }
   /// Remove the lost robot's open goal from its history (the other-memory check would refuse it
   /// to every other robot for the rest of the episode).
   void releaseRobot(std::size_t robot, const Eigen::Vector2d& goal) override;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tmrrt/assigner/pipeline_config.h"
+#include "tmrrt/explore/leftover.h"
 #include "tmrrt/sim/metrics.h"
 #include "tmrrt/sim/scenario.h"
 
@@ -51,10 +52,16 @@ struct EpisodeResult {
   double done_s{-1.};     ///< when the system declared itself done [s]
   std::size_t goals{0}, aborted{0}, timeouts{0};
   std::size_t invalid_left{0};  ///< invalid frontiers still listed at the end
+  std::size_t livelocks{0};     ///< goal spots the livelock guard listed invalid
+  std::size_t swept{0};         ///< frontiers the exhaustive sweep found that the detectors missed
   double wall_s{0.};      ///< wall-clock duration of the episode [s] (measured by the caller)
   std::vector<std::string> log;  ///< notable events (faults noticed, robots lost/recovered)
   std::vector<RobotPlacement> placements;  ///< one per robot
   double all_merged_s{-1.};  ///< first time every robot's map was in the merged map [s]; -1 = never
+  Leftover leftover;         ///< what was left unexplored at the end, and why
+
+  /// The system declared itself done before coverage reached 99 %.
+  bool endedEarly() const { return done_s >= 0. && !(metrics.t99 >= 0. && metrics.t99 <= done_s); }
 };
 
 /// Run one episode to the system's "done", to 99 % coverage when `stop_at_99` is set, or to the

@@ -1,0 +1,90 @@
+// The pipeline's livelock guard: goal spots that keep ending without progress go on the invalid
+// list; goals that reveal the map around them, and a robot driving on to the same spot, do not.
+#include <gtest/gtest.h>
+
+#include "test_util.h"
+#include "tmrrt/assigner/goal_progress.h"
+
+namespace tmrrt::assigner {
+namespace {
+
+using test::busyRobot;
+using test::Cell;
+using test::fillRect;
+using test::idleRobot;
+using V = Eigen::Vector2d;
+
+TEST(GoalProgress, AGoalResentAndAbortedInALoopIsGivenUp) {
+  auto map = test::roomMap();
+  fillRect(*map, 8.95, 2.5, 9.05, 3.5, Cell::Free);  // a 1 m gap in the east wall: a frontier
+  GoalProgressMonitor guard({}, 1);
+  std::vector<V> invalid;
+  const V spot(8.9, 3.0);
+  for (int loop = 0; loop < 3; ++loop) {
+    EXPECT_TRUE(invalid.empty()) << "listed after " << loop << " aborts";
+    // Sent (the strategy opened the goal) ...
+    guard.update({busyRobot(5., 3., spot + V(0.01 * loop, 0.), 10. * loop)}, *map, invalid);
+    // ... and ended: the navigator aborted it and the strategy released the robot; the map is
+    // unchanged.
+    RobotState aborted = idleRobot(5., 3.);
+    aborted.status = GoalStatus::Aborted;
+    aborted.status_stamp = 10. * loop + 5.;
+    guard.update({aborted}, *map, invalid);
+  }
+  ASSERT_EQ(invalid.size(), 1u);
+  EXPECT_LT((invalid[0] - spot).norm(), 0.5);
+  EXPECT_EQ(guard.listed(), 1u);
+}
+
+TEST(GoalProgress, GoalsThatRevealTheMapOrContinueAreNoStrikes) {
+  auto map = test::roomMap();
+  fillRect(*map, 8.95, 2.5, 9.05, 3.5, Cell::Free);
+  GoalProgressMonitor guard({}, 2);
+  std::vector<V> invalid;
+  const V spot(8.9, 3.0);
+  for (int loop = 0; loop < 10; ++loop) {
+    // Robot 0 is sent to the spot again and again while it drives there (a re-sent goal within
+    // the spot radius continues the same goal); robot 1 alternates and each of its goals reveals
+    // a strip of the unknown corridor behind the gap.
+    guard.update({busyRobot(5., 3., spot + V(0., 0.02 * (loop % 3)), loop), idleRobot(2., 2.)},
+                 *map, invalid);
+    guard.update({busyRobot(5., 3., spot, loop), busyRobot(2., 2., spot, loop)}, *map, invalid);
+    fillRect(*map, 9.05 + 0.2 * loop, 2.0, 9.25 + 0.2 * loop, 4.0, Cell::Free);
+    guard.update({busyRobot(5., 3., spot, loop), idleRobot(2., 2.)}, *map, invalid);
+  }
+  EXPECT_TRUE(invalid.empty());
+}
+
+TEST(GoalProgress, ReachedWithoutProgressIsAStrikeAbandonedOnTheWayIsNot) {
+  auto map = test::roomMap();
+  fillRect(*map, 8.95, 2.5, 9.05, 3.5, Cell::Free);
+  const V spot(8.9, 3.0);
+  GoalProgressMonitor far({}, 1), near({}, 1);
+  std::vector<V> from_far, from_near;
+  for (int loop = 0; loop < 5; ++loop) {
+    // Interrupted 4 m before the spot (timeout, re-assignment): no strike.
+    far.update({busyRobot(5., 3., spot, loop)}, *map, from_far);
+    far.update({idleRobot(4.9, 3.)}, *map, from_far);
+    // Reached (0.3 m) and the frontier is still there: a strike.
+    near.update({busyRobot(5., 3., spot, loop)}, *map, from_near);
+    near.update({idleRobot(8.6, 3.)}, *map, from_near);
+  }
+  EXPECT_TRUE(from_far.empty());
+  EXPECT_EQ(from_near.size(), 1u);
+}
+
+TEST(GoalProgress, OffWithZeroStrikes) {
+  auto map = test::roomMap();
+  GoalProgressParams p;
+  p.strikes = 0;
+  GoalProgressMonitor guard(p, 1);
+  std::vector<V> invalid;
+  for (int loop = 0; loop < 10; ++loop) {
+    guard.update({busyRobot(5., 3., V(8.9, 3.), loop)}, *map, invalid);
+    guard.update({idleRobot(5., 3.)}, *map, invalid);
+  }
+  EXPECT_TRUE(invalid.empty());
+}
+
+}  // namespace
+}  // namespace tmrrt::assigner
