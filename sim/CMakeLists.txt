@@ -19,11 +19,13 @@ tmrrt_add_library(tmrrt_sim
     src/sim_interface.cpp
     src/frontier_explorer.cpp
     src/scenario.cpp
+    src/layout_plan.cpp
+    src/layout_generator.cpp
   PUBLIC_DEPS tmrrt_robot_interface tmrrt_map2d yaml-cpp
   PRIVATE_DEPS ${OpenCV_LIBS})
 target_include_directories(tmrrt_sim SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
-tmrrt_add_executable(make_maps SOURCES tools/make_maps.cpp DEPS tmrrt_map2d)
+tmrrt_add_executable(make_maps SOURCES tools/make_maps.cpp DEPS tmrrt_sim)
 foreach(tool sim_benchmark sim_run)
   tmrrt_add_executable(${tool} SOURCES tools/${tool}.cpp DEPS tmrrt_sim)
   target_compile_definitions(${tool} PRIVATE TMRRT_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -4,15 +4,24 @@
 // A map is a list of free rectangles (rooms, corridors, doors) and occupied rectangles (furniture)
 // in metres; cells within `wall` of free space become walls, everything else stays unknown.
 // Usage: make_maps [out_dir]   (default: <source>/maps)
+//
+// With --layout it draws a generated building instead (tmrrt/sim/layout_generator.h):
+//   make_maps --layout KIND --seed N --out DIR [--area M2] [--resolution R] [--scan-style] ...
+// writes DIR/NAME.yaml, NAME.pgm and NAME.starts.yaml; a bad argument exits with 2.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "tmrrt/map2d/map2d.h"
 #include "tmrrt/map2d/map_io.h"
+#include "tmrrt/sim/layout_generator.h"
 
 namespace {
 
@@ -47,10 +56,13 @@ Map2D draw(const MapSpec& s) {
   Map2D m(info, Cell::Unknown);
   std::vector<std::int8_t> g(static_cast<std::size_t>(info.width) * info.height, -1);
   auto paint = [&](const Rect& r, std::int8_t v) {
-    const int x0 = static_cast<int>(std::lround(r.x0 / kRes)), x1 = static_cast<int>(std::lround(r.x1 / kRes));
-    const int y0 = static_cast<int>(std::lround(r.y0 / kRes)), y1 = static_cast<int>(std::lround(r.y1 / kRes));
+    const int x0 = static_cast<int>(std::lround(r.x0 / kRes)),
+              x1 = static_cast<int>(std::lround(r.x1 / kRes));
+    const int y0 = static_cast<int>(std::lround(r.y0 / kRes)),
+              y1 = static_cast<int>(std::lround(r.y1 / kRes));
     for (int y = std::max(0, y0); y < std::min(info.height, y1); ++y)
-      for (int x = std::max(0, x0); x < std::min(info.width, x1); ++x) g[static_cast<std::size_t>(y) * info.width + x] = v;
+      for (int x = std::max(0, x0); x < std::min(info.width, x1); ++x)
+        g[static_cast<std::size_t>(y) * info.width + x] = v;
   };
   for (const auto& r : s.free) paint(r, 0);
   for (const auto& r : s.furniture) paint(r, 100);
@@ -71,10 +83,12 @@ Map2D draw(const MapSpec& s) {
   // The outermost ring is always wall or unknown, never free.
   for (int x = 0; x < info.width; ++x)
     for (int y : {0, info.height - 1})
-      if (out[static_cast<std::size_t>(y) * info.width + x] == 0) out[static_cast<std::size_t>(y) * info.width + x] = 100;
+      if (out[static_cast<std::size_t>(y) * info.width + x] == 0)
+        out[static_cast<std::size_t>(y) * info.width + x] = 100;
   for (int y = 0; y < info.height; ++y)
     for (int x : {0, info.width - 1})
-      if (out[static_cast<std::size_t>(y) * info.width + x] == 0) out[static_cast<std::size_t>(y) * info.width + x] = 100;
+      if (out[static_cast<std::size_t>(y) * info.width + x] == 0)
+        out[static_cast<std::size_t>(y) * info.width + x] = 100;
   m.assign(out);
   return m;
 }
@@ -83,16 +97,16 @@ Map2D draw(const MapSpec& s) {
 MapSpec mapA() {
   MapSpec s{"map_a", 10., 12., {}, {}, {}, {}};
   s.free = {
-      {0.5, 4.0, 9.5, 5.6},    // west-east corridor through the junction
-      {4.2, 5.6, 5.8, 11.5},   // north corridor
-      {0.5, 8.0, 3.5, 11.5},   // north-west room
-      {3.5, 9.5, 4.2, 10.4},   //   its door
-      {6.5, 7.0, 9.5, 11.5},   // north-east room
-      {5.8, 8.0, 6.5, 8.9},    //   its door
-      {0.5, 0.5, 4.5, 3.4},    // south-west room
-      {2.0, 3.4, 2.9, 4.0},    //   its door
-      {6.0, 0.5, 9.5, 3.4},    // south-east room
-      {7.5, 3.4, 8.4, 4.0},    //   its door
+      {0.5, 4.0, 9.5, 5.6},   // west-east corridor through the junction
+      {4.2, 5.6, 5.8, 11.5},  // north corridor
+      {0.5, 8.0, 3.5, 11.5},  // north-west room
+      {3.5, 9.5, 4.2, 10.4},  //   its door
+      {6.5, 7.0, 9.5, 11.5},  // north-east room
+      {5.8, 8.0, 6.5, 8.9},   //   its door
+      {0.5, 0.5, 4.5, 3.4},   // south-west room
+      {2.0, 3.4, 2.9, 4.0},   //   its door
+      {6.0, 0.5, 9.5, 3.4},   // south-east room
+      {7.5, 3.4, 8.4, 4.0},   //   its door
   };
   s.furniture = {{1.5, 1.4, 2.5, 2.2}, {7.6, 9.0, 8.4, 9.8}};
   s.close = {{5.0, 4.8, kPi / 2}, {2.95, 4.8, kPi}, {7.05, 4.8, 0.}};
@@ -104,19 +118,22 @@ MapSpec mapA() {
 MapSpec mapB() {
   MapSpec s{"map_b", 17.5, 21.5, {}, {}, {}, {}};
   s.free = {
-      {8.0, 1.0, 9.6, 20.5},    // long corridor
-      {9.6, 17.0, 16.8, 18.2},  // long dead end to the east
-      {0.7, 1.0, 7.3, 5.5},   {7.3, 3.0, 8.0, 3.9},    // west rooms and doors
-      {0.7, 6.2, 7.3, 10.5},  {7.3, 8.0, 8.0, 8.9},
-      {0.7, 11.2, 7.3, 15.5}, {7.3, 13.0, 8.0, 13.9},
-      {0.7, 16.2, 5.0, 20.5}, {5.0, 18.0, 8.0, 18.9},  // north-west room and its passage
-      {10.3, 1.0, 16.8, 6.5}, {9.6, 3.0, 10.3, 3.9},   // east rooms and doors
-      {10.3, 7.2, 16.8, 12.0}, {9.6, 9.0, 10.3, 9.9},
+      {8.0, 1.0, 9.6, 20.5},                           // long corridor
+      {9.6, 17.0, 16.8, 18.2},                         // long dead end to the east
+      {0.7, 1.0, 7.3, 5.5},     {7.3, 3.0, 8.0, 3.9},  // west rooms and doors
+      {0.7, 6.2, 7.3, 10.5},    {7.3, 8.0, 8.0, 8.9},
+      {0.7, 11.2, 7.3, 15.5},   {7.3, 13.0, 8.0, 13.9},
+      {0.7, 16.2, 5.0, 20.5},   {5.0, 18.0, 8.0, 18.9},  // north-west room and its passage
+      {10.3, 1.0, 16.8, 6.5},   {9.6, 3.0, 10.3, 3.9},   // east rooms and doors
+      {10.3, 7.2, 16.8, 12.0},  {9.6, 9.0, 10.3, 9.9},
       {10.3, 12.7, 16.8, 16.3}, {9.6, 14.0, 10.3, 14.9},
-      {3.5, 5.5, 4.4, 6.2},   // a door between the first two west rooms
+      {3.5, 5.5, 4.4, 6.2},  // a door between the first two west rooms
   };
-  s.furniture = {{3.0, 2.5, 4.2, 3.5}, {12.5, 9.0, 14.0, 10.0}, {2.0, 12.5, 3.0, 14.0},
-                 {14.5, 2.0, 15.5, 3.0}, {12.0, 14.0, 13.0, 15.0}};
+  s.furniture = {{3.0, 2.5, 4.2, 3.5},
+                 {12.5, 9.0, 14.0, 10.0},
+                 {2.0, 12.5, 3.0, 14.0},
+                 {14.5, 2.0, 15.5, 3.0},
+                 {12.0, 14.0, 13.0, 15.0}};
   s.close = {{8.8, 1.8, kPi / 2}, {8.8, 3.85, kPi / 2}, {8.8, 5.9, kPi / 2}};
   s.far = {{3.5, 4.5, 0.}, {13.5, 4.0, kPi}, {8.8, 19.5, -kPi / 2}};
   return s;
@@ -133,9 +150,9 @@ MapSpec mapC() {
   };
   for (double y = 1.0; y + 5.0 <= 53.0; y += 5.6) {
     if ((y < 15.5 && y + 5.0 > 13.5) || (y < 42.0 && y + 5.0 > 40.0)) continue;
-    s.free.push_back({1.0, y, 10.3, y + 5.0});    // west room
+    s.free.push_back({1.0, y, 10.3, y + 5.0});  // west room
     s.free.push_back({10.3, y + 2.0, 11.0, y + 2.9});
-    s.free.push_back({13.7, y, 24.0, y + 5.0});   // east room
+    s.free.push_back({13.7, y, 24.0, y + 5.0});  // east room
     s.free.push_back({13.0, y + 2.6, 13.7, y + 3.5});
     for (double x0 : {1.0, 13.7}) {
       const double fx = x0 + 1.5 + rnd() * 6.0, fy = y + 1.2 + rnd() * 2.2;
@@ -150,7 +167,8 @@ MapSpec mapC() {
 /// office_<side>: a square side x side m office for the scale tests (issue "Faults, bad input and
 /// scale"): horizontal corridors (2 m) every 10 m with 4.8 x 3.7 m rooms on both sides behind 1 m
 /// doors, vertical corridors every 20 m joining them, at `res` m/cell. Starts: two rows of robots
-/// 1 m apart in the first corridor around the middle ("close") or spread over the corridors ("far").
+/// 1 m apart in the first corridor around the middle ("close") or spread over the corridors
+/// ("far").
 MapSpec office(double side, double res) {
   MapSpec s{"office_" + std::to_string(static_cast<int>(side)), side, side, {}, {}, {}, {}, res};
   std::vector<double> verticals;
@@ -207,25 +225,33 @@ MapSpec office(double side, double res) {
   return s;
 }
 
-void writeStarts(const MapSpec& s, const std::string& path) {
+/// Write a start file: `comments` as "# " lines, then each set as a list of [x, y, yaw].
+void writeStartFile(const std::string& path, const std::vector<std::string>& comments,
+                    const std::vector<std::pair<std::string, std::vector<Start>>>& sets) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
-  f << "# Default start poses [x, y, yaw] in the world frame of " << s.name << " (written by make_maps).\n";
-  f << "# close: next to each other where exploration starts; far: spread over the map.\n";
-  for (const auto* set : {&s.close, &s.far}) {
-    f << (set == &s.close ? "close:" : "far:") << "\n";
-    for (const auto& p : *set) {
+  for (const auto& c : comments) f << "# " << c << "\n";
+  for (const auto& [name, poses] : sets) {
+    f << name << ":\n";
+    for (const auto& p : poses) {
       char buf[96];
       std::snprintf(buf, sizeof buf, "  - [%.3f, %.3f, %.4f]\n", p.x, p.y, p.yaw);
       f << buf;
     }
   }
+  if (!f) throw std::runtime_error("cannot write " + path);
 }
 
-}  // namespace
+void writeStarts(const MapSpec& s, const std::string& path) {
+  writeStartFile(path,
+                 {"Default start poses [x, y, yaw] in the world frame of " + s.name +
+                      " (written by make_maps).",
+                  "close: next to each other where exploration starts; far: spread over the map."},
+                 {{"close", s.close}, {"far", s.far}});
+}
 
-int main(int argc, char** argv) {
-  const std::string out = argc > 1 ? argv[1] : std::string(TMRRT_SOURCE_DIR) + "/maps";
+/// The bundled maps, written to `out` (make_maps [out_dir]).
+int writeBundledMaps(const std::string& out) {
   try {
     for (const auto& spec : {mapA(), mapB(), mapC(), office(10., 0.05), office(20., 0.05),
                              office(40., 0.05), office(100., 0.1)}) {
@@ -240,4 +266,177 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+// --- generated layouts (make_maps --layout ...) ------------------------------------------------
+
+const char* const kUsage =
+    "usage: make_maps [out_dir]\n"
+    "       make_maps --layout hall|tree|loop|rooms|mixed --seed N --out DIR [--area M2]\n"
+    "                 [--resolution R] [--scan-style] [--max-rotation DEG]\n"
+    "                 [--doors narrow|wide|mixed] [--wall M] [--starts N] [--name NAME]\n"
+    "  --area M2         target free floor area, 100 to 20000 m^2 (default 1000)\n"
+    "  --resolution R    m per cell, 0.02 to 0.2 (default 0.05)\n"
+    "  --scan-style      laser-scan look: jagged walls, specks, leaks and gaps in outer walls\n"
+    "  --max-rotation D  scan style: rotate the drawing by 0.5 to D deg (default 3; 0: none)\n"
+    "  --doors STYLE     narrow (0.75-0.9 m), wide (1.2-2.5 m) or mixed (default)\n"
+    "  --wall M          wall thickness in m (default 0.1)\n"
+    "  --starts N        poses in each start set, 1 to 200 (default 24)\n"
+    "  --name NAME       file names NAME.yaml/.pgm/.starts.yaml (default gen_KIND_SEED)\n";
+
+/// \brief A bad command line: the message names the flag.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// \brief What the generator mode was asked for.
+struct GeneratorRequest {
+  tmrrt::sim::LayoutSpec spec;
+  std::string name, out, command;
+};
+
+double parseNumber(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  double v = 0.;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw UsageError(flag + " needs a number, got '" + text + "'");
+  return v;
+}
+
+std::uint64_t parseCount(const std::string& flag, const std::string& text) {
+  const bool digits = !text.empty() && text.size() <= 19 &&
+                      text.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits) throw UsageError(flag + " needs a non-negative integer, got '" + text + "'");
+  return std::stoull(text);
+}
+
+double parseInRange(const std::string& flag, const std::string& text, double lo, double hi,
+                    const std::string& unit) {
+  const double v = parseNumber(flag, text);
+  if (v < lo || v > hi) {
+    std::ostringstream m;
+    m << flag << " must be in [" << lo << ", " << hi << "]" << unit << ", got " << text;
+    throw UsageError(m.str());
+  }
+  return v;
+}
+
+GeneratorRequest parseGeneratorArgs(int argc, char** argv) {
+  GeneratorRequest r;
+  bool have_kind = false, have_seed = false;
+  r.command = "make_maps";
+  for (int i = 1; i < argc; ++i) r.command += std::string(" ") + argv[i];
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--layout") {
+      const std::string v = value();
+      const auto kind = tmrrt::sim::layoutKindFromString(v);
+      if (!kind)
+        throw UsageError("--layout must be hall, tree, loop, rooms or mixed, got '" + v + "'");
+      r.spec.kind = *kind;
+      have_kind = true;
+    } else if (a == "--seed") {
+      r.spec.seed = parseCount(a, value());
+      have_seed = true;
+    } else if (a == "--area") {
+      r.spec.area = parseInRange(a, value(), 100., 20000., " m^2");
+    } else if (a == "--resolution") {
+      r.spec.resolution = parseInRange(a, value(), 0.02, 0.2, " m");
+    } else if (a == "--scan-style") {
+      r.spec.scan_style = true;
+    } else if (a == "--max-rotation") {
+      r.spec.max_rotation_deg = parseInRange(a, value(), 0., 10., " deg");
+    } else if (a == "--doors") {
+      const std::string v = value();
+      const auto style = tmrrt::sim::doorStyleFromString(v);
+      if (!style) throw UsageError("--doors must be narrow, wide or mixed, got '" + v + "'");
+      r.spec.doors = *style;
+    } else if (a == "--wall") {
+      r.spec.wall_thickness = parseInRange(a, value(), 0.02, 0.5, " m");
+    } else if (a == "--starts") {
+      const std::string v = value();
+      const auto n = parseCount(a, v);
+      if (n < 1 || n > 200) throw UsageError("--starts must be in [1, 200], got " + v);
+      r.spec.start_count = static_cast<std::size_t>(n);
+    } else if (a == "--name") {
+      r.name = value();
+      if (r.name.empty() || r.name.find('/') != std::string::npos)
+        throw UsageError("--name must be a file name without '/', got '" + r.name + "'");
+    } else if (a == "--out") {
+      r.out = value();
+    } else {
+      throw UsageError("unknown flag '" + a + "'");
+    }
+  }
+  if (!have_kind) throw UsageError("--layout is missing");
+  if (!have_seed) throw UsageError("--seed is missing");
+  if (r.out.empty()) throw UsageError("--out is missing");
+  if (r.name.empty())
+    r.name = "gen_" + tmrrt::sim::toString(r.spec.kind) + "_" + std::to_string(r.spec.seed);
+  return r;
+}
+
+std::vector<Start> toStarts(const std::vector<tmrrt::sim::Pose2D>& poses) {
+  std::vector<Start> out;
+  for (const auto& p : poses) out.push_back({p.x, p.y, p.yaw});
+  return out;
+}
+
+int runGenerator(int argc, char** argv) {
+  GeneratorRequest r;
+  try {
+    r = parseGeneratorArgs(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << "make_maps: " << e.what() << "\n" << kUsage;
+    return 2;
+  }
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    const tmrrt::sim::Layout layout = tmrrt::sim::generateLayout(r.spec);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::filesystem::create_directories(r.out);
+    const std::string base = r.out + "/" + r.name;
+    tmrrt::map2d::saveMap(layout.map, base);
+    writeStartFile(
+        base + ".starts.yaml",
+        {"Start poses [x, y, yaw] in the world frame of " + r.name + ", written by:", r.command,
+         "close: 2.05 m apart around the entrance; far: spread over the building."},
+        {{"close", toStarts(layout.close)}, {"far", toStarts(layout.far)}});
+    const double res = r.spec.resolution;
+    std::string note;
+    if (layout.draws > 1) note = ", " + std::to_string(layout.draws) + " draws";
+    if (layout.sealed) note += ", unreachable regions sealed";
+    std::printf("%s: %.2f x %.2f m (%d x %d cells), free %.1f m^2, generated in %.2f s%s\n",
+                r.name.c_str(), layout.map.width() * res, layout.map.height() * res,
+                layout.map.width(), layout.map.height(), layout.free_area, seconds, note.c_str());
+  } catch (const std::exception& e) {
+    std::cerr << "make_maps: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc > 1 && argv[1][0] == '-') {
+    const std::string a = argv[1];
+    if (a == "-h" || a == "--help") {
+      std::cout << kUsage;
+      return 0;
+    }
+    return runGenerator(argc, argv);
+  }
+  return writeBundledMaps(argc > 1 ? argv[1] : std::string(TMRRT_SOURCE_DIR) + "/maps");
 }
