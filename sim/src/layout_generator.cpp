@@ -535,17 +535,26 @@ Reach checkReach(const Canvas& c, const Eigen::Vector2d& entrance) {
   return r;
 }
 
-/// Turn the free space a disc could sweep from the unreached regions into unknown behind walls.
+/// Turn the free space of the unreached regions into unknown space behind walls: every free cell
+/// connected to such a region that a disc centred on a reached cell does not cover.
 void sealUnreached(Canvas& c, const Reach& reach, int wall_cells) {
-  const int rad = static_cast<int>(std::ceil(kLayoutReachRadius / c.res)) + 1;
+  cv::Mat outside(c.h, c.w, CV_8U, cv::Scalar(255));  // 0 on reached disc centres
+  for (int y = 0; y < c.h; ++y)
+    for (int x = 0; x < c.w; ++x)
+      if (reach.reached[c.at(x, y)]) outside.at<std::uint8_t>(y, x) = 0;
+  cv::Mat to_reached;
+  cv::distanceTransform(outside, to_reached, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  const float covered = static_cast<float>(kLayoutReachRadius / c.res + 1.);
+  auto sealable = [&](int i) {
+    return c.cells[static_cast<std::size_t>(i)] == kFree &&
+           to_reached.at<float>(i / c.w, i % c.w) > covered;
+  };
+  std::vector<std::uint8_t> sealed(c.cells.size(), 0);
   for (const auto& region : reach.unreached)
     for (int i : region)
-      for (int dy = -rad; dy <= rad; ++dy)
-        for (int dx = -rad; dx <= rad; ++dx) {
-          const int x = i % c.w + dx, y = i / c.w + dy;
-          if (dx * dx + dy * dy <= rad * rad && c.isFree(x, y) && !reach.reached[c.at(x, y)])
-            c.cells[c.at(x, y)] = kUnknown;
-        }
+      if (!sealed[static_cast<std::size_t>(i)] && sealable(i)) flood(c, i, sealable, sealed, 1);
+  for (std::size_t i = 0; i < c.cells.size(); ++i)
+    if (sealed[i]) c.cells[i] = kUnknown;
   std::vector<std::uint8_t> floor(c.cells.size());
   for (std::size_t i = 0; i < c.cells.size(); ++i) floor[i] = c.cells[i] == kFree;
   const auto near_floor = dilate(floor, c.w, c.h, wall_cells);
@@ -789,7 +798,7 @@ Drawing drawOnce(const LayoutSpec& spec, std::uint64_t seed, int wall_cells, dou
 
 Layout generateLayout(const LayoutSpec& spec) {
   spec.validate();
-  Rng art_rng(layout::mixSeed(spec.seed ^ 0x5ca7ULL));
+  Rng art_rng(layout::mixSeed(spec.seed ^ (0x5ca7ULL + static_cast<unsigned>(spec.kind))));
   const double angle = drawingAngle(spec, art_rng);
   int wall_cells =
       std::max(1, static_cast<int>(std::lround(spec.wall_thickness / spec.resolution)));
