@@ -37,16 +37,17 @@ struct Frame {
   double angle{0.};                                         ///< [rad]
   Eigen::Vector2d plan_centre{0., 0.}, map_centre{0., 0.};  ///< [m]
   int width{0}, height{0};                                  ///< map size [cells]
+  double cos_a{1.}, sin_a{0.};                              ///< of the angle
 
   Eigen::Vector2d toMap(const Eigen::Vector2d& q) const {
-    const double c = std::cos(angle), s = std::sin(angle);
     const Eigen::Vector2d d = q - plan_centre;
-    return map_centre + Eigen::Vector2d(c * d.x() - s * d.y(), s * d.x() + c * d.y());
+    return map_centre +
+           Eigen::Vector2d(cos_a * d.x() - sin_a * d.y(), sin_a * d.x() + cos_a * d.y());
   }
   Eigen::Vector2d toPlan(const Eigen::Vector2d& p) const {
-    const double c = std::cos(angle), s = std::sin(angle);
     const Eigen::Vector2d d = p - map_centre;
-    return plan_centre + Eigen::Vector2d(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+    return plan_centre +
+           Eigen::Vector2d(cos_a * d.x() + sin_a * d.y(), -sin_a * d.x() + cos_a * d.y());
   }
 };
 
@@ -54,6 +55,8 @@ Frame makeFrame(const Box& bounds, double res, double angle, double margin) {
   Frame f;
   f.res = res;
   f.angle = angle;
+  f.cos_a = std::cos(angle);
+  f.sin_a = std::sin(angle);
   f.plan_centre = bounds.centre();
   const double c = std::abs(std::cos(angle)), s = std::abs(std::sin(angle));
   const double w = c * bounds.width() + s * bounds.height() + 2. * margin;
@@ -98,14 +101,18 @@ std::vector<std::uint8_t> dilate(const std::vector<std::uint8_t>& mask, int w, i
       rows[r + x] = count > 0;
     }
   }
-  for (int x = 0; x < w; ++x) {
-    int count = 0;
-    for (int y = 0; y < std::min(k, h); ++y) count += rows[static_cast<std::size_t>(y) * w + x];
-    for (int y = 0; y < h; ++y) {
-      if (y + k < h) count += rows[static_cast<std::size_t>(y + k) * w + x];
-      if (y - k - 1 >= 0) count -= rows[static_cast<std::size_t>(y - k - 1) * w + x];
-      out[static_cast<std::size_t>(y) * w + x] = count > 0;
-    }
+  // Columns: a running count per column, updated row by row (cache friendly).
+  std::vector<int> count(static_cast<std::size_t>(w), 0);
+  auto add_row = [&](int y, int sign) {
+    const std::uint8_t* row = rows.data() + static_cast<std::size_t>(y) * w;
+    for (int x = 0; x < w; ++x) count[static_cast<std::size_t>(x)] += sign * row[x];
+  };
+  for (int y = 0; y < std::min(k, h); ++y) add_row(y, 1);
+  for (int y = 0; y < h; ++y) {
+    if (y + k < h) add_row(y + k, 1);
+    if (y - k - 1 >= 0) add_row(y - k - 1, -1);
+    std::uint8_t* o = out.data() + static_cast<std::size_t>(y) * w;
+    for (int x = 0; x < w; ++x) o[x] = count[static_cast<std::size_t>(x)] > 0;
   }
   return out;
 }
@@ -199,7 +206,7 @@ float distanceAt(const cv::Mat& d, int x, int y) {
 /// Unknown cells connected to the map's edge through unknown cells: outside the building.
 std::vector<std::uint8_t> exteriorMask(const Canvas& c) {
   std::vector<std::uint8_t> ext(c.cells.size(), 0);
-  std::deque<int> queue;
+  std::vector<int> queue;
   auto push = [&](int x, int y) {
     if (!c.in(x, y) || ext[c.at(x, y)] || c.cells[c.at(x, y)] != kUnknown) return;
     ext[c.at(x, y)] = 1;
@@ -207,10 +214,9 @@ std::vector<std::uint8_t> exteriorMask(const Canvas& c) {
   };
   for (int x = 0; x < c.w; ++x) push(x, 0), push(x, c.h - 1);
   for (int y = 0; y < c.h; ++y) push(0, y), push(c.w - 1, y);
-  while (!queue.empty()) {
-    const int i = queue.front();
-    queue.pop_front();
-    for (int k = 0; k < 4; ++k) push(i % c.w + kDx4[k], i / c.w + kDy4[k]);
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const int x = queue[q] % c.w, y = queue[q] / c.w;
+    for (int k = 0; k < 4; ++k) push(x + kDx4[k], y + kDy4[k]);
   }
   return ext;
 }
