@@ -238,9 +238,10 @@ class ScanArtist {
  public:
   ScanArtist(Canvas& canvas, Rng& rng) : c_(canvas), rng_(rng) {}
 
-  /// Bumps and dents of 1-2 cells along the walls, about one per `spacing` [m] of wall face.
+  /// Bumps and dents of 1-2 cells along the walls, about one per 0.5-1 m of wall face.
   void roughenWalls(ScanArtefacts& out);
-  /// Occupied specks in open free space, one per `per_area` [m^2] of floor on average.
+  /// Occupied specks of 1-4 cells in open free space (0.8 m from anything not free, 1 m apart),
+  /// one per 6-12 m^2 of `floor_area` [m^2].
   void addSpecks(double floor_area, ScanArtefacts& out);
   /// Free specks and window leaks (rays) outside the outer walls, gaps through them with rays.
   void addOutsideLeaks(ScanArtefacts& out);
@@ -384,7 +385,7 @@ int ScanArtist::castLeak(const std::vector<std::uint8_t>& ext, Eigen::Vector2d f
 
 std::vector<int> ScanArtist::wallLine(const std::vector<std::uint8_t>& ext, int x, int y, int n,
                                       int max) const {
-  if (!c_.isOccupied(x, y) || !ext[c_.at(x + kDx4[n], y + kDy4[n])]) return {};
+  if (!c_.inner(x, y) || !c_.isOccupied(x, y) || !ext[c_.at(x + kDx4[n], y + kDy4[n])]) return {};
   std::vector<int> line;
   for (int k = 0; k <= max; ++k) {
     const int cx = x - kDx4[n] * k, cy = y - kDy4[n] * k;
@@ -827,10 +828,8 @@ Layout generateLayout(const LayoutSpec& spec) {
   const Eigen::Vector2d centroid = reachedCentroid(d.canvas, d.reach);
   out.close = closeStarts(d.canvas, d.reach, spec.start_count, centroid);
   out.far = farStarts(d.canvas, d.reach, spec.start_count, centroid);
-  if (out.close.size() < spec.start_count || out.far.size() < spec.start_count)
-    throw std::runtime_error("layout: room for only " +
-                             std::to_string(std::min(out.close.size(), out.far.size())) +
-                             " starts; ask for a larger area or fewer starts");
+  if (out.close.empty() || out.far.empty())
+    throw std::runtime_error("layout: no room for a start pose");
   out.map = map2d::Map2D(map2d::GridInfo{d.canvas.w, d.canvas.h, spec.resolution, 0., 0.});
   out.map.assign(d.canvas.cells);
   out.entrance = d.canvas.centre(d.reach.entrance % d.canvas.w, d.reach.entrance / d.canvas.w);

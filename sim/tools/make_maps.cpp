@@ -415,6 +415,9 @@ int runGenerator(int argc, char** argv) {
         {{"close", toStarts(layout.close)}, {"far", toStarts(layout.far)}});
     const double res = r.spec.resolution;
     std::string note;
+    if (layout.close.size() < r.spec.start_count || layout.far.size() < r.spec.start_count)
+      note += ", room for " + std::to_string(layout.close.size()) + " close and " +
+              std::to_string(layout.far.size()) + " far starts only";
     if (layout.draws > 1) note = ", " + std::to_string(layout.draws) + " draws";
     if (layout.sealed) note += ", unreachable regions sealed";
     std::printf("%s: %.2f x %.2f m (%d x %d cells), free %.1f m^2, generated in %.2f s%s\n",

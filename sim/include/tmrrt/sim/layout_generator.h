@@ -114,11 +114,12 @@ constexpr double kLayoutStartClearance = 0.37;
 constexpr double kLayoutCloseSpacing = 2.05;
 
 /// Generate the building described by `spec`. Throws std::invalid_argument for a bad spec (see
-/// LayoutSpec::validate) and std::runtime_error if no plan passes its checks (not seen in
-/// practice). Guarantees: every free region of the floor larger than 0.25 m^2 of disc centres is
-/// reachable from the entrance by a disc of radius kLayoutReachRadius; every start clears
-/// kLayoutStartClearance and lies in that reachable region; close starts are at least
-/// kLayoutCloseSpacing apart.
+/// LayoutSpec::validate) and std::runtime_error when the entrance is blocked or no start fits
+/// (neither seen in practice). Guarantees: every free region of the floor larger than 0.25 m^2 of
+/// disc centres is reachable from the entrance by a disc of radius kLayoutReachRadius (plans that
+/// fail are drawn again; after four, the unreachable regions are sealed, Layout::sealed); every
+/// start clears kLayoutStartClearance and lies in that reachable region; close starts are at
+/// least kLayoutCloseSpacing apart.
 Layout generateLayout(const LayoutSpec& spec);
 
 }  // namespace tmrrt::sim
