@@ -359,7 +359,8 @@ TEST(LayoutGenerator, TreeHasLongDeadEndBranchesAndNoCycles) {
     // corridors or rooms encloses more.
     double largest = 0.;
     for (const Blob& b : enclosedObstacles(l.map))
-      largest = std::max(largest, static_cast<double>(b.cells) * 0.05 * 0.05);
+      largest =
+          std::max(largest, static_cast<double>(b.cells) * l.map.resolution() * l.map.resolution());
     EXPECT_LT(largest, 2.) << describe(s);
   }
 }
