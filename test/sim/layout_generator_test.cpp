@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "tmrrt/map2d/map_io.h"
 #include "tmrrt/sim/layout_generator.h"
 #include "tmrrt/sim/world.h"
@@ -511,7 +513,8 @@ int runMakeMaps(const std::string& args) {
 }
 
 TEST(LayoutGenerator, MakeMapsWritesALayoutAndRefusesBadArguments) {
-  const auto dir = std::filesystem::temp_directory_path() / "tmrrt_layout_test";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("tmrrt_layout_test_" + std::to_string(::getpid()));  // builds may run at once
   std::filesystem::remove_all(dir);
   ASSERT_EQ(runMakeMaps("--layout rooms --seed 3 --area 200 --out " + dir.string()), 0);
   for (const char* f : {"gen_rooms_3.yaml", "gen_rooms_3.pgm", "gen_rooms_3.starts.yaml"})
