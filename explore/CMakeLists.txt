@@ -3,6 +3,7 @@
 tmrrt_add_library(tmrrt_explore_lib
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include
   SOURCES src/episode.cpp src/fault_schedule.cpp src/pipeline_render.cpp src/summary.cpp
+    src/command_line.cpp
   PUBLIC_DEPS tmrrt_pipeline tmrrt_sim
   PRIVATE_DEPS yaml-cpp ${OpenCV_LIBS})
 target_include_directories(tmrrt_explore_lib SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

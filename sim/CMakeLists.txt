@@ -24,7 +24,7 @@ tmrrt_add_library(tmrrt_sim
 target_include_directories(tmrrt_sim SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 tmrrt_add_executable(make_maps SOURCES tools/make_maps.cpp DEPS tmrrt_map2d)
-foreach(tool sim_benchmark sim_run)
+foreach(tool sim_benchmark sim_run observability_benchmark)
   tmrrt_add_executable(${tool} SOURCES tools/${tool}.cpp DEPS tmrrt_sim)
   target_compile_definitions(${tool} PRIVATE TMRRT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 endforeach()

@@ -1,6 +1,7 @@
 #include "tmrrt/assigner/params.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -11,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "tmrrt/assigner/strategy_registry.h"
+#include "tmrrt/cli/yaml_keys.h"
 
 namespace tmrrt::assigner {
 
@@ -209,7 +211,34 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 ParamError::ParamError(const std::string& key, const std::string& message, const std::string& file)
-    : std::invalid_argument(describe(key, message, file)), key_(key), file_(file) {}
+    : std::invalid_argument(describe(key, message, file)),
+      key_(key),
+      file_(file),
+      message_(message) {}
+
+void checkUniqueKeys(const std::string& yaml, const std::string& file) {
+  std::optional<cli::DuplicateKey> twice;
+  try {
+    twice = cli::findDuplicateKey(yaml);
+  } catch (const std::invalid_argument& e) {
+    throw ParamError("", e.what(), file);
+  }
+  if (twice) throw ParamError(twice->key, cli::describe(*twice), file);
+}
+
+std::string readConfigFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw ParamError("",
+                     std::filesystem::exists(path, ec) ? "not a regular file"
+                                                       : "no such configuration file",
+                     path);
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (!in && !in.eof()) throw ParamError("", "cannot read the configuration file", path);
+  return ss.str();
+}
 
 static void validateParams(const ExplorationParams& p, const std::string& file) {
   auto positive = [&](const std::string& key, double v) {
@@ -285,6 +314,7 @@ ExplorationParams paramsFromYamlString(const std::string& yaml, const std::strin
   } catch (const YAML::Exception& e) {
     throw ParamError("", std::string("YAML syntax error: ") + e.what(), file);
   }
+  checkUniqueKeys(yaml, file);
   ExplorationParams p;
   if (root.IsNull()) return p;
   if (!root.IsMap()) throw ParamError("", "the top level must be a mapping of keys", file);
@@ -309,11 +339,7 @@ ExplorationParams paramsFromYamlString(const std::string& yaml, const std::strin
 }
 
 ExplorationParams loadParams(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ParamError("", "cannot open the parameter file", path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return paramsFromYamlString(ss.str(), path);
+  return paramsFromYamlString(readConfigFile(path), path);
 }
 
 std::string toYamlString(const ExplorationParams& params) {

@@ -211,6 +211,7 @@ PipelineConfig pipelineConfigFromYamlString(const std::string& yaml, const std::
   } catch (const YAML::Exception& e) {
     throw ParamError("", std::string("not valid YAML: ") + e.what(), file);
   }
+  checkUniqueKeys(yaml, file);
   PipelineConfig config;
   if (root.IsNull()) return config;
   if (!root.IsMap()) throw ParamError("", "the configuration must be a YAML mapping", file);
@@ -232,11 +233,7 @@ PipelineConfig pipelineConfigFromYamlString(const std::string& yaml, const std::
 }
 
 PipelineConfig loadPipelineConfig(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ParamError("", "cannot open the configuration file", path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return pipelineConfigFromYamlString(buffer.str(), path);
+  return pipelineConfigFromYamlString(readConfigFile(path), path);
 }
 
 std::string applyOverride(const std::string& yaml, const std::string& assignment) {
@@ -269,7 +266,11 @@ std::string applyOverride(const std::string& yaml, const std::string& assignment
     if (!child.IsMap()) throw ParamError(key, "'" + parts[i] + "' is not a section");
     chain.push_back(child);
   }
-  chain.back()[parts.back()] = YAML::Load(value);
+  try {
+    chain.back()[parts.back()] = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw ParamError(key, "the value '" + value + "' is not valid YAML: " + e.what());
+  }
   std::ostringstream out;
   out << root;
   return out.str();

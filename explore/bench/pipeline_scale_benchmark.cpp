@@ -27,6 +27,7 @@
 
 #include <ompl/util/Console.h>
 
+#include "tmrrt/cli/args.h"
 #include "tmrrt/assigner/exploration_system.h"
 #include "tmrrt/assigner/pipeline_config.h"
 #include "tmrrt/sim/scenario.h"
@@ -139,15 +140,20 @@ bool runChild(const std::string& map, std::size_t robots, double warmup, double 
 int main(int argc, char** argv) {
   double warmup = 60., window = 30.;
   std::vector<std::string> scenarios;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if ((a == "--warmup" || a == "--measure") && i + 1 < argc) {
-      (a == "--warmup" ? warmup : window) = std::stod(argv[++i]);
-    } else if (a.rfind("--", 0) == 0) {
-      std::cerr << "usage: pipeline_scale_benchmark [--warmup S] [--measure S] [N_map ...]\n";
+  tmrrt::cli::ArgParser args("pipeline_scale_benchmark",
+                             "pipeline cycle times per stage on growing maps and fleets");
+  args.real("--warmup", warmup, 0., 1e5, "simulated seconds before measuring (default 60)");
+  args.real("--measure", window, 1., 1e5, "simulated seconds measured (default 30)");
+  args.positionals(scenarios, "N_MAP", "robots and map, e.g. 3_office_40 (default: a set)");
+  if (const auto code = args.parseCommandLine(argc, argv)) return *code;
+  for (const std::string& s : scenarios) {
+    const auto us = s.find('_');
+    try {
+      if (us == std::string::npos) throw tmrrt::cli::UsageError("is not <robots>_<map>");
+      tmrrt::cli::parseWhole("robots", s.substr(0, us), 1, 100);
+    } catch (const tmrrt::cli::UsageError& e) {
+      std::cerr << "pipeline_scale_benchmark: scenario '" << s << "': " << e.what() << "\n";
       return 2;
-    } else {
-      scenarios.push_back(a);
     }
   }
   if (scenarios.empty())
@@ -162,11 +168,7 @@ int main(int argc, char** argv) {
   int status = 0;
   for (const std::string& s : scenarios) {
     const auto us = s.find('_');
-    if (us == std::string::npos) {
-      std::cerr << "pipeline_scale_benchmark: scenario '" << s << "' is not <robots>_<map>\n";
-      return 2;
-    }
-    const std::size_t robots = std::stoul(s.substr(0, us));
+    const auto robots = static_cast<std::size_t>(tmrrt::cli::parseWhole("robots", s.substr(0, us), 1, 100));
     const std::string map = s.substr(us + 1);
     Figures f;
     if (!runChild(map, robots, warmup, window, f)) {

@@ -53,7 +53,29 @@ const char* toString(FaultKind k) {
   return "?";
 }
 
-FaultSchedule parseFaultSchedule(const std::string& spec, std::size_t robots) {
+namespace {
+
+bool hasWindow(FaultKind k) { return k == FaultKind::Mute || k == FaultKind::Abort; }
+
+/// Refuse a fault that can never take effect or contradicts an earlier one of the schedule.
+void checkAgainst(const Fault& f, const std::vector<Fault>& earlier, double time_limit) {
+  if (f.kind != FaultKind::Slow && !(f.start < time_limit))
+    fail(f.text, "starts at " + std::to_string(f.start) + " s, not before the time limit " +
+                     std::to_string(time_limit) + " s");
+  for (const Fault& e : earlier) {
+    if (e.robot != f.robot) continue;
+    const bool same = e.kind == f.kind;
+    if (same && (f.kind == FaultKind::Drop || f.kind == FaultKind::Slow))
+      fail(f.text, std::string("robot ") + std::to_string(f.robot + 1) + " already has '" +
+                       e.text + "'");
+    if (same && hasWindow(f.kind) && f.start < e.end && e.start < f.end)
+      fail(f.text, "overlaps '" + e.text + "' (windows of one kind for one robot must not overlap)");
+  }
+}
+
+}  // namespace
+
+FaultSchedule parseFaultSchedule(const std::string& spec, std::size_t robots, double time_limit) {
   FaultSchedule schedule;
   std::stringstream items(spec);
   for (std::string item; std::getline(items, item, ',');) {
@@ -94,6 +116,7 @@ FaultSchedule parseFaultSchedule(const std::string& spec, std::size_t robots) {
       }
       if (f.start < 0.) fail(item, "times must be >= 0");
     }
+    checkAgainst(f, schedule.faults, time_limit);
     schedule.faults.push_back(f);
   }
   return schedule;

@@ -117,9 +117,11 @@ const char* const kTableOrder[] = {"t90_s",    "t99_s",   "done_s", "t99_over_bo
                                    "overlap",  "goals",   "aborted", "aborted_no_plan",
                                    "aborted_no_progress", "timeouts"};
 
+/// The metric over the runs that ran (a failed run measured nothing and is left out).
 std::vector<double> column(const std::vector<EpisodeResult>& runs, const Metric& m) {
   std::vector<double> v;
-  for (const auto& r : runs) v.push_back(m.of(r));
+  for (const auto& r : runs)
+    if (r.error.empty()) v.push_back(m.of(r));
   return v;
 }
 
@@ -131,10 +133,14 @@ const Metric& metric(const std::string& key) {
 
 /// \brief Counts over a batch.
 struct Totals {
-  std::size_t stuck{0}, completed{0};
+  std::size_t stuck{0}, completed{0}, failed{0};
   double simulated{0.}, wall{0.};  ///< [s]
   explicit Totals(const std::vector<EpisodeResult>& runs) {
     for (const auto& r : runs) {
+      if (!r.error.empty()) {
+        ++failed;
+        continue;
+      }
       stuck += r.stuck;
       completed += r.completed;
       simulated += r.metrics.time;
@@ -172,8 +178,12 @@ std::string summaryJson(const BatchInfo& info, const std::vector<EpisodeResult>&
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const EpisodeResult& r = runs[k];
     const auto& m = r.metrics;
-    o << (k ? "," : "") << "\n    {\"seed\": " << r.seed
-      << ", \"completed\": " << (r.completed ? "true" : "false")
+    o << (k ? "," : "") << "\n    {\"seed\": " << r.seed;
+    if (!r.error.empty()) {
+      o << ", \"error\": " << str(r.error) << "}";
+      continue;
+    }
+    o << ", \"error\": null, \"completed\": " << (r.completed ? "true" : "false")
       << ", \"stuck\": " << (r.stuck ? "true" : "false") << ", \"t90_s\": " << event(m.t90)
       << ", \"t99_s\": " << event(m.t99) << ", \"done_s\": " << event(r.done_s)
       << ", \"end_s\": " << num(m.time) << ", \"distance_m\": [";
@@ -198,7 +208,9 @@ std::string summaryJson(const BatchInfo& info, const std::vector<EpisodeResult>&
     o << "]}";
   }
   const Totals t(runs);
-  o << "\n  ],\n  \"summary\": {\n    \"runs\": " << runs.size() << ",\n    \"completed\": " << t.completed
+  o << "\n  ],\n  \"summary\": {\n    \"runs\": " << runs.size() << ",\n    \"failed\": " << t.failed
+    << ",\n    \"runs_in_statistics\": " << runs.size() - t.failed
+    << ",\n    \"completed\": " << t.completed
     << ",\n    \"stuck\": " << t.stuck << ",\n    \"speedup\": " << num(t.wall > 0. ? t.simulated / t.wall : NAN);
   for (const Metric& m : kMetrics) o << ",\n    \"" << m.key << "\": " << statsJson(column(runs, m));
   o << "\n  }\n}\n";
@@ -228,6 +240,7 @@ void printTable(std::ostream& out, const BatchInfo& info, const std::vector<Epis
   const Totals t(runs);
   out << "\n" << info.strategy << " on " << info.map << ", " << info.robots << " robots, " << runs.size()
       << " runs: " << t.completed << " reached 99 %, " << t.stuck << " stuck";
+  if (t.failed) out << ", " << t.failed << " FAILED (left out of the figures below)";
   if (t.wall > 0.) out << ", " << std::fixed << std::setprecision(0) << t.simulated / t.wall << "x real time";
   out << "\n";
   for (const char* key : kTableOrder) {

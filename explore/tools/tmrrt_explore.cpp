@@ -4,92 +4,41 @@
 //                 --runs 25 --seed 1 --jobs 2 --time-limit 1800 --out DIR
 //
 // Writes DIR/summary.json, DIR/coverage.csv and DIR/run_<seed>.png, prints a summary table, and a
-// progress bar on a terminal (plain lines otherwise).
+// progress bar on a terminal (plain lines otherwise). Every input is checked before the first
+// episode starts; every file is written under a temporary name and renamed into place, and a
+// failed write is an error naming the file (exit code 1).
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <mutex>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include <ompl/util/Console.h>
 
-#include "tmrrt/assigner/pipeline_config.h"
+#include "tmrrt/cli/args.h"
+#include "tmrrt/cli/output.h"
+#include "tmrrt/explore/command_line.h"
 #include "tmrrt/explore/episode.h"
 #include "tmrrt/explore/fault_schedule.h"
 #include "tmrrt/explore/summary.h"
+#include "tmrrt/sim/scenario.h"
 
 namespace {
 
-namespace fs = std::filesystem;
 using tmrrt::explore::EpisodeResult;
 using tmrrt::explore::EpisodeSpec;
-
-const char* kUsage =
-    "usage: tmrrt_explore --map MAP --out DIR [options]\n"
-    "  --map MAP            map_server YAML, or a name in maps/ (map_a, map_b, map_c, willow-full)\n"
-    "  --out DIR            where summary.json, coverage.csv and the pictures go\n"
-    "  --robots N           robots (default 3)\n"
-    "  --strategy NAME      tmrrt | rrt | greedy | utility (default: the config's)\n"
-    "  --config FILE        YAML configuration (default config/sim.yaml)\n"
-    "  --set KEY=VALUE      override one parameter (dotted key, e.g. tmrrt.rp_dist=13); repeatable\n"
-    "  --runs N             episodes (default 1); run k uses seed SEED + k\n"
-    "  --seed SEED          first seed (default 1)\n"
-    "  --jobs N             episodes in parallel (default 1)\n"
-    "  --time-limit S       simulated time cap per episode [s] (default 1800)\n"
-    "  --starts close|far   start set of the map (default close)\n"
-    "  --noise              localisation noise on (drifting robot maps)\n"
-    "  --poses known|estimate  robots' initial poses given, or estimated by map matching\n"
-    "  --faults SPEC        fault schedule, e.g. drop:2@120,mute:1@60-90 (see README)\n"
-    "  --video              also write DIR/run_<seed>.avi\n"
-    "  --no-png             no pictures per run (run_<seed>.png: the episode; run_<seed>_pipeline.png:\n"
-    "                       the cleaned merged map with the frontiers, invalid list and goals at the end)\n"
-    "                       and no run_<seed>_aborts.csv (every aborted goal, world frame, and why)\n";
-
-[[noreturn]] void usageError(const std::string& message) {
-  std::cerr << "tmrrt_explore: " << message << "\n" << kUsage;
-  std::exit(2);
-}
-
-double parseNumber(const std::string& flag, const std::string& text, double lo, double hi) {
-  std::size_t used = 0;
-  double v = 0.;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    usageError(flag + ": '" + text + "' is not a number");
-  }
-  if (used != text.size()) usageError(flag + ": '" + text + "' is not a number");
-  if (!(v >= lo && v <= hi)) usageError(flag + ": " + text + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return v;
-}
-
-std::size_t parseCount(const std::string& flag, const std::string& text, std::size_t lo, std::size_t hi) {
-  const double v = parseNumber(flag, text, static_cast<double>(lo), static_cast<double>(hi));
-  if (v != static_cast<double>(static_cast<std::size_t>(v))) usageError(flag + ": '" + text + "' is not a whole number");
-  return static_cast<std::size_t>(v);
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) usageError("--config: cannot open '" + path + "'");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using tmrrt::explore::ExploreOptions;
 
 /// Progress on stderr: a bar on a terminal, one line per finished run otherwise.
 class Progress {
  public:
-  Progress(std::size_t total, bool tty) : total_(total), tty_(tty), start_(std::chrono::steady_clock::now()) {}
+  Progress(std::size_t total, bool tty)
+      : total_(total), tty_(tty), start_(std::chrono::steady_clock::now()) {}
   void finished(const EpisodeResult& r) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++done_;
@@ -102,135 +51,208 @@ class Progress {
                    std::string(width - filled, '-').c_str(), done_, total_, elapsed);
       if (done_ == total_) std::fprintf(stderr, "\n");
     } else {
+      const std::string t99 =
+          r.metrics.t99 >= 0 ? std::to_string(static_cast<int>(r.metrics.t99)) + " s" : "-";
       std::fprintf(stderr, "run %zu/%zu (seed %llu): %s, T_99 %s, distance %.1f m, %.1f s wall\n",
-                   done_, total_, static_cast<unsigned long long>(r.seed),
-                   r.completed ? "completed" : (r.stuck ? "STUCK" : "incomplete"),
-                   r.metrics.t99 >= 0 ? (std::to_string(static_cast<int>(r.metrics.t99)) + " s").c_str() : "-",
+                   done_, total_, static_cast<unsigned long long>(r.seed), outcome(r), t99.c_str(),
                    r.metrics.total_distance, r.wall_s);
     }
     std::fflush(stderr);
   }
 
  private:
+  static const char* outcome(const EpisodeResult& r) {
+    if (!r.error.empty()) return "FAILED";
+    return r.completed ? "completed" : (r.stuck ? "STUCK" : "incomplete");
+  }
   std::size_t total_, done_{0};
   bool tty_;
   std::chrono::steady_clock::time_point start_;
   std::mutex mutex_;
 };
 
+/// \brief A file of one run: where it goes, and the temporary name it is written under.
+struct RunFile {
+  std::string path, temporary;
+};
+
+/// Point the spec's pictures, aborts table and video at temporary names in the output folder.
+std::vector<RunFile> runFiles(const ExploreOptions& o, EpisodeSpec& spec) {
+  const std::string stem = o.out + "/run_" + std::to_string(spec.seed);
+  std::vector<RunFile> files;
+  auto add = [&](std::string& target, const std::string& path) {
+    files.push_back({path, tmrrt::cli::temporaryPath(path)});
+    target = files.back().temporary;
+  };
+  if (!o.no_png) {
+    add(spec.png, stem + ".png");
+    add(spec.pipeline_png, stem + "_pipeline.png");
+    add(spec.aborts_csv, stem + "_aborts.csv");
+  }
+  if (o.video) add(spec.video, stem + ".avi");
+  return files;
+}
+
+bool mentionsAny(const std::string& message, const std::vector<RunFile>& files) {
+  for (const RunFile& f : files)
+    if (message.find(f.temporary) != std::string::npos) return true;
+  return false;
+}
+
+/// Rename the files the run wrote into place; returns the errors ("" = all there).
+std::string commitRunFiles(const std::vector<RunFile>& files) {
+  std::string errors;
+  for (const RunFile& f : files) {
+    if (access(f.temporary.c_str(), F_OK) != 0) continue;  // not written (no merged map yet)
+    try {
+      tmrrt::cli::commitFile(f.temporary, f.path);
+    } catch (const std::exception& e) {
+      errors += (errors.empty() ? "" : "; ") + std::string(e.what());
+    }
+  }
+  return errors;
+}
+
+/// One episode. Its pictures are written under temporary names and renamed into place. When a
+/// picture cannot be written the run's results are kept: the episode (deterministic in its seed)
+/// is run again without pictures. Returns the errors of the files ("" = none).
+std::string runOne(const ExploreOptions& o, EpisodeSpec spec, EpisodeResult& result) {
+  const std::vector<RunFile> files = runFiles(o, spec);
+  try {
+    result = tmrrt::explore::runEpisode(spec);
+    return commitRunFiles(files);
+  } catch (const std::exception& e) {
+    for (const RunFile& f : files) tmrrt::cli::discardFile(f.temporary);
+    if (!mentionsAny(e.what(), files)) {
+      result.error = e.what();
+      result.seed = spec.seed;
+      return "";
+    }
+    std::string error = e.what();
+    for (const RunFile& f : files)
+      if (const auto at = error.find(f.temporary); at != std::string::npos)
+        error.replace(at, f.temporary.size(), f.path);
+    spec.png = spec.pipeline_png = spec.aborts_csv = spec.video = "";
+    try {
+      result = tmrrt::explore::runEpisode(spec);
+    } catch (const std::exception& again) {
+      result.error = again.what();
+      result.seed = spec.seed;
+    }
+    return error + " (the run's results are kept)";
+  }
+}
+
+/// Everything the episodes need, checked once before the first starts. Throws with the name of
+/// the flag, file or field at fault.
+EpisodeSpec prepareBatch(const ExploreOptions& o) {
+  EpisodeSpec base;
+  base.map = o.map;
+  base.maps_dir = std::string(TMRRT_SOURCE_DIR) + "/maps";
+  base.robots = o.robots;
+  base.starts = o.starts;
+  base.faults = o.faults;
+  tmrrt::explore::resolveConfig(tmrrt::assigner::readConfigFile(o.config_path), o.config_path,
+                                tmrrt::explore::configOverrides(o), base.config, base.sim);
+  base.sim.time_cap = o.time_limit;
+  if (o.noise) base.sim.localisation_noise.enabled = true;
+  if (base.sim.cache_dir.empty()) base.sim.cache_dir = std::string(TMRRT_BINARY_DIR) + "/cache";
+  tmrrt::explore::parseFaultSchedule(o.faults, o.robots, o.time_limit);
+  tmrrt::cli::checkWritableFolder(o.out, "--out");
+  // The map, the start set and the simulator's setup (the explorable area is cached for the runs).
+  const tmrrt::sim::Scenario scenario =
+      tmrrt::sim::makeScenario(o.map, base.maps_dir, o.robots, o.starts, base.sim);
+  tmrrt::sim::Simulation check(scenario.world, scenario.config, o.seed);
+  return base;
+}
+
+/// "run_1.png ... run_3.png" for the runs' files that are on disk.
+std::string writtenFiles(const ExploreOptions& o, const std::vector<EpisodeResult>& results) {
+  if (o.no_png && !o.video) return "";
+  std::size_t runs = 0;
+  for (const EpisodeResult& r : results) runs += r.error.empty();
+  if (runs == 0) return "";
+  const std::string first = std::to_string(results.front().seed);
+  const std::string last = std::to_string(results.back().seed);
+  const std::string range = runs == 1 ? first : first + " ... " + last;
+  std::string out = ", the pictures of run " + range + " (run_" + first + ".png";
+  if (!o.no_png) out += ", run_" + first + "_pipeline.png, run_" + first + "_aborts.csv";
+  if (o.video) out += ", run_" + first + ".avi";
+  return out + ", ...)";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string map, out, strategy, starts = "close", faults, poses;
-  std::string config_path = std::string(TMRRT_SOURCE_DIR) + "/config/sim.yaml";
-  std::vector<std::string> overrides;
-  std::size_t robots = 3, runs = 1, jobs = 1;
-  std::uint64_t seed = 1;
-  double limit = 1800.;
-  bool noise = false, png = true, video = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usageError(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--map") map = value();
-    else if (a == "--out") out = value();
-    else if (a == "--robots") robots = parseCount(a, value(), 1, 100);
-    else if (a == "--strategy") strategy = value();
-    else if (a == "--config") config_path = value();
-    else if (a == "--set") overrides.push_back(value());
-    else if (a == "--runs") runs = parseCount(a, value(), 1, 100000);
-    else if (a == "--seed") seed = parseCount(a, value(), 0, 4000000000u);
-    else if (a == "--jobs") jobs = parseCount(a, value(), 1, 256);
-    else if (a == "--time-limit") limit = parseNumber(a, value(), 1., 1e7);
-    else if (a == "--starts") starts = value();
-    else if (a == "--noise") noise = true;
-    else if (a == "--poses") poses = value();
-    else if (a == "--faults") faults = value();
-    else if (a == "--video") video = true;
-    else if (a == "--no-png") png = false;
-    else if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    } else usageError("unknown option '" + a + "'");
-  }
-  if (map.empty()) usageError("--map is required");
-  if (out.empty()) usageError("--out is required");
-  if (starts != "close" && starts != "far") usageError("--starts must be close or far");
-  if (!poses.empty() && poses != "known" && poses != "estimate") usageError("--poses must be known or estimate");
+  ExploreOptions o;
+  o.config_path = std::string(TMRRT_SOURCE_DIR) + "/config/sim.yaml";
+  tmrrt::cli::ArgParser args(
+      "tmrrt_explore",
+      "runs exploration episodes in the simulator; writes DIR/summary.json, DIR/coverage.csv and "
+      "per run DIR/run_<seed>.png");
+  tmrrt::explore::declareExploreOptions(args, o);
+  if (const auto code = args.parseCommandLine(argc, argv)) return *code;
 
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   EpisodeSpec base;
-  base.map = map;
-  base.maps_dir = std::string(TMRRT_SOURCE_DIR) + "/maps";
-  base.robots = robots;
-  base.starts = starts;
-  base.faults = faults;
   try {
-    std::string yaml = readFile(config_path);
-    if (!strategy.empty()) overrides.insert(overrides.begin(), "strategy=" + strategy);
-    if (!poses.empty()) overrides.push_back("pipeline.poses=" + poses);
-    for (const std::string& o : overrides) yaml = tmrrt::assigner::applyOverride(yaml, o);
-    tmrrt::explore::splitConfig(yaml, config_path, base.config, base.sim);
-    base.sim.time_cap = limit;
-    if (noise) base.sim.localisation_noise.enabled = true;
-    if (base.sim.cache_dir.empty()) base.sim.cache_dir = std::string(TMRRT_BINARY_DIR) + "/cache";
-    tmrrt::explore::parseFaultSchedule(faults, robots);  // refuse a bad schedule before running
-    fs::create_directories(out);
+    base = prepareBatch(o);
   } catch (const std::exception& e) {
     std::cerr << "tmrrt_explore: " << e.what() << "\n";
     return 2;
   }
 
-  std::vector<EpisodeResult> results(runs);
-  std::vector<std::string> errors(runs);
+  std::vector<EpisodeResult> results(o.runs);
+  std::vector<std::string> file_errors(o.runs);
   std::atomic<std::size_t> next{0};
-  Progress progress(runs, isatty(STDERR_FILENO) != 0);
+  Progress progress(o.runs, isatty(STDERR_FILENO) != 0);
   auto worker = [&] {
-    for (std::size_t k = next++; k < runs; k = next++) {
+    for (std::size_t k = next++; k < o.runs; k = next++) {
       EpisodeSpec spec = base;
-      spec.seed = seed + k;
-      const std::string stem = out + "/run_" + std::to_string(spec.seed);
-      if (png) {
-        spec.png = stem + ".png";
-        spec.pipeline_png = stem + "_pipeline.png";
-        spec.aborts_csv = stem + "_aborts.csv";
-      }
-      if (video) spec.video = stem + ".avi";
+      spec.seed = o.seed + k;
       const auto t0 = std::chrono::steady_clock::now();
-      try {
-        results[k] = tmrrt::explore::runEpisode(spec);
-      } catch (const std::exception& e) {
-        errors[k] = e.what();
-        results[k].seed = spec.seed;
-      }
-      results[k].wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      file_errors[k] = runOne(o, spec, results[k]);
+      results[k].wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       progress.finished(results[k]);
     }
   };
   std::vector<std::thread> pool;
-  for (std::size_t j = 0; j < std::min(jobs, runs); ++j) pool.emplace_back(worker);
+  for (std::size_t j = 0; j < std::min(o.jobs, o.runs); ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
 
   int status = 0;
-  for (std::size_t k = 0; k < runs; ++k) {
-    if (errors[k].empty()) continue;
-    std::cerr << "tmrrt_explore: run with seed " << seed + k << " failed: " << errors[k] << "\n";
-    status = 1;
+  for (std::size_t k = 0; k < o.runs; ++k) {
+    if (!results[k].error.empty()) {
+      std::cerr << "tmrrt_explore: run with seed " << o.seed + k
+                << " failed: " << results[k].error << "\n";
+      status = 1;
+    }
+    if (!file_errors[k].empty()) {
+      std::cerr << "tmrrt_explore: run with seed " << o.seed + k << ": " << file_errors[k] << "\n";
+      status = 1;
+    }
   }
   tmrrt::explore::BatchInfo info;
-  info.map = map;
+  info.map = o.map;
   info.strategy = base.config.exploration.strategy;
-  info.robots = robots;
-  info.config = config_path;
-  info.starts = starts;
-  info.faults = faults;
-  info.noise = noise;
-  info.time_limit = limit;
-  std::ofstream(out + "/summary.json") << tmrrt::explore::summaryJson(info, results);
-  std::ofstream(out + "/coverage.csv") << tmrrt::explore::coverageCsv(results);
+  info.robots = o.robots;
+  info.config = o.config_path;
+  info.starts = o.starts;
+  info.faults = o.faults;
+  info.noise = o.noise;
+  info.time_limit = o.time_limit;
+  try {
+    tmrrt::cli::writeFileAtomically(o.out + "/summary.json",
+                                    tmrrt::explore::summaryJson(info, results));
+    tmrrt::cli::writeFileAtomically(o.out + "/coverage.csv", tmrrt::explore::coverageCsv(results));
+  } catch (const std::exception& e) {
+    tmrrt::explore::printTable(std::cout, info, results);
+    std::cerr << "tmrrt_explore: " << e.what() << "\n";
+    return 1;
+  }
   tmrrt::explore::printTable(std::cout, info, results);
-  std::cout << "wrote " << out << "/summary.json, coverage.csv" << (png ? ", run_<seed>.png, run_<seed>_pipeline.png, run_<seed>_aborts.csv" : "") << "\n";
+  std::cout << "wrote " << o.out << "/summary.json, " << o.out << "/coverage.csv"
+            << writtenFiles(o, results) << "\n";
   return status;
 }

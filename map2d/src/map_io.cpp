@@ -33,6 +33,9 @@ double readNumber(const YAML::Node& root, const std::string& file, const std::st
 }  // namespace
 
 MapMetadata readMapMetadata(const std::string& yaml_path) {
+  std::error_code ec;
+  if (fs::exists(yaml_path, ec) && !fs::is_regular_file(yaml_path, ec))
+    throw MapFileError(yaml_path, "", "is not a regular file (a map is a map_server YAML file)");
   YAML::Node root;
   try {
     root = YAML::LoadFile(yaml_path);
@@ -124,6 +127,9 @@ Map2D loadMap(const std::string& yaml_path) {
   if (image_path.is_relative()) image_path = fs::path(yaml_path).parent_path() / image_path;
   if (!fs::exists(image_path))
     throw MapFileError(yaml_path, "image", "file '" + image_path.string() + "' does not exist");
+  std::error_code ec;
+  if (!fs::is_regular_file(image_path, ec))
+    throw MapFileError(yaml_path, "image", "'" + image_path.string() + "' is not a regular file");
   const cv::Mat img = cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
   if (img.empty())
     throw MapFileError(image_path.string(), "", "cannot be decoded as an image (PGM, PNG, BMP)");

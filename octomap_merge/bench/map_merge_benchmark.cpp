@@ -40,6 +40,7 @@
 
 #include "estimate_pairs.h"
 #include "robot_view.h"
+#include "tmrrt/cli/args.h"
 #include "tmrrt/map2d/map_io.h"
 #include "tmrrt/octomap_merge/cleanup.h"
 #include "tmrrt/octomap_merge/map_merger.h"
@@ -48,6 +49,7 @@
 
 namespace om = tmrrt::octomap_merge;
 namespace m2 = tmrrt::map2d;
+namespace cli = tmrrt::cli;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -556,55 +558,51 @@ std::string estimateJson(const EstimateFigures& f, const std::string& indent) {
 
 int main(int argc, char** argv) {
   std::string maps_dir = std::string(TMRRT_SOURCE_DIR) + "/maps";
-  int repeats = 21, per_bucket = 6;
-  unsigned seed = 7;
+  int repeats = 21, per_bucket = 6, seed_arg = 7;
   std::string feature = "both";
-  bool verbose = false, map_search = true;
+  bool verbose = false, map_search = true, no_map_search = false;
   std::string dump_dir, pairs_cache;
   std::vector<int> only;  // debugging: estimate only these pair numbers (figures then partial)
   om::EstimationParams ep;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) { std::cerr << a << " needs a value\n"; std::exit(2); }
-      return argv[++i];
-    };
-    if (a == "--maps-dir") maps_dir = next();
-    else if (a == "--repeats") repeats = std::stoi(next());
-    else if (a == "--pairs-per-bucket") per_bucket = std::stoi(next());
-    else if (a == "--seed") seed = static_cast<unsigned>(std::stoul(next()));
-    else if (a == "--feature") feature = next();
-    else if (a == "--verbose") verbose = true;
-    else if (a == "--dump-dir") dump_dir = next();  // overlay PNGs of the failures (>= 30 %)
-    else if (a == "--pairs-cache") pairs_cache = next();
-    else if (a == "--no-map-search") map_search = false;  // the feature-only estimator
-    else if (a == "--only") {
-      std::stringstream ss(next());
-      for (std::string t; std::getline(ss, t, ',');) only.push_back(std::stoi(t));
-    }
-    else if (a == "--free-weight") ep.free_weight = std::stod(next());
-    else if (a == "--conflict-weight") ep.conflict_weight = std::stod(next());
-    else if (a == "--min-margin") ep.min_margin = std::stod(next());
-    else if (a == "--refine-candidates") ep.refine_candidates = std::stoi(next());
-    else if (a == "--sweep-step") ep.sweep_step_deg = std::stod(next());
-    else if (a == "--bnb-candidates")
-      ep.bnb_candidates = std::stoi(next());
-    else if (a == "--bnb-cell-factor")
-      ep.bnb_cell_factor = std::stoi(next());
-    else if (a == "--bnb-step")
-      ep.bnb_step_deg = std::stod(next());
-    else if (a == "--distinct-m")
-      ep.distinct_m = std::stod(next());
-    else if (a == "--distinct-deg")
-      ep.distinct_deg = std::stod(next());
-    else if (a == "--scatter-weight") ep.scatter_weight = std::stod(next());
-    else if (a == "--max-jackknife-deg") ep.max_jackknife_deg = std::stod(next());
-    else { std::cerr << "unknown option " << a << "\n"; return 2; }
-  }
-  if (repeats < 1 || per_bucket < 1 || (feature != "orb" && feature != "akaze" && feature != "both")) {
-    std::cerr << "bad --repeats / --pairs-per-bucket / --feature\n";
+  std::string only_list;
+  cli::ArgParser args("map_merge_benchmark",
+                      "merge / cleanup timing on map_c and pose-estimation accuracy; prints JSON");
+  args.text("--maps-dir", maps_dir, "DIR", "where map_c, map_b and willow-full are (default maps/)");
+  args.integer("--repeats", repeats, 1, 100000, "timing repeats (default 21)");
+  args.integer("--pairs-per-bucket", per_bucket, 1, 10000, "pairs per overlap bucket (default 6)");
+  args.integer("--seed", seed_arg, 0, 2147483647, "seed of the pairs (default 7)");
+  args.choice("--feature", feature, {"orb", "akaze", "both"}, "feature detector (default both)");
+  args.flag("--verbose", verbose, "every pair on stderr");
+  args.text("--dump-dir", dump_dir, "DIR", "overlay PNGs of the failures (>= 30 % overlap)");
+  args.text("--pairs-cache", pairs_cache, "DIR", "save / load the generated pairs");
+  args.flag("--no-map-search", no_map_search, "the feature-only estimator");
+  args.text("--only", only_list, "I,J,...", "estimate only these pair numbers (debugging)");
+  args.real("--free-weight", ep.free_weight, 0., 1e6, "estimation.free_weight");
+  args.real("--conflict-weight", ep.conflict_weight, 0., 1e6, "estimation.conflict_weight");
+  args.real("--min-margin", ep.min_margin, 0., 1., "estimation.min_margin");
+  args.integer("--refine-candidates", ep.refine_candidates, 2, 100000,
+               "estimation.refine_candidates");
+  args.real("--sweep-step", ep.sweep_step_deg, 1e-3, 90., "estimation.sweep_step_deg [deg]");
+  args.integer("--bnb-candidates", ep.bnb_candidates, 0, 256, "estimation.bnb_candidates");
+  args.integer("--bnb-cell-factor", ep.bnb_cell_factor, 1, 8, "estimation.bnb_cell_factor");
+  args.real("--bnb-step", ep.bnb_step_deg, 1e-3, 90., "estimation.bnb_step_deg [deg]");
+  args.real("--distinct-m", ep.distinct_m, 0., 1e3, "estimation.distinct_m [m]");
+  args.real("--distinct-deg", ep.distinct_deg, 0., 180., "estimation.distinct_deg [deg]");
+  args.real("--scatter-weight", ep.scatter_weight, 0., 100., "estimation.scatter_weight");
+  args.real("--max-jackknife-deg", ep.max_jackknife_deg, 0., 180.,
+            "estimation.max_jackknife_deg [deg]");
+  if (const auto code = args.parseCommandLine(argc, argv)) return *code;
+  try {
+    std::stringstream ss(only_list);
+    for (std::string t; std::getline(ss, t, ',');)
+      only.push_back(static_cast<int>(cli::parseWhole("--only", t, 0, 1000000)));
+    ep.validate();
+  } catch (const std::exception& e) {
+    std::cerr << "map_merge_benchmark: " << e.what() << "\n" << args.usage();
     return 2;
   }
+  const auto seed = static_cast<unsigned>(seed_arg);
+  map_search = !no_map_search;
   cv::setNumThreads(1);
   try {
     const bool have_c = fileExists(maps_dir + "/map_c.yaml");

@@ -13,7 +13,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "cli.h"
+#include "start_cell.h"
+#include "tmrrt/cli/args.h"
 #include "tmrrt/map2d/map_io.h"
 #include "tmrrt/ompl_frontier/frontier_extraction.h"
 #include "tmrrt/ompl_frontier/partial_map.h"
@@ -24,37 +25,36 @@ namespace m2 = tmrrt::map2d;
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: frontier_demo --map FILE.yaml --out DIR [--seed N] [--iterations N] [--start x,y]\n"
-    "                     [--known-radius M] [--range M]\n";
-
 int run(int argc, char** argv) {
-  const auto args = of::cli::parse(argc, argv,
-                                   {{"map", true},
-                                    {"out", true},
-                                    {"seed", false},
-                                    {"iterations", false},
-                                    {"start", false},
-                                    {"known-radius", false},
-                                    {"range", false}});
-  if (args.count("help")) {
-    std::cout << kUsage;
-    return 0;
-  }
+  std::string map_file, out_dir, start_text;
+  std::uint64_t seed = 1;
+  std::size_t iterations = 20000;
+  double known_radius = 0., range = 0.;
+  tmrrt::cli::ArgParser args("frontier_demo",
+                             "the global RRT frontier detector on a partially explored map");
+  args.text("--map", map_file, "FILE.yaml", "map_server map");
+  args.text("--out", out_dir, "DIR", "where frontiers.png and explored.{yaml,pgm} go");
+  args.whole("--seed", seed, 0, 4294967295u, "seed (default 1)");
+  args.count("--iterations", iterations, 1, 100000000, "RRT iterations (default 20000)");
+  args.text("--start", start_text, "X,Y", "start [m] (default: the map's)");
+  args.real("--known-radius", known_radius, 0., 1e6, "explored radius around the start [m]");
+  args.real("--range", range, 1e-6, 1e6, "RRT steering step [m]");
+  args.require("--map");
+  args.require("--out");
+  if (const auto code = args.parseCommandLine(argc, argv)) return *code;
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  const auto seed = static_cast<std::uint_fast32_t>(of::cli::integer(args, "seed", 1, 0));
-  const auto iterations = static_cast<std::size_t>(of::cli::integer(args, "iterations", 20000, 1));
-  const m2::Map2D truth = m2::loadMap(args.at("map"));
+  const m2::Map2D truth = m2::loadMap(map_file);
   const m2::CellIndex start =
-      args.count("start") ? of::cli::cellOf(truth, args.at("start")) : of::defaultStart(truth);
-  const double radius = of::cli::number(args, "known-radius", of::defaultKnownRadius(truth));
+      args.given("--start") ? of::startCell(truth, start_text) : of::defaultStart(truth);
+  const double radius =
+      args.given("--known-radius") ? known_radius : of::defaultKnownRadius(truth);
   auto explored = std::make_shared<const m2::Map2D>(of::partiallyExplored(truth, start, radius));
 
   of::RRTFrontier detector(explored);
-  detector.setRange(of::cli::number(args, "range", detector.getRange()));
+  if (args.given("--range")) detector.setRange(range);
   detector.setLocal(false);
   detector.setMaxFrontiers(0);
-  detector.setSeed(seed);
+  detector.setSeed(static_cast<std::uint_fast32_t>(seed));
   const Eigen::Vector2d start_w = explored->cellToWorld(start);
   detector.setRobotPose(start_w);
   const auto t0 = std::chrono::steady_clock::now();
@@ -90,13 +90,13 @@ int run(int argc, char** argv) {
     cv::circle(img, px(f), std::max(2, scale), cv::Scalar(0, 0, 230), -1);
   cv::drawMarker(img, px(start_w), cv::Scalar(200, 0, 200), cv::MARKER_STAR, 8 + 4 * scale, 2);
 
-  const std::filesystem::path out(args.at("out"));
+  const std::filesystem::path out(out_dir);
   std::filesystem::create_directories(out);
   const std::string png = (out / "frontiers.png").string();
   if (!cv::imwrite(png, img)) throw std::runtime_error("cannot write '" + png + "'");
   m2::saveMap(*explored, (out / "explored").string());
 
-  std::cout << "map            " << args.at("map") << " (" << w << " x " << h << " cells, "
+  std::cout << "map            " << map_file << " (" << w << " x " << h << " cells, "
             << explored->resolution() << " m)\n"
             << "explored       start (" << start_w.x() << ", " << start_w.y() << ") m, radius "
             << radius << " m: " << explored->count(m2::Cell::Free) << " free, "
@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const std::exception& e) {
-    std::cerr << "frontier_demo: " << e.what() << "\n" << kUsage;
+    std::cerr << "frontier_demo: " << e.what() << "\n";
     return 1;
   }
 }

@@ -23,7 +23,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "cli.h"
+#include "start_cell.h"
+#include "tmrrt/cli/args.h"
 #include "tmrrt/map2d/map_io.h"
 #include "tmrrt/ompl_frontier/frontier_extraction.h"
 #include "tmrrt/ompl_frontier/frontier_goal.h"
@@ -39,10 +40,6 @@ namespace m2 = tmrrt::map2d;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-constexpr const char* kUsage =
-    "usage: ompl_frontier_benchmark --map FILE.yaml --time SECONDS --runs N --out FILE.log\n"
-    "         [--seed N] [--start x,y] [--known-radius M] [--range M] [--goal-radius M]\n";
 
 constexpr double kCheckpoints[] = {0.010, 0.050, 0.100};  // [s]
 
@@ -114,36 +111,35 @@ std::string fixed(double v, int digits) {
 }
 
 int run(int argc, char** argv) {
-  const auto args = of::cli::parse(argc, argv,
-                                   {{"map", true},
-                                    {"time", true},
-                                    {"runs", true},
-                                    {"out", true},
-                                    {"seed", false},
-                                    {"start", false},
-                                    {"known-radius", false},
-                                    {"range", false},
-                                    {"goal-radius", false}});
-  if (args.count("help")) {
-    std::cout << kUsage;
-    return 0;
-  }
-  const auto seed = static_cast<std::uint_fast32_t>(of::cli::integer(args, "seed", 1, 1));
+  std::string map_file, out, start_text;
+  double time = 1., known_radius = 0., range = 1.0, goal_radius_arg = 0.;
+  std::size_t runs_arg = 1;
+  std::uint64_t seed_arg = 1;
+  tmrrt::cli::ArgParser args("ompl_frontier_benchmark",
+                             "the RRT frontier detector and OMPL's planners on a partial map");
+  args.text("--map", map_file, "FILE.yaml", "map_server map");
+  args.real("--time", time, 1e-3, 1e5, "planning time per run [s]");
+  args.count("--runs", runs_arg, 1, 100000, "runs per planner");
+  args.text("--out", out, "FILE.log", "ompl::tools::Benchmark log");
+  args.whole("--seed", seed_arg, 1, 4294967295u, "seed (default 1)");
+  args.text("--start", start_text, "X,Y", "start [m] (default: the map's)");
+  args.real("--known-radius", known_radius, 0., 1e6, "explored radius around the start [m]");
+  args.real("--range", range, 1e-6, 1e6, "RRT steering step [m] (default 1)");
+  args.real("--goal-radius", goal_radius_arg, 1e-6, 1e6, "frontier goal radius [m]");
+  for (const char* required : {"--map", "--time", "--runs", "--out"}) args.require(required);
+  if (const auto code = args.parseCommandLine(argc, argv)) return *code;
+  const auto seed = static_cast<std::uint_fast32_t>(seed_arg);
   ompl::RNG::setSeed(seed);  // before any planner, goal or sampler exists
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  const double time = of::cli::number(args, "time", 1.);
-  if (!(time > 0.)) throw std::invalid_argument("option '--time' must be > 0");
-  const auto runs = static_cast<unsigned>(of::cli::integer(args, "runs", 1, 1));
-  const std::string map_file = args.at("map");
+  const auto runs = static_cast<unsigned>(runs_arg);
   const m2::Map2D truth = m2::loadMap(map_file);
   const m2::CellIndex start_cell =
-      args.count("start") ? of::cli::cellOf(truth, args.at("start")) : of::defaultStart(truth);
-  const double known_radius = of::cli::number(args, "known-radius", of::defaultKnownRadius(truth));
+      args.given("--start") ? of::startCell(truth, start_text) : of::defaultStart(truth);
+  if (!args.given("--known-radius")) known_radius = of::defaultKnownRadius(truth);
   auto map =
       std::make_shared<const m2::Map2D>(of::partiallyExplored(truth, start_cell, known_radius));
   const double res = map->resolution();
-  const double range = of::cli::number(args, "range", 1.0);
-  const double goal_radius = of::cli::number(args, "goal-radius", 2. * res);
+  const double goal_radius = args.given("--goal-radius") ? goal_radius_arg : 2. * res;
   const Eigen::Vector2d start = map->cellToWorld(start_cell);
   const auto clusters = of::extractFrontiers(*map, 1);
   const double recall_radius = 2. * res;
@@ -238,7 +234,6 @@ int run(int argc, char** argv) {
   });
   ompl::tools::Benchmark::Request req(time, 4096., runs, 0.01, false, false, false);
   bench.benchmark(req);
-  const std::string out = args.at("out");
   if (!std::filesystem::path(out).parent_path().empty())
     std::filesystem::create_directories(std::filesystem::path(out).parent_path());
   if (!bench.saveResultsToFile(out.c_str())) throw std::runtime_error("cannot write '" + out + "'");
@@ -317,7 +312,7 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const std::exception& e) {
-    std::cerr << "ompl_frontier_benchmark: " << e.what() << "\n" << kUsage;
+    std::cerr << "ompl_frontier_benchmark: " << e.what() << "\n";
     return 1;
   }
 }

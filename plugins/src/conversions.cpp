@@ -47,6 +47,10 @@ map2d::Map2D fromMsg(const nav_msgs::OccupancyGrid& msg, const std::string& sour
   const double res = info.resolution;
   if (!std::isfinite(res) || res <= 0.)
     throw InputError(source, "info.resolution", "must be finite and > 0 (got " + num(res) + ")");
+  if (res < options.min_resolution || res > options.max_resolution)
+    throw InputError(source, "info.resolution",
+                     "is " + num(res) + " m/cell, outside the accepted [" +
+                         num(options.min_resolution) + ", " + num(options.max_resolution) + "]");
   if (info.width > static_cast<std::uint32_t>(map2d::kMaxGridSide))
     throw InputError(
         source, "info.width",
@@ -55,12 +59,21 @@ map2d::Map2D fromMsg(const nav_msgs::OccupancyGrid& msg, const std::string& sour
     throw InputError(
         source, "info.height",
         std::to_string(info.height) + " exceeds " + std::to_string(map2d::kMaxGridSide) + " cells");
+  if (info.width == 0 || info.height == 0)
+    throw InputError(source, "info.width/info.height",
+                     "is " + std::to_string(info.width) + " x " + std::to_string(info.height) +
+                         ": an empty grid");
   const std::uint64_t cells = std::uint64_t{info.width} * info.height;
   if (cells > options.max_cells)
     throw InputError(source, "info.width*info.height",
                      std::to_string(info.width) + " x " + std::to_string(info.height) + " = " +
                          std::to_string(cells) + " cells exceeds the limit of " +
                          std::to_string(options.max_cells));
+  const double extent = std::max(info.width, info.height) * res;
+  if (extent > options.max_extent_m)
+    throw InputError(source, "info.width/info.height",
+                     "maps " + num(extent) + " m, more than the " + num(options.max_extent_m) +
+                         " m the merged map can hold");
   if (msg.data.size() != cells)
     throw InputError(source, "data",
                      "has " + std::to_string(msg.data.size()) +

@@ -1,10 +1,14 @@
 #include "tmrrt/sim/config.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
+#include <sstream>
 #include <stdexcept>
+
+#include "tmrrt/cli/yaml_keys.h"
 
 namespace tmrrt::sim {
 namespace {
@@ -220,9 +224,20 @@ SimConfig parseConfig(const YAML::Node& node) {
 }
 
 SimConfig loadConfig(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw std::invalid_argument("sim config " + path + ": " +
+                                (std::filesystem::exists(path, ec) ? "not a regular file"
+                                                                   : "no such file"));
   YAML::Node node;
   try {
     node = YAML::LoadFile(path);
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (const auto twice = cli::findDuplicateKey(text.str()))
+      throw std::invalid_argument("sim config " + path + ": parameter '" + twice->key + "' " +
+                                  cli::describe(*twice));
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument("sim config " + path + ": cannot read: " + e.what());
   }

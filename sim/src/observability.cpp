@@ -1,13 +1,20 @@
 #include "tmrrt/sim/observability.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <queue>
+#include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include <opencv2/imgproc.hpp>
 
@@ -105,6 +112,264 @@ void openObservable(Observability& o, int w, int h, int iterations) {
     }
 }
 
+/// Progress of a long computation on stderr: nothing for the first 2 s, then a line at most every
+/// 5 s ("observable area of 'x' (5000 x 5000 cells): views 37 % after 12 s").
+class ProgressLine {
+ public:
+  ProgressLine(const World& world)
+      : prefix_("observable area of '" + world.name() + "' (" + std::to_string(world.width()) +
+                " x " + std::to_string(world.height()) + " cells): "),
+        start_(std::chrono::steady_clock::now()),
+        last_(start_) {}
+  void report(const char* phase, double fraction) {
+    const auto now = std::chrono::steady_clock::now();
+    const double total = std::chrono::duration<double>(now - start_).count();
+    if (total < 2. || std::chrono::duration<double>(now - last_).count() < 5.) return;
+    last_ = now;
+    std::fprintf(stderr, "%s%s %.0f %% after %.0f s\n", prefix_.c_str(), phase, 100. * fraction,
+                 total);
+  }
+
+ private:
+  std::string prefix_;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+/// Refuse a map whose precomputation would not fit into the memory available, before
+/// allocating: about kBytesPerCell per world cell (distances, flags, stamps, the result grids).
+void checkMemory(const World& world) {
+  constexpr double kBytesPerCell = 32.;
+  const double cells = static_cast<double>(world.width()) * world.height();
+  const double needed = cells * kBytesPerCell;
+  const long pages = sysconf(_SC_AVPHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || page <= 0) return;
+  const double available = static_cast<double>(pages) * static_cast<double>(page);
+  if (needed > available) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "observability: map '%s' has %d x %d cells; its explorable-area precomputation "
+                  "needs about %.1f GB, more than the %.1f GB of memory available",
+                  world.name().c_str(), world.width(), world.height(), needed / 1e9,
+                  available / 1e9);
+    throw std::invalid_argument(buf);
+  }
+}
+
+/// \brief The LiDAR's rays from a cell centre (every beam at every yaw offset), merged into a tree
+/// of their common prefixes: one node per distinct run of cells from the origin. Casting every
+/// ray of a pose is a walk over the tree that skips the subtree behind each obstacle, so a cell
+/// shared by many rays is tested once. A ray from a cell centre crosses the same cells, relative
+/// to its origin, from every cell (traverseGrid's arithmetic from x + 0.5 does not depend on x).
+class RayTree {
+ public:
+  /// The tree for `lidar` on a grid of `resolution` [m/cell] and `width` cells a row.
+  RayTree(const LidarParams& lidar, double resolution, int width) {
+    const int rays = lidar.beams * observabilityYawOffsets(lidar, resolution);
+    const double max_t = lidar.range_max / resolution;
+    min_t_ = lidar.range_min / resolution;
+    nodes_.push_back({0, 0, -1, 0., false, {}});
+    for (int k = 0; k < rays; ++k) {
+      int at = -1;
+      traverseGrid(0.5, 0.5, std::cos(2. * M_PI * k / rays), std::sin(2. * M_PI * k / rays), max_t,
+                   [&](int ix, int iy, double t) {
+                     at = at < 0 ? 0 : child(at, ix, iy);
+                     nodes_[static_cast<std::size_t>(at)].t_max =
+                         std::max(nodes_[static_cast<std::size_t>(at)].t_max, t);
+                     return true;
+                   });
+      nodes_[static_cast<std::size_t>(at)].ends = true;
+    }
+    flatten();
+    offset_.resize(dx_.size());
+    for (std::size_t i = 0; i < dx_.size(); ++i) offset_[i] = dy_[i] * width + dx_[i];
+  }
+
+  /// Half the side of the square around the origin that holds every cell of the tree [cells].
+  int reach() const { return reach_; }
+  /// Largest distance from the origin's centre to a cell centre of the tree [cells].
+  double radius() const { return radius_; }
+
+  /// The cells pose `cell` marks free, each once, as computeObservability's definition says:
+  /// a ray marks the cells before the first blocked one, and nothing when that one is closer than
+  /// range_min. `stamp` (one entry per world cell) and `call` deduplicate.
+  void view(const World& world, int cell, std::vector<int>& out, std::vector<int>& stamp, int call) {
+    out.clear();
+    const int w = world.width(), h = world.height();
+    const int cx = cell % w, cy = cell / w;
+    const bool inside = cx - reach_ >= 0 && cy - reach_ >= 0 && cx + reach_ < w && cy + reach_ < h;
+    const std::uint8_t* blocked = world.blockedGrid();
+    auto isBlocked = [&](std::size_t i) {
+      if (inside) return blocked[static_cast<std::size_t>(cell + offset_[i])] != 0;
+      return world.blocked(cx + dx_[i], cy + dy_[i]);
+    };
+    if (valid_.size() != parent_.size()) valid_.assign(parent_.size(), 0);
+    opened_.clear();
+    for (std::size_t i = 0; i < parent_.size();) {
+      if (isBlocked(i)) {
+        if (t_max_[i] >= min_t_) markValid(parent_[i]);
+        i = static_cast<std::size_t>(end_[i]);
+        continue;
+      }
+      opened_.push_back(static_cast<int>(i));
+      if (t_max_[i] >= min_t_ || ends_[i]) markValid(static_cast<int>(i));
+      ++i;
+    }
+    for (int i : opened_) {
+      auto& valid = valid_[static_cast<std::size_t>(i)];
+      if (!valid) continue;
+      valid = 0;
+      const int c = cell + offset_[static_cast<std::size_t>(i)];
+      if (stamp[static_cast<std::size_t>(c)] == call) continue;
+      stamp[static_cast<std::size_t>(c)] = call;
+      out.push_back(c);
+    }
+  }
+
+  /// The distinct (dx, dy) of the tree: the view of a pose with no blocked cell within reach().
+  std::vector<std::pair<int, int>> cells() const {
+    std::vector<std::pair<int, int>> out;
+    for (std::size_t i = 0; i < dx_.size(); ++i) out.emplace_back(dx_[i], dy_[i]);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+ private:
+  struct Node {
+    int dx, dy, parent;
+    double t_max;  ///< largest entry parameter of a ray into the cell [cells]
+    bool ends;     ///< some ray reaches its full range in this cell
+    std::vector<int> children;
+  };
+
+  int child(int at, int dx, int dy) {
+    for (int c : nodes_[static_cast<std::size_t>(at)].children)
+      if (nodes_[static_cast<std::size_t>(c)].dx == dx && nodes_[static_cast<std::size_t>(c)].dy == dy)
+        return c;
+    nodes_.push_back({dx, dy, at, 0., false, {}});
+    const int c = static_cast<int>(nodes_.size()) - 1;
+    nodes_[static_cast<std::size_t>(at)].children.push_back(c);
+    return c;
+  }
+
+  /// Pre-order arrays: a subtree is the run [i, end_[i]).
+  void flatten() {
+    std::vector<int> order, stack{0};
+    while (!stack.empty()) {
+      const int n = stack.back();
+      stack.pop_back();
+      order.push_back(n);
+      const auto& ch = nodes_[static_cast<std::size_t>(n)].children;
+      for (auto it = ch.rbegin(); it != ch.rend(); ++it) stack.push_back(*it);
+    }
+    std::vector<int> index(nodes_.size());
+    for (std::size_t i = 0; i < order.size(); ++i) index[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
+    const std::size_t n = order.size();
+    dx_.resize(n), dy_.resize(n), parent_.resize(n), end_.resize(n), t_max_.resize(n), ends_.resize(n);
+    for (std::size_t i = n; i-- > 0;) {
+      const Node& node = nodes_[static_cast<std::size_t>(order[i])];
+      dx_[i] = node.dx;
+      dy_[i] = node.dy;
+      parent_[i] = node.parent < 0 ? -1 : index[static_cast<std::size_t>(node.parent)];
+      t_max_[i] = node.t_max;
+      ends_[i] = node.ends;
+      int e = static_cast<int>(i) + 1;
+      for (int c : node.children) e = std::max(e, end_[static_cast<std::size_t>(index[static_cast<std::size_t>(c)])]);
+      end_[i] = e;
+      reach_ = std::max({reach_, std::abs(node.dx), std::abs(node.dy)});
+      radius_ = std::max(radius_, std::hypot(node.dx, node.dy));
+    }
+    nodes_.clear();
+  }
+
+  void markValid(int i) {
+    while (i >= 0 && !valid_[static_cast<std::size_t>(i)]) {
+      valid_[static_cast<std::size_t>(i)] = 1;
+      i = parent_[static_cast<std::size_t>(i)];
+    }
+  }
+
+  std::vector<Node> nodes_;
+  std::vector<int> dx_, dy_, parent_, end_, offset_;
+  std::vector<double> t_max_;
+  std::vector<char> ends_;
+  std::vector<std::uint8_t> valid_;  ///< per node, during view(); all 0 between calls
+  std::vector<int> opened_;          ///< the nodes view() found free
+  double min_t_{0.}, radius_{0.};
+  int reach_{0};
+};
+
+/// \brief A run of cells dx in [a, b] on row dy of a view template (offsets from the pose).
+struct Run {
+  int dy, a, b;
+};
+
+/// The rows of a set of (dx, dy) offsets as runs of consecutive dx.
+std::vector<Run> rowRuns(std::vector<std::pair<int, int>> cells) {
+  std::sort(cells.begin(), cells.end(),
+            [](const auto& p, const auto& q) { return std::tie(p.second, p.first) < std::tie(q.second, q.first); });
+  std::vector<Run> runs;
+  for (const auto& [dx, dy] : cells) {
+    if (!runs.empty() && runs.back().dy == dy && runs.back().b + 1 == dx) ++runs.back().b;
+    else runs.push_back({dy, dx, dx});
+  }
+  return runs;
+}
+
+/// The template cells that stay in view when the pose moves by each of `shifts` (its lattice
+/// neighbours see them too).
+std::vector<std::pair<int, int>> robustPart(const std::vector<std::pair<int, int>>& cells,
+                                            const std::vector<std::pair<int, int>>& shifts) {
+  std::set<std::pair<int, int>> all(cells.begin(), cells.end());
+  std::vector<std::pair<int, int>> out;
+  for (const auto& c : cells) {
+    bool everywhere = true;
+    for (const auto& [sx, sy] : shifts) everywhere = everywhere && all.count({c.first - sx, c.second - sy});
+    if (everywhere) out.push_back(c);
+  }
+  return out;
+}
+
+int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+/// \brief The poses of one lattice row whose view is a whole template: value per lattice column
+/// (+infinity where the pose is not one of them), and prefix counts of them.
+struct TemplateRow {
+  std::vector<float> value;
+  std::vector<int> count;  ///< count[g] = such poses in columns [0, g)
+  int first{-1}, last{-1};  ///< their column range
+};
+
+/// For every cell c of world row `cy`: out[c] = min(out[c], value of a pose of `row` (lattice
+/// spacing s) with c - pose in [a, b] on this row offset), by a sliding-window minimum.
+void spreadMinimum(const TemplateRow& row, int s, int a, int b, int w, float* out) {
+  const int lw = static_cast<int>(row.value.size());
+  const int x0 = std::max(0, row.first * s + a), x1 = std::min(w - 1, row.last * s + b);
+  std::vector<int> window(static_cast<std::size_t>(lw));  // deque of columns, increasing values
+  int head = 0, tail = 0, next = 0;
+  for (int cx = x0; cx <= x1; ++cx) {
+    const int hi = std::min(lw - 1, floorDiv(cx - a, s)), lo = -floorDiv(b - cx, s);
+    for (; next <= hi; ++next) {
+      const float v = row.value[static_cast<std::size_t>(next)];
+      if (!std::isfinite(v)) continue;
+      while (tail > head && row.value[static_cast<std::size_t>(window[static_cast<std::size_t>(tail - 1)])] >= v) --tail;
+      window[static_cast<std::size_t>(tail++)] = next;
+    }
+    while (tail > head && window[static_cast<std::size_t>(head)] < lo) ++head;
+    if (tail > head) out[cx] = std::min(out[cx], row.value[static_cast<std::size_t>(window[static_cast<std::size_t>(head)])]);
+  }
+}
+
+/// For every cell c of world row `cy`: out[c] = 1 if a pose of `row` has c - pose in [a, b].
+void spreadAny(const TemplateRow& row, int s, int a, int b, int w, std::uint8_t* out) {
+  const int lw = static_cast<int>(row.value.size());
+  const int x0 = std::max(0, row.first * s + a), x1 = std::min(w - 1, row.last * s + b);
+  for (int cx = x0; cx <= x1; ++cx) {
+    const int hi = std::min(lw - 1, floorDiv(cx - a, s)), lo = std::max(0, -floorDiv(b - cx, s));
+    if (hi >= lo && row.count[static_cast<std::size_t>(hi + 1)] > row.count[static_cast<std::size_t>(lo)]) out[cx] = 1;
+  }
+}
+
 }  // namespace
 
 int observabilityYawOffsets(const LidarParams& lidar, double resolution) {
@@ -140,7 +405,6 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
     if (!std::isfinite(v) || v < 0.) throw std::invalid_argument(std::string("observability: ") + key + " must be finite and >= 0");
   const double radius = opt.robot_radius, reach_margin = opt.reach_margin, stride = opt.stride;
   const std::string& cache_dir = opt.cache_dir;
-  const double range = lidar.range_max;
   const int w = world.width(), h = world.height();
   const auto n = static_cast<std::size_t>(w) * h;
   const double res = world.resolution();
@@ -164,85 +428,61 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
       return o;
     }
   }
-  // Reachable poses: Dijkstra (octile) over collision-free cells from all starts.
-  std::vector<float> dist(n, std::numeric_limits<float>::infinity());
-  std::vector<std::int8_t> ok(n, -1);  // -1 not tested, 0 collides, 1 free
-  auto free_pose = [&](int i) {
-    auto& v = ok[static_cast<std::size_t>(i)];
-    if (v < 0) {
-      const auto c = world.truth().cellToWorld(i % w, i / w);
-      v = !world.blocked(i % w, i / w) && !world.discCollides(c.x(), c.y(), radius + reach_margin);
-    }
-    return v == 1;
-  };
-  using QE = std::pair<float, int>;
-  std::priority_queue<QE, std::vector<QE>, std::greater<QE>> q;
-  for (int s : start_cells) {
-    dist[static_cast<std::size_t>(s)] = 0.f;
-    q.push({0.f, s});
-  }
-  std::vector<int> reachable;
-  while (!q.empty()) {
-    const auto [d, i] = q.top();
-    q.pop();
-    if (d > dist[static_cast<std::size_t>(i)]) continue;
-    reachable.push_back(i);
-    const int cx = i % w, cy = i / w;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (!dx && !dy) continue;
-        const int nx = cx + dx, ny = cy + dy;
-        if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-        const int ni = ny * w + nx;
-        if (!free_pose(ni)) continue;
-        const float nd = d + static_cast<float>(res * ((dx && dy) ? std::sqrt(2.) : 1.));
-        if (nd < dist[static_cast<std::size_t>(ni)]) {
-          dist[static_cast<std::size_t>(ni)] = nd;
-          q.push({nd, ni});
-        }
-      }
-  }
-  // Visibility from sampled poses: the LiDAR's beams at `offsets` yaw offsets each.
+  checkMemory(world);
+  ProgressLine progress(world);
   const int s = std::max(1, static_cast<int>(std::lround(stride / res)));
-  const int rays = lidar.beams * observabilityYawOffsets(lidar, res);
-  const double min_t = lidar.range_min / res;
-  std::vector<double> ca(static_cast<std::size_t>(rays)), sa(static_cast<std::size_t>(rays));
-  for (int k = 0; k < rays; ++k) {
-    ca[static_cast<std::size_t>(k)] = std::cos(2. * M_PI * k / rays);
-    sa[static_cast<std::size_t>(k)] = std::sin(2. * M_PI * k / rays);
+  const int lw = (w + s - 1) / s, lh = (h + s - 1) / s;
+  // Reachable poses: Dijkstra (octile) over collision-free cells from all starts; the lattice
+  // (every s-th cell in x and y) keeps the reachable ones.
+  std::vector<float> dist(n, std::numeric_limits<float>::infinity());
+  std::vector<std::uint8_t> on_lattice(static_cast<std::size_t>(lw) * lh, 0);
+  {
+    std::vector<std::int8_t> ok(n, -1);  // -1 not tested, 0 collides, 1 free
+    auto free_pose = [&](int i) {
+      auto& v = ok[static_cast<std::size_t>(i)];
+      if (v < 0) {
+        const auto c = world.truth().cellToWorld(i % w, i / w);
+        v = !world.blocked(i % w, i / w) && !world.discCollides(c.x(), c.y(), radius + reach_margin);
+      }
+      return v == 1;
+    };
+    using QE = std::pair<float, int>;
+    std::priority_queue<QE, std::vector<QE>, std::greater<QE>> q;
+    for (int st : start_cells) {
+      dist[static_cast<std::size_t>(st)] = 0.f;
+      q.push({0.f, st});
+    }
+    std::size_t settled = 0;
+    while (!q.empty()) {
+      const auto [d, i] = q.top();
+      q.pop();
+      if (d > dist[static_cast<std::size_t>(i)]) continue;
+      if (++settled % 65536 == 0) progress.report("reachable poses", static_cast<double>(settled) / n);
+      const int cx = i % w, cy = i / w;
+      if (cx % s == 0 && cy % s == 0) on_lattice[static_cast<std::size_t>(cy / s) * lw + cx / s] = 1;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (!dx && !dy) continue;
+          const int nx = cx + dx, ny = cy + dy;
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          const int ni = ny * w + nx;
+          if (!free_pose(ni)) continue;
+          const float nd = d + static_cast<float>(res * ((dx && dy) ? std::sqrt(2.) : 1.));
+          if (nd < dist[static_cast<std::size_t>(ni)]) {
+            dist[static_cast<std::size_t>(ni)] = nd;
+            q.push({nd, ni});
+          }
+        }
+    }
   }
+  // Visibility from sampled poses: the LiDAR's beams at several yaw offsets each (RayTree).
+  RayTree tree(lidar, res, w);
   o.observable.assign(n, 0);
   o.seen.assign(n, 0);
   o.reach_distance.assign(n, std::numeric_limits<float>::infinity());
-  const double max_t = range / res;
-  // The cells pose `cell` marks free, each once (stamp: one number per call).
-  std::vector<int> stamp(n, -1), ray;
+  std::vector<int> stamp(n, -1);
   int calls = 0;
-  auto view = [&](int cell, std::vector<int>& out) {
-    out.clear();
-    const int call = calls++;
-    const int cx = cell % w, cy = cell / w;
-    for (int k = 0; k < rays; ++k) {
-      // The cells before the beam's obstacle cell; a return closer than range_min marks nothing.
-      ray.clear();
-      double end_t = max_t;
-      traverseGrid(cx + 0.5, cy + 0.5, ca[static_cast<std::size_t>(k)], sa[static_cast<std::size_t>(k)], max_t,
-                   [&](int ix, int iy, double t) {
-                     if (world.blocked(ix, iy)) {
-                       end_t = t;
-                       return false;
-                     }
-                     ray.push_back(iy * w + ix);
-                     return true;
-                   });
-      if (end_t < min_t) continue;
-      for (int c : ray)
-        if (stamp[static_cast<std::size_t>(c)] != call) {
-          stamp[static_cast<std::size_t>(c)] = call;
-          out.push_back(c);
-        }
-    }
-  };
+  auto view = [&](int cell, std::vector<int>& out) { tree.view(world, cell, out, stamp, calls++); };
   auto mark = [&](const std::vector<int>& cells, float d0, bool observable) {
     for (int c : cells) {
       const auto cu = static_cast<std::size_t>(c);
@@ -258,35 +498,59 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
     view(st, cells);
     mark(cells, 0.f, true);
   }
-  // The pose lattice (every s-th cell in x and y, reachable). With robust_views, a cell is
-  // observable from lattice pose P only if P's reachable 4-neighbours on the lattice (one stride
-  // away) see it too; the views are computed row by row, three lattice rows kept.
-  const int lw = (w + s - 1) / s, lh = (h + s - 1) / s;
-  std::vector<std::uint8_t> on_lattice(static_cast<std::size_t>(lw) * lh, 0);
-  for (int i : reachable)
-    if ((i % w) % s == 0 && (i / w) % s == 0)
-      on_lattice[static_cast<std::size_t>((i / w) / s) * lw + (i % w) / s] = 1;
+  // The pose lattice. With robust_views, a cell is observable from lattice pose P only if P's
+  // reachable 4-neighbours on the lattice (one stride away) see it too.
   auto lattice = [&](int gx, int gy) {
     return gx >= 0 && gy >= 0 && gx < lw && gy < lh && on_lattice[static_cast<std::size_t>(gy) * lw + gx];
   };
   auto cellOf = [&](int gx, int gy) { return gy * s * w + gx * s; };
+  // Open poses see the tree's whole template (no blocked cell within its reach, inside the map);
+  // "template poses" are open and so are the lattice neighbours the robust test asks about. Their
+  // views are not cast: the template, shifted to each of them, is spread over the map row by row.
+  const int reach = tree.reach();
+  const float clear = static_cast<float>((tree.radius() + 0.5) * res);
+  auto open = [&](int gx, int gy) {
+    const int x = gx * s, y = gy * s;
+    return lattice(gx, gy) && x - reach >= 0 && y - reach >= 0 && x + reach < w && y + reach < h &&
+           world.clearance(x, y) > clear;
+  };
+  const std::pair<int, int> nbr_steps[4] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+  std::vector<std::uint8_t> templated(static_cast<std::size_t>(lw) * lh, 0);
+  if (!opt.exhaustive)
+    for (int gy = 0; gy < lh; ++gy)
+      for (int gx = 0; gx < lw; ++gx) {
+        bool t = open(gx, gy);
+        for (const auto& [sx, sy] : nbr_steps) t = t && (!opt.robust_views || open(gx + sx, gy + sy));
+        templated[static_cast<std::size_t>(gy) * lw + gx] = t;
+      }
+  auto isTemplated = [&](int gx, int gy) { return lattice(gx, gy) && templated[static_cast<std::size_t>(gy) * lw + gx]; };
+  // A pose's view is cast when the pose is not templated or a neighbour that is not needs it.
+  auto needsView = [&](int gx, int gy) {
+    if (!lattice(gx, gy)) return false;
+    if (!isTemplated(gx, gy)) return true;
+    if (!opt.robust_views) return false;
+    for (const auto& [sx, sy] : nbr_steps)
+      if (lattice(gx + sx, gy + sy) && !isTemplated(gx + sx, gy + sy)) return true;
+    return false;
+  };
   std::vector<std::vector<int>> rows[3];  // lattice rows gy - 1, gy, gy + 1 (index (gy + 3 + k) % 3)
   auto computeRow = [&](int gy) {
     auto& row = rows[(gy + 3) % 3];
     row.assign(static_cast<std::size_t>(lw), {});
     if (gy < 0 || gy >= lh) return;
     for (int gx = 0; gx < lw; ++gx)
-      if (lattice(gx, gy)) view(cellOf(gx, gy), row[static_cast<std::size_t>(gx)]);
+      if (needsView(gx, gy)) view(cellOf(gx, gy), row[static_cast<std::size_t>(gx)]);
   };
   std::vector<std::uint8_t> count(n, 0);
   std::vector<int> count_stamp(n, -1);
   computeRow(-1);
   computeRow(0);
   for (int gy = 0; gy < lh; ++gy) {
+    progress.report("views", static_cast<double>(gy) / lh);
     computeRow(gy + 1);
     const auto& here = rows[(gy + 3) % 3];
     for (int gx = 0; gx < lw; ++gx) {
-      if (!lattice(gx, gy)) continue;
+      if (!lattice(gx, gy) || isTemplated(gx, gy)) continue;
       const int pc = cellOf(gx, gy);
       const auto& mine = here[static_cast<std::size_t>(gx)];
       const float d0 = dist[static_cast<std::size_t>(pc)];
@@ -294,9 +558,9 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
         mark(mine, d0, true);
         continue;
       }
-      const std::pair<int, int> nbr[4] = {{gx - 1, gy}, {gx + 1, gy}, {gx, gy - 1}, {gx, gy + 1}};
       std::uint8_t needed = 0;
-      for (const auto& [nx, ny] : nbr) {
+      for (const auto& [sx, sy] : nbr_steps) {
+        const int nx = gx + sx, ny = gy + sy;
         if (!lattice(nx, ny)) continue;
         ++needed;
         for (int c : rows[(ny + 3) % 3][static_cast<std::size_t>(nx)]) {
@@ -320,6 +584,40 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
       }
     }
   }
+  // The templated poses: each sees the template (seen) and its robust part (observable, reached
+  // at the pose's distance).
+  const std::vector<std::pair<int, int>> whole = tree.cells();
+  std::vector<std::pair<int, int>> shifts;
+  if (opt.robust_views)
+    for (const auto& [sx, sy] : nbr_steps) shifts.emplace_back(sx * s, sy * s);
+  const std::vector<Run> seen_runs = rowRuns(whole), observable_runs = rowRuns(robustPart(whole, shifts));
+  TemplateRow row;
+  for (int gy = 0; gy < lh && !opt.exhaustive; ++gy) {
+    progress.report("open-area views", static_cast<double>(gy) / lh);
+    row.value.assign(static_cast<std::size_t>(lw), std::numeric_limits<float>::infinity());
+    row.count.assign(static_cast<std::size_t>(lw) + 1, 0);
+    row.first = row.last = -1;
+    for (int gx = 0; gx < lw; ++gx) {
+      const bool t = isTemplated(gx, gy);
+      if (t) {
+        row.value[static_cast<std::size_t>(gx)] = dist[static_cast<std::size_t>(cellOf(gx, gy))];
+        if (row.first < 0) row.first = gx;
+        row.last = gx;
+      }
+      row.count[static_cast<std::size_t>(gx) + 1] = row.count[static_cast<std::size_t>(gx)] + t;
+    }
+    if (row.first < 0) continue;
+    for (const Run& r : seen_runs) {
+      const int cy = gy * s + r.dy;  // inside the map: templated poses are `reach` from its edges
+      spreadAny(row, s, r.a, r.b, w, o.seen.data() + static_cast<std::size_t>(cy) * w);
+    }
+    for (const Run& r : observable_runs) {
+      const int cy = gy * s + r.dy;
+      spreadMinimum(row, s, r.a, r.b, w, o.reach_distance.data() + static_cast<std::size_t>(cy) * w);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::isfinite(o.reach_distance[i])) o.observable[i] = 1;
   openObservable(o, w, h, static_cast<int>(std::lround(opt.opening / res)));
   if (!cache_file.empty()) writeCache(cache_file, o);
   finalise(o);

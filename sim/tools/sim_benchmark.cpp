@@ -1,8 +1,10 @@
 // sim_benchmark: simulated seconds per wall second of whole exploration episodes driven by the
 // nearest-frontier picker. Prints one JSON object keyed by scenario ("3_map_b", "10_willow_full").
-// Usage: sim_benchmark [scenario ...]   (default: all); env TMRRT_SIM_SEED overrides the seed.
+// Usage: sim_benchmark [--seed S] [scenario ...]   (default: all); env TMRRT_SIM_SEED also sets
+// the seed.
 // "speedup" is simulated s per wall s of the episode (setup excluded); "cpu_speedup" divides by the
 // episode's CPU time instead, which on a shared machine does not count waiting for a core.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +12,8 @@
 #include <iostream>
 #include <string>
 #include <vector>
+
+#include "tmrrt/cli/args.h"
 
 #include "tmrrt/sim/scenario.h"
 
@@ -25,9 +29,27 @@ int main(int argc, char** argv) {
   std::vector<Case> cases = {{"3_map_a", "map_a", 3},       {"3_map_b", "map_b", 3},
                              {"3_map_c", "map_c", 3},       {"1_turtlebot3_world", "turtlebot3_world", 1},
                              {"10_willow_full", "willow-full", 10}};
-  std::vector<std::string> wanted(argv + 1, argv + argc);
-  const char* seed_env = std::getenv("TMRRT_SIM_SEED");
-  const std::uint64_t seed = seed_env ? std::strtoull(seed_env, nullptr, 10) : 1;
+  std::vector<std::string> wanted;
+  std::uint64_t seed = 1;
+  std::string names;
+  for (const auto& c : cases) names += (names.empty() ? "" : ", ") + c.key;
+  tmrrt::cli::ArgParser args("sim_benchmark",
+                             "simulated seconds per wall second of whole episodes; prints JSON");
+  args.whole("--seed", seed, 0, 4000000000u, "seed (default 1, or env TMRRT_SIM_SEED)");
+  args.positionals(wanted, "SCENARIO", "any of " + names + " (default: all)");
+  try {
+    if (const char* seed_env = std::getenv("TMRRT_SIM_SEED"))
+      seed = tmrrt::cli::parseWhole("TMRRT_SIM_SEED", seed_env, 0, 4000000000u);
+  } catch (const tmrrt::cli::UsageError& e) {
+    std::cerr << "sim_benchmark: " << e.what() << "\n";
+    return 2;
+  }
+  if (const auto code = args.parseCommandLine(argc, argv)) return *code;
+  for (const std::string& w : wanted)
+    if (std::none_of(cases.begin(), cases.end(), [&](const Case& c) { return c.key == w; })) {
+      std::cerr << "sim_benchmark: unknown scenario '" << w << "' (scenarios: " << names << ")\n";
+      return 2;
+    }
   std::cout << "{";
   bool first = true;
   try {

@@ -4,3 +4,9 @@ tmrrt_add_gtest(test_explore
     summary_test.cpp estimated_poses_test.cpp
   DEPS tmrrt_explore_lib
   TIMEOUT 900)
+tmrrt_add_gtest(test_explore_command_line SOURCES command_line_test.cpp DEPS tmrrt_explore_lib
+  TIMEOUT 60)
+# Runs the tools in build/bin against bad input.
+tmrrt_add_gtest(test_tools_bad_input SOURCES tools_bad_input_test.cpp TIMEOUT 120)
+add_dependencies(test_tools_bad_input tmrrt_explore sim_run sim_benchmark map_merge_benchmark
+  pipeline_scale_benchmark frontier_demo)

@@ -36,5 +36,33 @@ TEST(FaultSchedule, MalformedItemsAreRefusedWithTheItem) {
   }
 }
 
+TEST(FaultSchedule, FaultsThatCannotHappenOrContradictAreRefused) {
+  struct Case {
+    const char* spec;
+    const char* named;  ///< the item the error names
+    const char* why;
+  };
+  for (const Case& c : std::initializer_list<Case>{
+           {"drop:1@1e308", "drop:1@1e308", "not before the time limit"},
+           {"mute:1@1800-1900", "mute:1@1800-1900", "not before the time limit"},
+           {"mute:1@10-50,mute:1@40-60", "mute:1@40-60", "overlaps 'mute:1@10-50'"},
+           {"abort:2@10-50,abort:2@0-11", "abort:2@0-11", "overlaps"},
+           {"drop:1@10,drop:1@20", "drop:1@20", "already has 'drop:1@10'"},
+           {"slow:1x0.5,slow:1x0.6", "slow:1x0.6", "already has"}}) {
+    try {
+      parseFaultSchedule(c.spec, 3, 1800.);
+      ADD_FAILURE() << "accepted " << c.spec;
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(std::string("'") + c.named + "'"), std::string::npos) << what;
+      EXPECT_NE(what.find(c.why), std::string::npos) << what;
+    }
+  }
+  // Windows of one robot that only touch, of other robots or of other kinds are fine.
+  EXPECT_EQ(parseFaultSchedule("mute:1@10-50,mute:1@50-60,mute:2@10-50,abort:1@10-50", 3, 1800.)
+                .faults.size(),
+            4u);
+}
+
 }  // namespace
 }  // namespace tmrrt::explore

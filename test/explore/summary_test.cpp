@@ -1,6 +1,7 @@
 #include "tmrrt/explore/summary.h"
 
 #include <cmath>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -51,6 +52,40 @@ TEST(Summary, PlacementsAreListedAndTheWorstErrorSummarised) {
                           "{\"source\": \"pending\", \"merged_at_s\": null, \"error_m\": null",
                           "\"placement_error_max_m\": {\"mean\": 0.04"})
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
+}
+
+}  // namespace
+}  // namespace tmrrt::explore
+
+namespace tmrrt::explore {
+namespace {
+
+TEST(Summary, AFailedRunCarriesItsErrorAndIsLeftOutOfTheStatistics) {
+  EpisodeResult good;
+  good.seed = 1;
+  good.metrics.coverage = 0.99;
+  good.metrics.t99 = 100.;
+  good.completed = true;
+  EpisodeResult failed;  // its figures are defaults (zeros), not measurements
+  failed.seed = 2;
+  failed.error = "maps/x.yaml: cannot open the file";
+  BatchInfo info;
+  info.map = "map_a";
+  const std::string json = summaryJson(info, {good, failed});
+  EXPECT_NE(json.find("{\"seed\": 2, \"error\": \"maps/x.yaml: cannot open the file\"}"),
+            std::string::npos)
+      << json;
+  EXPECT_NE(json.find("\"seed\": 1, \"error\": null"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"failed\": 1"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"runs_in_statistics\": 1"), std::string::npos) << json;
+  // Was mean 0.495 (the failed run averaged in as 0) with n = 2.
+  EXPECT_NE(json.find("\"coverage\": {\"mean\": 0.99, \"std\": 0, \"median\": 0.99, \"n\": 1}"),
+            std::string::npos)
+      << json;
+  std::ostringstream table;
+  printTable(table, info, {good, failed});
+  EXPECT_NE(table.str().find("1 FAILED"), std::string::npos) << table.str();
+  EXPECT_NE(table.str().find("(n=1)"), std::string::npos) << table.str();
 }
 
 }  // namespace

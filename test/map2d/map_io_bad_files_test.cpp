@@ -255,3 +255,18 @@ TEST(MapIoGrid, TransformsAtTheEdges) {
 
 }  // namespace
 }  // namespace tmrrt::map2d
+
+TEST_F(MapIoFiles, AFolderIsNotAMapFile) {
+  // Was "basic_filebuf::underflow ... Is a directory".
+  fs::create_directories(dir_ / "maps.yaml");
+  try {
+    loadMap((dir_ / "maps.yaml").string());
+    ADD_FAILURE() << "loaded a folder";
+  } catch (const MapFileError& e) {
+    EXPECT_EQ(e.file(), (dir_ / "maps.yaml").string());
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+  fs::create_directories(dir_ / "img.pgm");
+  EXPECT_EQ(errorField(yaml("image: img.pgm\nresolution: 0.5\norigin: [0, 0, 0]\n", false)),
+            "image");
+}

@@ -61,6 +61,7 @@ if(CATKIN_ENABLE_TESTING)
   tmrrt_add_rostest(sim_exploration_map_a.test TIMEOUT 320 DEPENDS ${sim_deps})
   tmrrt_add_rostest(sim_exploration_estimate.test TIMEOUT 320 DEPENDS ${sim_deps})
   tmrrt_add_rostest(missing_move_base.test TIMEOUT 180 DEPENDS ${sim_deps})
+  tmrrt_add_rostest(bad_map.test TIMEOUT 180 DEPENDS ${sim_deps})
   tmrrt_add_rostest(map_rate.test TIMEOUT 120 DEPENDS ${sim_deps})
 endif()
 

@@ -78,8 +78,16 @@ TEST(GridConversion, ConvertsCellsAndGeometry) {
   EXPECT_EQ(tp::fromMsg(back, "x").raster(), m.raster());
 }
 
-TEST(GridConversion, EmptyGridIsAnEmptyMap) {
-  EXPECT_TRUE(tp::fromMsg(grid(0, 0), "/robot_1/map").empty());
+TEST(GridConversion, RefusesAnEmptyGrid) {
+  expectRefused(grid(0, 0), "info.width/info.height");
+  expectRefused(grid(4, 0), "info.width/info.height");
+}
+
+TEST(GridConversion, RefusesAMappedAreaWiderThanTheMergedMapHolds) {
+  auto g = grid(4000, 1);
+  g.info.resolution = 1.f;  // 4 km
+  g.data.assign(4000, 0);
+  expectRefused(g, "info.width/info.height");
 }
 
 TEST(GridConversion, RefusesWrongDataSize) {
@@ -91,8 +99,10 @@ TEST(GridConversion, RefusesWrongDataSize) {
 }
 
 TEST(GridConversion, RefusesBadResolution) {
+  // 1e-9 m would make the merger's resampling allocate petabytes in every cycle; 1e30 m a merged
+  // grid beyond any size.
   for (float r : {0.f, -0.05f, std::numeric_limits<float>::quiet_NaN(),
-                  std::numeric_limits<float>::infinity()}) {
+                  std::numeric_limits<float>::infinity(), 1e-9f, 1e30f, 1e6f}) {
     auto g = grid();
     g.info.resolution = r;
     expectRefused(g, "info.resolution");

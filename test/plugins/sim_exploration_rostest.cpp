@@ -8,6 +8,9 @@
 //   ~check = missing_move_base  robot ~missing has no action server: it is reported by name, the
 //                               pipeline marks it lost, and the other robots keep exploring
 //   ~check = map_rate           /a/map and /b/map arrive at ~rate_a and ~rate_b [Hz, sim time]
+//   ~check = bad_map            grids of resolution ~bad_resolution [m] are published on
+//                               ~bad_topic all along: each is refused (logged with the topic and
+//                               the field), and every robot keeps exploring
 // Figures come from the simulator's ~metrics topic (EpisodeMetrics JSON).
 #include <chrono>
 #include <fstream>
@@ -169,6 +172,36 @@ TEST_F(SimExploration, Run) {
         EXPECT_GT(dist[i].as<double>(), 2.0) << "robot_" << i + 1 << " did not explore";
       }
     }
+    EXPECT_GT(num(m, "coverage"), 0.3);
+  } else if (check == "bad_map") {
+    const std::string topic = pnh_.param<std::string>("bad_topic", "/robot_2/map");
+    const double explore_s = pnh_.param("explore_s", 60.);
+    const double bad_resolution = pnh_.param("bad_resolution", 1e-9);
+    auto bad_pub = nh_.advertise<nav_msgs::OccupancyGrid>(topic, 1);
+    nav_msgs::OccupancyGrid bad;
+    bad.header.frame_id = topic.substr(1, topic.rfind('/'));  // "robot_2/"
+    bad.header.frame_id += "map";
+    bad.info.width = 100;
+    bad.info.height = 100;
+    bad.info.resolution = static_cast<float>(bad_resolution);
+    bad.info.origin.orientation.w = 1.;
+    bad.data.assign(100 * 100, 0);
+    // Between the simulator's maps (1 Hz simulated), a bad one every 0.1 s of wall time.
+    ros::WallTimer spam = nh_.createWallTimer(ros::WallDuration(0.1), [&](const ros::WallTimerEvent&) {
+      bad.header.stamp = ros::Time::now();
+      bad_pub.publish(bad);
+    });
+    EXPECT_TRUE(spinUntil([&] { return logged({topic, "info.resolution", "map refused"}); }, wall_limit))
+        << "no report of the refused map on " << topic;
+    ASSERT_TRUE(spinUntil([&] { return num(metrics(), "time") >= explore_s; }, wall_limit));
+    spam.stop();
+    const auto m = metrics();
+    std::cout << "metrics: " << m << "\n";
+    EXPECT_FALSE(logged({"cycle failed"})) << "a pipeline cycle failed on the bad map";
+    EXPECT_GE(num(m, "goals_sent"), 4.);
+    const auto dist = m["distance"];
+    ASSERT_TRUE(dist && dist.size() == 3u);
+    for (int i = 0; i < 3; ++i) EXPECT_GT(dist[i].as<double>(), 2.0) << "robot_" << i + 1 << " did not explore";
     EXPECT_GT(num(m, "coverage"), 0.3);
   } else if (check == "map_rate") {
     // Counts merged maps per simulated second from two pipelines differing in pipeline.merge_rate.

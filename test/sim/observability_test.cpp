@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "test_worlds.h"
@@ -129,4 +130,44 @@ TEST(Observability, ViewsThroughACrackAreNotRobust) {
                                       return bad;
                                     }()),
                std::invalid_argument);
+}
+
+namespace {
+
+/// A 20 x 15 m hall at `res` with pillars and a side room: open space where the open-area
+/// template applies, and walls, corners and a door where the beams are cast.
+std::shared_ptr<const World> hall(double res) {
+  const auto m = [&](double metres) { return static_cast<int>(std::lround(metres / res)); };
+  test::Builder b(m(26), m(16), res);
+  b.room(m(0.5), m(0.5), m(20.5), m(15.5)).room(m(21.5), m(5), m(25.5), m(11));
+  b.fill(m(20.5), m(7), m(21.5), m(8.5), Cell::Free);  // the door
+  b.fill(m(6), m(6), m(6.5), m(6.5), Cell::Occupied).fill(m(14), m(10), m(15), m(10.2), Cell::Occupied);
+  return b.world();
+}
+
+void expectSameAsExhaustive(const World& world, bool robust, double opening) {
+  ObservabilityOptions fast;
+  fast.reach_margin = 0.08;
+  fast.robust_views = robust;
+  fast.opening = opening;
+  ObservabilityOptions exhaustive = fast;
+  exhaustive.exhaustive = true;
+  const std::vector<Pose2D> starts{{3., 3., 0.}, {12., 9., 0.}};
+  const auto a = computeObservability(world, starts, LidarParams{}, fast);
+  const auto b = computeObservability(world, starts, LidarParams{}, exhaustive);
+  EXPECT_GT(a.count, 0u);
+  EXPECT_EQ(a.count, b.count);
+  EXPECT_EQ(a.seen_count, b.seen_count);
+  EXPECT_TRUE(a.observable == b.observable);
+  EXPECT_TRUE(a.seen == b.seen);
+  EXPECT_TRUE(a.reach_distance == b.reach_distance);
+}
+
+}  // namespace
+
+TEST(Observability, OpenAreaTemplateGivesTheSameSetsAsCastingEveryPose) {
+  const auto coarse = hall(0.1);
+  expectSameAsExhaustive(*coarse, true, 0.3);
+  expectSameAsExhaustive(*coarse, false, 0.);
+  expectSameAsExhaustive(*hall(0.05), true, 0.3);
 }

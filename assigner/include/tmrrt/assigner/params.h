@@ -18,11 +18,22 @@ class ParamError : public std::invalid_argument {
   ParamError(const std::string& key, const std::string& message, const std::string& file = "");
   const std::string& key() const { return key_; }
   const std::string& file() const { return file_; }
+  /// What is wrong, without the file and key prefix of what().
+  const std::string& message() const { return message_; }
 
  private:
   std::string key_;
   std::string file_;
+  std::string message_;
 };
+
+/// Refuse a mapping that gives a key twice (yaml-cpp keeps both and reads the first, so the second
+/// would be silently ignored or defeat an override): ParamError naming the dotted key and both
+/// lines of `yaml`; `file` goes into the error. Also refuses text that is not valid YAML.
+void checkUniqueKeys(const std::string& yaml, const std::string& file = "");
+/// The text of a configuration file. Throws ParamError (key "") when `path` is not a regular file
+/// (a folder, /dev/null) or cannot be read.
+std::string readConfigFile(const std::string& path);
 
 /// Navigation cost C of a frontier: straight line (the paper's heuristic) or the shortest path
 /// through free cells of the cleaned merged map (8-connected grid Dijkstra).
@@ -135,7 +146,8 @@ struct ExplorationParams {
 /// Parse YAML text (all keys optional; missing ones keep their defaults). Throws ParamError naming
 /// the key on an unknown key, a wrong type or an out-of-range value; `file` goes into the error.
 ExplorationParams paramsFromYamlString(const std::string& yaml, const std::string& file = "");
-/// Load a YAML file. Throws ParamError (with key "" when the file cannot be read or parsed).
+/// Load a YAML file. Throws ParamError (with key "" when the file is not a regular file or cannot
+/// be read or parsed).
 ExplorationParams loadParams(const std::string& path);
 /// Every parameter as YAML text (loads back to the same values).
 std::string toYamlString(const ExplorationParams& params);

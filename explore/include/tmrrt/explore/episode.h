@@ -55,6 +55,9 @@ struct EpisodeResult {
   std::vector<std::string> log;  ///< notable events (faults noticed, robots lost/recovered)
   std::vector<RobotPlacement> placements;  ///< one per robot
   double all_merged_s{-1.};  ///< first time every robot's map was in the merged map [s]; -1 = never
+  /// Why the run failed ("" = it ran; a failed run's figures are not measurements and the
+  /// statistics leave it out).
+  std::string error;
 };
 
 /// Run one episode to the system's "done", to 99 % coverage when `stop_at_99` is set, or to the

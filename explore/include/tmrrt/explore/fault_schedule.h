@@ -10,7 +10,9 @@
 //   slow:RxF        robot R drives at F times its speed limits for the whole episode (0 < F <= 1)
 //   kidnap:R@T      robot R is carried to another free place at T; its localisation does not notice,
 //                   so its map goes on with the old pose
-// Malformed specs throw std::invalid_argument naming the item and what is wrong.
+// Malformed specs throw std::invalid_argument naming the item and what is wrong, and so do faults
+// that could never happen (starting at or after the time limit) or contradict another one (two
+// windows of one kind for one robot that overlap, a robot dropped or slowed twice).
 #pragma once
 
 #include <cstddef>
@@ -45,7 +47,9 @@ class FaultSchedule {
   void install(sim::Simulation& sim, std::vector<std::string>& log) const;
 };
 
-/// Parse SPEC for a fleet of `robots`; "" gives an empty schedule.
-FaultSchedule parseFaultSchedule(const std::string& spec, std::size_t robots);
+/// Parse SPEC for a fleet of `robots` and episodes of at most `time_limit` [s]; "" gives an empty
+/// schedule.
+FaultSchedule parseFaultSchedule(const std::string& spec, std::size_t robots,
+                                 double time_limit = 1e300);
 
 }  // namespace tmrrt::explore

@@ -29,6 +29,8 @@ struct Stats {
 Stats stats(std::vector<double> values);
 
 /// summary.json: {"map", "strategy", "robots", "config", ..., "runs": [...], "summary": {...}}.
+/// A failed run's record is {"seed", "error"}; the statistics leave it out ("summary": "failed",
+/// "runs_in_statistics", and each figure's "n": the runs it has a value for).
 std::string summaryJson(const BatchInfo& info, const std::vector<EpisodeResult>& runs);
 /// coverage.csv: seed,t_s,coverage (one row per coverage sample of every run).
 std::string coverageCsv(const std::vector<EpisodeResult>& runs);

@@ -37,10 +37,20 @@ struct GridConversionOptions {
   /// Largest accepted map [cells]: refuses absurd sizes before allocating (default 8192^2, e.g.
   /// 410 x 410 m at 0.05 m/cell). Each side is also limited to map2d::kMaxGridSide.
   std::uint64_t max_cells{std::uint64_t{8192} * 8192};
+  /// Accepted resolutions [m/cell]. The merger resamples every robot map to the merged resolution
+  /// (merge.resolution, 0.05 m by default), with work and memory growing with the square of the
+  /// ratio: 1e-9 m would ask for petabytes in every cycle, 1e30 m for a merged grid beyond any
+  /// size. 1 mm to 1 m covers every mapping resolution in use.
+  double min_resolution{0.001};
+  double max_resolution{1.0};
+  /// Largest side of the mapped area [m]: the merged grid holds at most map2d::kMaxGridSide cells
+  /// a side, 1638.4 m at 0.05 m/cell.
+  double max_extent_m{1638.4};
 };
 
 /// nav_msgs/OccupancyGrid -> Map2D. Refuses (InputError naming `source` and the field) a data size
-/// != width * height, a zero/negative/non-finite resolution, a non-finite origin, an origin
+/// != width * height, an empty (0-cell) grid, a resolution outside [min_resolution,
+/// max_resolution] or a mapped area wider than max_extent_m, a non-finite origin, an origin
 /// quaternion that is not finite, not normalisable, not a pure yaw rotation, or whose yaw would
 /// move some cell by more than half a cell (the shared map type has no rotated origin), sizes
 /// beyond `max_cells` / kMaxGridSide, and data values outside [-1, 100]. Never crashes on any

@@ -50,11 +50,18 @@ struct ObservabilityOptions {
   bool robust_views{false};   ///< a view must survive a shift of the pose by one stride (see above)
   double opening{0.};         ///< [m] depth of the opening of the observable set; 0 = none
   std::string cache_dir;      ///< "" = no cache
+  /// Cast the beams of every sampled pose. By default a pose with no blocked cell within the
+  /// LiDAR's range (and, with robust_views, its lattice neighbours too) is not cast: its view is
+  /// the open-area template, spread over the map row by row - the same sets, found much faster
+  /// in open space. For checking that equality; not part of the cache key.
+  bool exhaustive{false};
 };
 
 /// Compute (or read from `options.cache_dir` when a matching file exists). Throws
-/// std::invalid_argument naming the start ("starts[i]") when a start pose is in collision, and
-/// naming the option when one is negative or not finite.
+/// std::invalid_argument naming the start ("starts[i]") when a start pose is in collision,
+/// naming the option when one is negative or not finite, and giving the map's size and the limit
+/// when the computation would need more memory than is available. A computation that takes more
+/// than 2 s reports its progress on stderr every 5 s.
 Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, const LidarParams& lidar,
                                    const ObservabilityOptions& options);
 

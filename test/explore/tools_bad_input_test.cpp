@@ -1,0 +1,111 @@
+// The tools against bad input, as a user would meet it: each is refused up front with a message
+// naming the flag, file or field, and an exit code that says so; nothing is written.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kScratch = fs::path(TMRRT_BINARY_DIR) / "test_tools_bad_input";
+
+struct Run {
+  int code{-1};
+  std::string out, err;
+};
+
+/// Runs build/bin/`tool` with `args` (a shell word list), capturing its output and exit code.
+Run runTool(const std::string& tool, const std::string& args) {
+  fs::create_directories(kScratch);
+  const fs::path out = kScratch / (tool + ".out"), err = kScratch / (tool + ".err");
+  const std::string cmd = std::string(TMRRT_BINARY_DIR) + "/bin/" + tool + " " + args + " > " +
+                          out.string() + " 2> " + err.string() + " < /dev/null";
+  const int status = std::system(cmd.c_str());
+  Run r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+void expectUsageError(const std::string& tool, const std::string& args, const std::string& named) {
+  const Run r = runTool(tool, args);
+  EXPECT_EQ(r.code, 2) << tool << " " << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(named), std::string::npos) << tool << " " << args << "\n" << r.err;
+}
+
+const std::string kQuick = "--map map_a --robots 1 --runs 1 --time-limit 5 --no-png ";
+
+TEST(ToolsBadInput, AnUnwritableOutputFolderFailsAndLeavesNoFile) {
+  // Was "wrote .../summary.json, coverage.csv" and exit 0 with nothing on disk. Root ignores
+  // permission bits, so root tries a sysfs folder, where nobody can create a file.
+  std::string dir = "/sys/kernel";
+  const fs::path mine = kScratch / "read_only";
+  if (geteuid() != 0) {
+    fs::create_directories(mine);
+    fs::permissions(mine, fs::perms::owner_read | fs::perms::owner_exec);
+    dir = mine.string();
+  }
+  std::vector<fs::path> before;
+  for (const auto& e : fs::directory_iterator(dir)) before.push_back(e.path());
+  const Run r = runTool("tmrrt_explore", kQuick + "--out " + dir);
+  EXPECT_NE(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("--out " + dir), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("wrote"), std::string::npos) << r.out;
+  std::vector<fs::path> after;
+  for (const auto& e : fs::directory_iterator(dir)) after.push_back(e.path());
+  EXPECT_EQ(after, before);
+  if (fs::exists(mine)) fs::permissions(mine, fs::perms::owner_all, fs::perm_options::add);
+}
+
+TEST(ToolsBadInput, ConfigAndMapThatAreNotRegularFilesAreRefused) {
+  const std::string out = "--out " + (kScratch / "explore_out").string();
+  // Was a run on the built-in defaults, exit 0, with the folder recorded as the config.
+  expectUsageError("tmrrt_explore", kQuick + out + " --config " + kScratch.string(),
+                   kScratch.string() + ": not a regular file");
+  expectUsageError("tmrrt_explore", kQuick + out + " --config /dev/null",
+                   "/dev/null: not a regular file");
+  // Was basic_filebuf::underflow ... Is a directory, per run.
+  expectUsageError("tmrrt_explore", "--map " + kScratch.string() + " " + out,
+                   kScratch.string() + ": is not a regular file");
+  EXPECT_FALSE(fs::exists(kScratch / "explore_out" / "summary.json"));
+}
+
+TEST(ToolsBadInput, FlagErrorsNameTheFlag) {
+  const std::string out = "--out " + (kScratch / "explore_out").string();
+  expectUsageError("tmrrt_explore", kQuick + out + " --set tmrrt.rp_dist=-3",
+                   "--set tmrrt.rp_dist=-3: parameter 'tmrrt.rp_dist'");
+  expectUsageError("tmrrt_explore", kQuick + out + " --strategy bogus", "--strategy bogus: ");
+  expectUsageError("tmrrt_explore", kQuick + out + " --faults drop:1@1e308",
+                   "'drop:1@1e308': starts at");
+  expectUsageError("tmrrt_explore", kQuick + out + " --faults mute:1@1-9,mute:1@5-20",
+                   "overlaps 'mute:1@1-9'");
+}
+
+TEST(ToolsBadInput, NonNumericArgumentsAreUsageErrors) {
+  // Were an uncaught std::invalid_argument (exit 134) and, for -1, a wrap-around.
+  expectUsageError("sim_run", "--robots abc", "--robots: 'abc' is not a whole number");
+  expectUsageError("sim_run", "--robots -1", "--robots: '-1'");
+  expectUsageError("map_merge_benchmark", "--seed abc", "--seed: 'abc' is not");
+  expectUsageError("tmrrt_explore", "--map map_a --out x --robots abc", "--robots: 'abc'");
+  // Was ignored ("{}").
+  expectUsageError("sim_benchmark", "--bogus", "unknown option '--bogus'");
+  expectUsageError("sim_benchmark", "3_map_z", "unknown scenario '3_map_z'");
+  expectUsageError("pipeline_scale_benchmark", "x_office_10", "scenario 'x_office_10'");
+  expectUsageError("frontier_demo", "--map m.yaml --out d --iterations many", "--iterations");
+}
+
+}  // namespace
