@@ -59,9 +59,11 @@ bool hasWindow(FaultKind k) { return k == FaultKind::Mute || k == FaultKind::Abo
 
 /// Refuse a fault that can never take effect or contradicts an earlier one of the schedule.
 void checkAgainst(const Fault& f, const std::vector<Fault>& earlier, double time_limit) {
-  if (f.kind != FaultKind::Slow && !(f.start < time_limit))
-    fail(f.text, "starts at " + std::to_string(f.start) + " s, not before the time limit " +
-                     std::to_string(time_limit) + " s");
+  if (f.kind != FaultKind::Slow && !(f.start < time_limit)) {
+    std::ostringstream why;
+    why << "starts at " << f.start << " s, not before the time limit " << time_limit << " s";
+    fail(f.text, why.str());
+  }
   for (const Fault& e : earlier) {
     if (e.robot != f.robot) continue;
     const bool same = e.kind == f.kind;

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -12,7 +13,7 @@ namespace {
 std::string bound(double v) {
   std::ostringstream s;
   s.imbue(std::locale::classic());
-  s << v;
+  s << std::setprecision(15) << v;
   return s.str();
 }
 

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <set>
 #include <sstream>
@@ -332,42 +333,134 @@ std::vector<std::pair<int, int>> robustPart(const std::vector<std::pair<int, int
 
 int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
-/// \brief The poses of one lattice row whose view is a whole template: value per lattice column
-/// (+infinity where the pose is not one of them), and prefix counts of them.
+/// \brief A run of consecutive poses of one lattice row whose views are a template clipped to one
+/// box: value per lattice column (+infinity outside the run).
 struct TemplateRow {
   std::vector<float> value;
-  std::vector<int> count;  ///< count[g] = such poses in columns [0, g)
-  int first{-1}, last{-1};  ///< their column range
+  int first{-1}, last{-1};  ///< the run's columns
+  int x_lo{0}, x_hi{0};     ///< world columns of the box the views are clipped to
 };
 
-/// For every cell c of world row `cy`: out[c] = min(out[c], value of a pose of `row` (lattice
-/// spacing s) with c - pose in [a, b] on this row offset), by a sliding-window minimum.
-void spreadMinimum(const TemplateRow& row, int s, int a, int b, int w, float* out) {
+/// For every cell c = (cx, row) with cx in the run's box: out[cx] = min(out[cx], value of a pose
+/// of the run with c - pose in [a, b] on this row offset), by a sliding-window minimum.
+void spreadMinimum(const TemplateRow& row, int s, int a, int b, float* out) {
   const int lw = static_cast<int>(row.value.size());
-  const int x0 = std::max(0, row.first * s + a), x1 = std::min(w - 1, row.last * s + b);
+  const int x0 = std::max(row.x_lo, row.first * s + a), x1 = std::min(row.x_hi, row.last * s + b);
   std::vector<int> window(static_cast<std::size_t>(lw));  // deque of columns, increasing values
-  int head = 0, tail = 0, next = 0;
+  int head = 0, tail = 0, next = row.first;
+  auto value = [&](int g) { return row.value[static_cast<std::size_t>(g)]; };
   for (int cx = x0; cx <= x1; ++cx) {
-    const int hi = std::min(lw - 1, floorDiv(cx - a, s)), lo = -floorDiv(b - cx, s);
+    const int hi = std::min(row.last, floorDiv(cx - a, s)), lo = -floorDiv(b - cx, s);
     for (; next <= hi; ++next) {
-      const float v = row.value[static_cast<std::size_t>(next)];
+      const float v = value(next);
       if (!std::isfinite(v)) continue;
-      while (tail > head && row.value[static_cast<std::size_t>(window[static_cast<std::size_t>(tail - 1)])] >= v) --tail;
+      while (tail > head && value(window[static_cast<std::size_t>(tail - 1)]) >= v) --tail;
       window[static_cast<std::size_t>(tail++)] = next;
     }
     while (tail > head && window[static_cast<std::size_t>(head)] < lo) ++head;
-    if (tail > head) out[cx] = std::min(out[cx], row.value[static_cast<std::size_t>(window[static_cast<std::size_t>(head)])]);
+    if (tail > head) out[cx] = std::min(out[cx], value(window[static_cast<std::size_t>(head)]));
   }
 }
 
-/// For every cell c of world row `cy`: out[c] = 1 if a pose of `row` has c - pose in [a, b].
-void spreadAny(const TemplateRow& row, int s, int a, int b, int w, std::uint8_t* out) {
-  const int lw = static_cast<int>(row.value.size());
-  const int x0 = std::max(0, row.first * s + a), x1 = std::min(w - 1, row.last * s + b);
+/// For every cell c = (cx, row) with cx in the run's box: out[cx] = 1 if a pose of the run has
+/// c - pose in [a, b].
+void spreadAny(const TemplateRow& row, int s, int a, int b, std::uint8_t* out) {
+  const int x0 = std::max(row.x_lo, row.first * s + a), x1 = std::min(row.x_hi, row.last * s + b);
   for (int cx = x0; cx <= x1; ++cx) {
-    const int hi = std::min(lw - 1, floorDiv(cx - a, s)), lo = std::max(0, -floorDiv(b - cx, s));
-    if (hi >= lo && row.count[static_cast<std::size_t>(hi + 1)] > row.count[static_cast<std::size_t>(lo)]) out[cx] = 1;
+    const int hi = std::min(row.last, floorDiv(cx - a, s));
+    const int lo = std::max(row.first, -floorDiv(b - cx, s));
+    if (hi >= lo) out[cx] = 1;
   }
+}
+
+/// \brief The free box of a pose: inclusive cell bounds, kOpen where no wall is within reach.
+struct Box {
+  static constexpr int kOpen = std::numeric_limits<int>::max();
+  int x0{-kOpen}, x1{kOpen}, y0{-kOpen}, y1{kOpen};
+  bool operator==(const Box& o) const { return x0 == o.x0 && x1 == o.x1 && y0 == o.y0 && y1 == o.y1; }
+  bool operator!=(const Box& o) const { return !(*this == o); }
+};
+
+/// Blocked-cell counts of rectangles of a world (cells outside the map count as blocked), from a
+/// summed-area table.
+class BlockedCounts {
+ public:
+  explicit BlockedCounts(const World& world) : w_(world.width()), h_(world.height()) {
+    sum_.assign(static_cast<std::size_t>(w_ + 1) * (h_ + 1), 0);
+    const std::uint8_t* b = world.blockedGrid();
+    for (int y = 0; y < h_; ++y) {
+      int row = 0;
+      for (int x = 0; x < w_; ++x) {
+        row += b[static_cast<std::size_t>(y) * w_ + x] != 0;
+        at(x + 1, y + 1) = at(x + 1, y) + row;
+      }
+    }
+  }
+  /// Blocked cells of [x0, x1] x [y0, y1] (inclusive; empty when x1 < x0 or y1 < y0).
+  long long count(int x0, int y0, int x1, int y1) const {
+    if (x1 < x0 || y1 < y0) return 0;
+    const long long all = static_cast<long long>(x1 - x0 + 1) * (y1 - y0 + 1);
+    const int cx0 = std::max(x0, 0), cy0 = std::max(y0, 0);
+    const int cx1 = std::min(x1, w_ - 1), cy1 = std::min(y1, h_ - 1);
+    if (cx1 < cx0 || cy1 < cy0) return all;
+    const long long inside = static_cast<long long>(cx1 - cx0 + 1) * (cy1 - cy0 + 1);
+    const long long blocked = get(cx1 + 1, cy1 + 1) - get(cx0, cy1 + 1) - get(cx1 + 1, cy0) + get(cx0, cy0);
+    return all - inside + blocked;
+  }
+  bool allBlocked(int x0, int y0, int x1, int y1) const {
+    return count(x0, y0, x1, y1) == static_cast<long long>(x1 - x0 + 1) * (y1 - y0 + 1);
+  }
+
+ private:
+  int& at(int x, int y) { return sum_[static_cast<std::size_t>(y) * (w_ + 1) + x]; }
+  long long get(int x, int y) const { return sum_[static_cast<std::size_t>(y) * (w_ + 1) + x]; }
+  int w_, h_;
+  std::vector<int> sum_;
+};
+
+/// The box of pose (x, y) when its view is the template clipped to it: within `reach` cells of
+/// the pose, the cells in the box are all free and the cells just outside its sides are all
+/// blocked, and each side is at least `min_t` cells from the pose's centre. Every beam then
+/// crosses free cells of the box until it ends or steps onto a side (an obstacle closer than
+/// range_min is impossible): the view is the template's cells in the box, exactly. The sides are
+/// looked for up to `scan` cells away (beyond reach: the walls of the neighbours' views).
+std::optional<Box> templateBox(const World& world, const BlockedCounts& blocked, int x, int y,
+                               int reach, int scan, double min_t) {
+  Box b;
+  auto wall = [&](int sx, int sy) {  // distance to the first blocked cell along (sx, sy), 0 = none
+    for (int d = 1; d <= scan; ++d)
+      if (world.blocked(x + sx * d, y + sy * d)) return d;
+    return 0;
+  };
+  if (const int d = wall(-1, 0)) b.x0 = x - d + 1;
+  if (const int d = wall(1, 0)) b.x1 = x + d - 1;
+  if (const int d = wall(0, -1)) b.y0 = y - d + 1;
+  if (const int d = wall(0, 1)) b.y1 = y + d - 1;
+  // The box within the window [x - reach, x + reach] x [y - reach, y + reach].
+  const int wx0 = std::max(b.x0, x - reach), wx1 = std::min(b.x1, x + reach);
+  const int wy0 = std::max(b.y0, y - reach), wy1 = std::min(b.y1, y + reach);
+  if (blocked.count(wx0, wy0, wx1, wy1) != 0) return std::nullopt;
+  const double cx = x + 0.5, cy = y + 0.5;
+  // A side within the window must be a wall along the whole window, far enough.
+  if (b.x0 - 1 >= x - reach && (cx - b.x0 < min_t || !blocked.allBlocked(b.x0 - 1, wy0, b.x0 - 1, wy1)))
+    return std::nullopt;
+  if (b.x1 + 1 <= x + reach && (b.x1 + 1 - cx < min_t || !blocked.allBlocked(b.x1 + 1, wy0, b.x1 + 1, wy1)))
+    return std::nullopt;
+  if (b.y0 - 1 >= y - reach && (cy - b.y0 < min_t || !blocked.allBlocked(wx0, b.y0 - 1, wx1, b.y0 - 1)))
+    return std::nullopt;
+  if (b.y1 + 1 <= y + reach && (b.y1 + 1 - cy < min_t || !blocked.allBlocked(wx0, b.y1 + 1, wx1, b.y1 + 1)))
+    return std::nullopt;
+  return b;
+}
+
+/// `b` as it clips views within `limit` cells of (x, y): farther sides clip nothing there.
+Box within(const Box& b, int x, int y, int limit) {
+  Box n = b;
+  if (x - (b.x0 - 1) > limit) n.x0 = -Box::kOpen;
+  if (b.x1 + 1 - x > limit) n.x1 = Box::kOpen;
+  if (y - (b.y0 - 1) > limit) n.y0 = -Box::kOpen;
+  if (b.y1 + 1 - y > limit) n.y1 = Box::kOpen;
+  return n;
 }
 
 }  // namespace
@@ -446,33 +539,46 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
       }
       return v == 1;
     };
-    using QE = std::pair<float, int>;
-    std::priority_queue<QE, std::vector<QE>, std::greater<QE>> q;
+    // A bucket queue (Dial): buckets narrower than the shortest step, so that a cell's distance
+    // is final when its bucket comes up; the same distances as a binary heap would settle (float
+    // addition is monotone), in O(1) per cell.
+    const float step = static_cast<float>(res), diagonal = static_cast<float>(res * std::sqrt(2.));
+    const double width = 0.99 * step;  // [m] of one bucket
+    std::vector<std::vector<std::pair<float, int>>> buckets(4);  // > diagonal / width + 1, ring
+    auto bucketOf = [&](float d) { return static_cast<std::size_t>(d / width); };
+    std::size_t pending = 0;
     for (int st : start_cells) {
       dist[static_cast<std::size_t>(st)] = 0.f;
-      q.push({0.f, st});
+      buckets[0].push_back({0.f, st});
+      ++pending;
     }
     std::size_t settled = 0;
-    while (!q.empty()) {
-      const auto [d, i] = q.top();
-      q.pop();
-      if (d > dist[static_cast<std::size_t>(i)]) continue;
-      if (++settled % 65536 == 0) progress.report("reachable poses", static_cast<double>(settled) / n);
-      const int cx = i % w, cy = i / w;
-      if (cx % s == 0 && cy % s == 0) on_lattice[static_cast<std::size_t>(cy / s) * lw + cx / s] = 1;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          if (!dx && !dy) continue;
-          const int nx = cx + dx, ny = cy + dy;
-          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-          const int ni = ny * w + nx;
-          if (!free_pose(ni)) continue;
-          const float nd = d + static_cast<float>(res * ((dx && dy) ? std::sqrt(2.) : 1.));
-          if (nd < dist[static_cast<std::size_t>(ni)]) {
-            dist[static_cast<std::size_t>(ni)] = nd;
-            q.push({nd, ni});
+    std::vector<std::pair<float, int>> current;
+    for (std::size_t b = 0; pending > 0; ++b) {
+      current.swap(buckets[b % buckets.size()]);
+      buckets[b % buckets.size()].clear();
+      pending -= current.size();
+      for (const auto& [d, i] : current) {
+        if (d > dist[static_cast<std::size_t>(i)]) continue;
+        if (++settled % 65536 == 0) progress.report("reachable poses", static_cast<double>(settled) / n);
+        const int cx = i % w, cy = i / w;
+        if (cx % s == 0 && cy % s == 0) on_lattice[static_cast<std::size_t>(cy / s) * lw + cx / s] = 1;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            if (!dx && !dy) continue;
+            const int nx = cx + dx, ny = cy + dy;
+            if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+            const int ni = ny * w + nx;
+            if (!free_pose(ni)) continue;
+            const float nd = d + ((dx && dy) ? diagonal : step);
+            if (nd < dist[static_cast<std::size_t>(ni)]) {
+              dist[static_cast<std::size_t>(ni)] = nd;
+              buckets[bucketOf(nd) % buckets.size()].push_back({nd, ni});
+              ++pending;
+            }
           }
-        }
+      }
+      current.clear();
     }
   }
   // Visibility from sampled poses: the LiDAR's beams at several yaw offsets each (RayTree).
@@ -504,25 +610,47 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
     return gx >= 0 && gy >= 0 && gx < lw && gy < lh && on_lattice[static_cast<std::size_t>(gy) * lw + gx];
   };
   auto cellOf = [&](int gx, int gy) { return gy * s * w + gx * s; };
-  // Open poses see the tree's whole template (no blocked cell within its reach, inside the map);
-  // "template poses" are open and so are the lattice neighbours the robust test asks about. Their
-  // views are not cast: the template, shifted to each of them, is spread over the map row by row.
-  const int reach = tree.reach();
-  const float clear = static_cast<float>((tree.radius() + 0.5) * res);
-  auto open = [&](int gx, int gy) {
-    const int x = gx * s, y = gy * s;
-    return lattice(gx, gy) && x - reach >= 0 && y - reach >= 0 && x + reach < w && y + reach < h &&
-           world.clearance(x, y) > clear;
-  };
+  // Template poses: their view is the tree's whole template clipped to a box (templateBox), and
+  // with robust_views their lattice neighbours' views are clipped to the same box. Their views are
+  // not cast: the template, shifted to each of them, is spread over the map row by row.
   const std::pair<int, int> nbr_steps[4] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
   std::vector<std::uint8_t> templated(static_cast<std::size_t>(lw) * lh, 0);
-  if (!opt.exhaustive)
+  std::vector<Box> boxes(opt.exhaustive ? 0 : static_cast<std::size_t>(lw) * lh);
+  if (!opt.exhaustive) {
+    const BlockedCounts blocked(world);
+    const int reach = tree.reach();
+    std::vector<std::uint8_t> boxed(static_cast<std::size_t>(lw) * lh, 0);
     for (int gy = 0; gy < lh; ++gy)
       for (int gx = 0; gx < lw; ++gx) {
-        bool t = open(gx, gy);
-        for (const auto& [sx, sy] : nbr_steps) t = t && (!opt.robust_views || open(gx + sx, gy + sy));
-        templated[static_cast<std::size_t>(gy) * lw + gx] = t;
+        if (!lattice(gx, gy)) continue;
+        const auto b = templateBox(world, blocked, gx * s, gy * s, reach, reach + 2 * s, lidar.range_min / res);
+        if (!b) continue;
+        boxes[static_cast<std::size_t>(gy) * lw + gx] = *b;
+        boxed[static_cast<std::size_t>(gy) * lw + gx] = 1;
       }
+    // A template pose and its neighbours clip their views (within reach + s of it) alike.
+    for (int gy = 0; gy < lh; ++gy)
+      for (int gx = 0; gx < lw; ++gx) {
+        const std::size_t i = static_cast<std::size_t>(gy) * lw + gx;
+        if (!boxed[i]) continue;
+        const Box mine = within(boxes[i], gx * s, gy * s, reach + s);
+        bool t = true;
+        int neighbours = 0;  // bit k: nbr_steps[k] is on the lattice
+        for (int k = 0; k < 4 && opt.robust_views; ++k) {
+          const int nx = gx + nbr_steps[k].first, ny = gy + nbr_steps[k].second;
+          if (!lattice(nx, ny)) continue;
+          neighbours |= 1 << k;
+          const std::size_t j = static_cast<std::size_t>(ny) * lw + nx;
+          t = t && boxed[j] && within(boxes[j], gx * s, gy * s, reach + s) == mine;
+        }
+        templated[i] = t ? static_cast<std::uint8_t>(1 + neighbours) : 0;
+      }
+    for (int gy = 0; gy < lh; ++gy)
+      for (int gx = 0; gx < lw; ++gx) {
+        const std::size_t i = static_cast<std::size_t>(gy) * lw + gx;
+        if (templated[i]) boxes[i] = within(boxes[i], gx * s, gy * s, reach + s);
+      }
+  }
   auto isTemplated = [&](int gx, int gy) { return lattice(gx, gy) && templated[static_cast<std::size_t>(gy) * lw + gx]; };
   // A pose's view is cast when the pose is not templated or a neighbour that is not needs it.
   auto needsView = [&](int gx, int gy) {
@@ -587,33 +715,53 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
   // The templated poses: each sees the template (seen) and its robust part (observable, reached
   // at the pose's distance).
   const std::vector<std::pair<int, int>> whole = tree.cells();
-  std::vector<std::pair<int, int>> shifts;
-  if (opt.robust_views)
-    for (const auto& [sx, sy] : nbr_steps) shifts.emplace_back(sx * s, sy * s);
-  const std::vector<Run> seen_runs = rowRuns(whole), observable_runs = rowRuns(robustPart(whole, shifts));
+  const std::vector<Run> seen_runs = rowRuns(whole);
+  // The observable part for each set of lattice neighbours (bit k: nbr_steps[k]), when needed.
+  std::vector<Run> observable_runs[16];
+  bool have_runs[16] = {};
+  auto observableRuns = [&](int neighbours) -> const std::vector<Run>& {
+    if (!have_runs[neighbours]) {
+      std::vector<std::pair<int, int>> shifts;
+      for (int k = 0; k < 4; ++k)
+        if (neighbours & (1 << k)) shifts.emplace_back(nbr_steps[k].first * s, nbr_steps[k].second * s);
+      observable_runs[neighbours] = rowRuns(robustPart(whole, shifts));
+      have_runs[neighbours] = true;
+    }
+    return observable_runs[neighbours];
+  };
   TemplateRow row;
+  row.value.assign(static_cast<std::size_t>(lw), std::numeric_limits<float>::infinity());
   for (int gy = 0; gy < lh && !opt.exhaustive; ++gy) {
-    progress.report("open-area views", static_cast<double>(gy) / lh);
-    row.value.assign(static_cast<std::size_t>(lw), std::numeric_limits<float>::infinity());
-    row.count.assign(static_cast<std::size_t>(lw) + 1, 0);
-    row.first = row.last = -1;
-    for (int gx = 0; gx < lw; ++gx) {
-      const bool t = isTemplated(gx, gy);
-      if (t) {
-        row.value[static_cast<std::size_t>(gx)] = dist[static_cast<std::size_t>(cellOf(gx, gy))];
-        if (row.first < 0) row.first = gx;
-        row.last = gx;
+    progress.report("template views", static_cast<double>(gy) / lh);
+    for (int gx = 0; gx < lw;) {
+      if (!isTemplated(gx, gy)) {
+        ++gx;
+        continue;
       }
-      row.count[static_cast<std::size_t>(gx) + 1] = row.count[static_cast<std::size_t>(gx)] + t;
-    }
-    if (row.first < 0) continue;
-    for (const Run& r : seen_runs) {
-      const int cy = gy * s + r.dy;  // inside the map: templated poses are `reach` from its edges
-      spreadAny(row, s, r.a, r.b, w, o.seen.data() + static_cast<std::size_t>(cy) * w);
-    }
-    for (const Run& r : observable_runs) {
-      const int cy = gy * s + r.dy;
-      spreadMinimum(row, s, r.a, r.b, w, o.reach_distance.data() + static_cast<std::size_t>(cy) * w);
+      // A run of template poses with one box and the same lattice neighbours.
+      const std::size_t i0 = static_cast<std::size_t>(gy) * lw + gx;
+      const Box& box = boxes[i0];
+      const std::uint8_t kind = templated[i0];
+      row.first = gx;
+      while (gx < lw && templated[static_cast<std::size_t>(gy) * lw + gx] == kind &&
+             boxes[static_cast<std::size_t>(gy) * lw + gx] == box) {
+        row.value[static_cast<std::size_t>(gx)] = dist[static_cast<std::size_t>(cellOf(gx, gy))];
+        ++gx;
+      }
+      row.last = gx - 1;
+      row.x_lo = std::max(box.x0, 0);
+      row.x_hi = std::min(box.x1, w - 1);
+      const int y_lo = std::max(box.y0, 0), y_hi = std::min(box.y1, h - 1);
+      for (const Run& r : seen_runs) {
+        const int cy = gy * s + r.dy;
+        if (cy >= y_lo && cy <= y_hi) spreadAny(row, s, r.a, r.b, o.seen.data() + static_cast<std::size_t>(cy) * w);
+      }
+      for (const Run& r : observableRuns(kind - 1)) {
+        const int cy = gy * s + r.dy;
+        if (cy >= y_lo && cy <= y_hi)
+          spreadMinimum(row, s, r.a, r.b, o.reach_distance.data() + static_cast<std::size_t>(cy) * w);
+      }
+      for (int g = row.first; g <= row.last; ++g) row.value[static_cast<std::size_t>(g)] = std::numeric_limits<float>::infinity();
     }
   }
   for (std::size_t i = 0; i < n; ++i)

@@ -16,19 +16,19 @@ namespace fs = std::filesystem;
 
 const fs::path kScratch = fs::path(TMRRT_BINARY_DIR) / "test_tools_bad_input";
 
-struct Run {
+struct ToolRun {
   int code{-1};
   std::string out, err;
 };
 
 /// Runs build/bin/`tool` with `args` (a shell word list), capturing its output and exit code.
-Run runTool(const std::string& tool, const std::string& args) {
+ToolRun runTool(const std::string& tool, const std::string& args) {
   fs::create_directories(kScratch);
   const fs::path out = kScratch / (tool + ".out"), err = kScratch / (tool + ".err");
   const std::string cmd = std::string(TMRRT_BINARY_DIR) + "/bin/" + tool + " " + args + " > " +
                           out.string() + " 2> " + err.string() + " < /dev/null";
   const int status = std::system(cmd.c_str());
-  Run r;
+  ToolRun r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   auto slurp = [](const fs::path& p) {
     std::ifstream in(p);
@@ -42,7 +42,7 @@ Run runTool(const std::string& tool, const std::string& args) {
 }
 
 void expectUsageError(const std::string& tool, const std::string& args, const std::string& named) {
-  const Run r = runTool(tool, args);
+  const ToolRun r = runTool(tool, args);
   EXPECT_EQ(r.code, 2) << tool << " " << args << "\n" << r.err;
   EXPECT_NE(r.err.find(named), std::string::npos) << tool << " " << args << "\n" << r.err;
 }
@@ -61,7 +61,7 @@ TEST(ToolsBadInput, AnUnwritableOutputFolderFailsAndLeavesNoFile) {
   }
   std::vector<fs::path> before;
   for (const auto& e : fs::directory_iterator(dir)) before.push_back(e.path());
-  const Run r = runTool("tmrrt_explore", kQuick + "--out " + dir);
+  const ToolRun r = runTool("tmrrt_explore", kQuick + "--out " + dir);
   EXPECT_NE(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("--out " + dir), std::string::npos) << r.err;
   EXPECT_EQ(r.out.find("wrote"), std::string::npos) << r.out;
@@ -91,8 +91,8 @@ TEST(ToolsBadInput, FlagErrorsNameTheFlag) {
   expectUsageError("tmrrt_explore", kQuick + out + " --strategy bogus", "--strategy bogus: ");
   expectUsageError("tmrrt_explore", kQuick + out + " --faults drop:1@1e308",
                    "'drop:1@1e308': starts at");
-  expectUsageError("tmrrt_explore", kQuick + out + " --faults mute:1@1-9,mute:1@5-20",
-                   "overlaps 'mute:1@1-9'");
+  expectUsageError("tmrrt_explore", kQuick + out + " --faults mute:1@1-3,mute:1@2-4",
+                   "overlaps 'mute:1@1-3'");
 }
 
 TEST(ToolsBadInput, NonNumericArgumentsAreUsageErrors) {

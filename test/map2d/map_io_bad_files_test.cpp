@@ -253,9 +253,6 @@ TEST(MapIoGrid, TransformsAtTheEdges) {
   EXPECT_FALSE(map.worldToCell(1e300, 1e300).has_value());
 }
 
-}  // namespace
-}  // namespace tmrrt::map2d
-
 TEST_F(MapIoFiles, AFolderIsNotAMapFile) {
   // Was "basic_filebuf::underflow ... Is a directory".
   fs::create_directories(dir_ / "maps.yaml");
@@ -270,3 +267,6 @@ TEST_F(MapIoFiles, AFolderIsNotAMapFile) {
   EXPECT_EQ(errorField(yaml("image: img.pgm\nresolution: 0.5\norigin: [0, 0, 0]\n", false)),
             "image");
 }
+
+}  // namespace
+}  // namespace tmrrt::map2d

@@ -134,27 +134,30 @@ TEST(Observability, ViewsThroughACrackAreNotRobust) {
 
 namespace {
 
-/// A 20 x 15 m hall at `res` with pillars and a side room: open space where the open-area
-/// template applies, and walls, corners and a door where the beams are cast.
+/// A 10 x 8 m hall at `res` with pillars and a side room behind a door: open space and straight
+/// walls, where views are the clipped template, and corners, pillars and a door, where the beams
+/// are cast.
 std::shared_ptr<const World> hall(double res) {
   const auto m = [&](double metres) { return static_cast<int>(std::lround(metres / res)); };
-  test::Builder b(m(26), m(16), res);
-  b.room(m(0.5), m(0.5), m(20.5), m(15.5)).room(m(21.5), m(5), m(25.5), m(11));
-  b.fill(m(20.5), m(7), m(21.5), m(8.5), Cell::Free);  // the door
-  b.fill(m(6), m(6), m(6.5), m(6.5), Cell::Occupied).fill(m(14), m(10), m(15), m(10.2), Cell::Occupied);
+  test::Builder b(m(13), m(9), res);
+  b.room(m(0.5), m(0.5), m(10.5), m(8.5)).room(m(11.5), m(2), m(12.5), m(6));
+  b.fill(m(10.5), m(3), m(11.5), m(4.5), Cell::Free);  // the door
+  b.fill(m(3), m(3), m(3.5), m(3.5), Cell::Occupied).fill(m(7), m(5), m(8), m(5.2), Cell::Occupied);
   return b.world();
 }
 
 void expectSameAsExhaustive(const World& world, bool robust, double opening) {
+  LidarParams lidar;
+  lidar.range_max = 1.5;  // [m] a short range: many poses have whole or clipped template views
   ObservabilityOptions fast;
   fast.reach_margin = 0.08;
   fast.robust_views = robust;
   fast.opening = opening;
   ObservabilityOptions exhaustive = fast;
   exhaustive.exhaustive = true;
-  const std::vector<Pose2D> starts{{3., 3., 0.}, {12., 9., 0.}};
-  const auto a = computeObservability(world, starts, LidarParams{}, fast);
-  const auto b = computeObservability(world, starts, LidarParams{}, exhaustive);
+  const std::vector<Pose2D> starts{{2., 2., 0.}, {6., 6., 0.}};
+  const auto a = computeObservability(world, starts, lidar, fast);
+  const auto b = computeObservability(world, starts, lidar, exhaustive);
   EXPECT_GT(a.count, 0u);
   EXPECT_EQ(a.count, b.count);
   EXPECT_EQ(a.seen_count, b.seen_count);
