@@ -167,22 +167,20 @@ class RayTree {
   RayTree(const LidarParams& lidar, double resolution, int width) {
     const int rays = lidar.beams * observabilityYawOffsets(lidar, resolution);
     const double max_t = lidar.range_max / resolution;
-    min_t_ = lidar.range_min / resolution;
-    nodes_.push_back({0, 0, -1, 0., false, {}});
+    const double min_t = lidar.range_min / resolution;
+    std::vector<Building> tree{{0, 0, -1, 0., false, {}}};
     for (int k = 0; k < rays; ++k) {
       int at = -1;
       traverseGrid(0.5, 0.5, std::cos(2. * M_PI * k / rays), std::sin(2. * M_PI * k / rays), max_t,
                    [&](int ix, int iy, double t) {
-                     at = at < 0 ? 0 : child(at, ix, iy);
-                     nodes_[static_cast<std::size_t>(at)].t_max =
-                         std::max(nodes_[static_cast<std::size_t>(at)].t_max, t);
+                     at = at < 0 ? 0 : child(tree, at, ix, iy);
+                     auto& node = tree[static_cast<std::size_t>(at)];
+                     node.t_max = std::max(node.t_max, t);
                      return true;
                    });
-      nodes_[static_cast<std::size_t>(at)].ends = true;
+      tree[static_cast<std::size_t>(at)].ends = true;
     }
-    flatten();
-    offset_.resize(dx_.size());
-    for (std::size_t i = 0; i < dx_.size(); ++i) offset_[i] = dy_[i] * width + dx_[i];
+    flatten(tree, min_t, width);
   }
 
   /// Half the side of the square around the origin that holds every cell of the tree [cells].
@@ -194,109 +192,137 @@ class RayTree {
   /// a ray marks the cells before the first blocked one, and nothing when that one is closer than
   /// range_min. `stamp` (one entry per world cell) and `call` deduplicate.
   void view(const World& world, int cell, std::vector<int>& out, std::vector<int>& stamp, int call) {
-    out.clear();
     const int w = world.width(), h = world.height();
     const int cx = cell % w, cy = cell / w;
     const bool inside = cx - reach_ >= 0 && cy - reach_ >= 0 && cx + reach_ < w && cy + reach_ < h;
     const std::uint8_t* blocked = world.blockedGrid();
-    auto isBlocked = [&](std::size_t i) {
-      if (inside) return blocked[static_cast<std::size_t>(cell + offset_[i])] != 0;
-      return world.blocked(cx + dx_[i], cy + dy_[i]);
+    scratch_.resize(nodes_.size());
+    int* const o = scratch_.data();
+    int* const st = stamp.data();
+    std::size_t count = 0;
+    auto add = [&](int c) {  // branch-free: the cell is kept unless it was added already
+      o[count] = c;
+      count += st[c] != call;
+      st[c] = call;
     };
-    if (valid_.size() != parent_.size()) valid_.assign(parent_.size(), 0);
-    opened_.clear();
-    for (std::size_t i = 0; i < parent_.size();) {
-      if (isBlocked(i)) {
-        if (t_max_[i] >= min_t_) markValid(parent_[i]);
-        i = static_cast<std::size_t>(end_[i]);
+    pending_.clear();
+    const Node* const nodes = nodes_.data();
+    for (std::size_t i = 0, n = nodes_.size(); i < n;) {
+      const Node& node = nodes[i];
+      const bool is_blocked = inside ? blocked[static_cast<std::size_t>(cell + node.offset)] != 0
+                                     : world.blocked(cx + node.dx, cy + node.dy);
+      if (is_blocked) {
+        if (node.flags & kLate) validate(node.parent);  // that ray marks the cells before it
+        i = static_cast<std::size_t>(node.end);
         continue;
       }
-      opened_.push_back(static_cast<int>(i));
-      if (t_max_[i] >= min_t_ || ends_[i]) markValid(static_cast<int>(i));
+      if (node.flags & kMarks) {
+        add(cell + node.offset);
+        validate(node.early_above);
+      } else {
+        pending_.push_back(static_cast<int>(i));
+      }
       ++i;
     }
-    for (int i : opened_) {
+    for (int i : pending_) {  // the free early nodes: marked if a ray through them marks
       auto& valid = valid_[static_cast<std::size_t>(i)];
-      if (!valid) continue;
+      if (valid) add(cell + nodes[i].offset);
       valid = 0;
-      const int c = cell + offset_[static_cast<std::size_t>(i)];
-      if (stamp[static_cast<std::size_t>(c)] == call) continue;
-      stamp[static_cast<std::size_t>(c)] = call;
-      out.push_back(c);
     }
+    out.assign(o, o + count);
   }
 
   /// The distinct (dx, dy) of the tree: the view of a pose with no blocked cell within reach().
   std::vector<std::pair<int, int>> cells() const {
     std::vector<std::pair<int, int>> out;
-    for (std::size_t i = 0; i < dx_.size(); ++i) out.emplace_back(dx_[i], dy_[i]);
+    for (const Node& n : nodes_) out.emplace_back(n.dx, n.dy);
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
   }
 
  private:
-  struct Node {
+  /// A node while the tree is built.
+  struct Building {
     int dx, dy, parent;
     double t_max;  ///< largest entry parameter of a ray into the cell [cells]
     bool ends;     ///< some ray reaches its full range in this cell
     std::vector<int> children;
   };
+  /// Node flags. Late: some ray enters the cell at or beyond range_min, so a ray stopped there
+  /// marks the cells before it. Marks: the cell is marked whenever it is reached free (late, or a
+  /// ray ends in it). A node without Marks ("early", next to the origin) is marked only when a
+  /// ray through it marks: validate() records that.
+  static constexpr std::uint8_t kLate = 1, kMarks = 2;
+  /// A node in pre-order: its subtree is [index, end).
+  struct Node {
+    int offset;       ///< dy * width + dx
+    int end;
+    int parent;
+    int early_above;  ///< nearest early ancestor (-1: none)
+    int dx, dy;
+    std::uint8_t flags;
+  };
 
-  int child(int at, int dx, int dy) {
-    for (int c : nodes_[static_cast<std::size_t>(at)].children)
-      if (nodes_[static_cast<std::size_t>(c)].dx == dx && nodes_[static_cast<std::size_t>(c)].dy == dy)
-        return c;
-    nodes_.push_back({dx, dy, at, 0., false, {}});
-    const int c = static_cast<int>(nodes_.size()) - 1;
-    nodes_[static_cast<std::size_t>(at)].children.push_back(c);
+  static int child(std::vector<Building>& tree, int at, int dx, int dy) {
+    for (int c : tree[static_cast<std::size_t>(at)].children)
+      if (tree[static_cast<std::size_t>(c)].dx == dx && tree[static_cast<std::size_t>(c)].dy == dy) return c;
+    tree.push_back({dx, dy, at, 0., false, {}});
+    const int c = static_cast<int>(tree.size()) - 1;
+    tree[static_cast<std::size_t>(at)].children.push_back(c);
     return c;
   }
 
-  /// Pre-order arrays: a subtree is the run [i, end_[i]).
-  void flatten() {
+  void flatten(const std::vector<Building>& tree, double min_t, int width) {
     std::vector<int> order, stack{0};
     while (!stack.empty()) {
       const int n = stack.back();
       stack.pop_back();
       order.push_back(n);
-      const auto& ch = nodes_[static_cast<std::size_t>(n)].children;
+      const auto& ch = tree[static_cast<std::size_t>(n)].children;
       for (auto it = ch.rbegin(); it != ch.rend(); ++it) stack.push_back(*it);
     }
-    std::vector<int> index(nodes_.size());
+    std::vector<int> index(tree.size());
     for (std::size_t i = 0; i < order.size(); ++i) index[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
-    const std::size_t n = order.size();
-    dx_.resize(n), dy_.resize(n), parent_.resize(n), end_.resize(n), t_max_.resize(n), ends_.resize(n);
-    for (std::size_t i = n; i-- > 0;) {
-      const Node& node = nodes_[static_cast<std::size_t>(order[i])];
-      dx_[i] = node.dx;
-      dy_[i] = node.dy;
-      parent_[i] = node.parent < 0 ? -1 : index[static_cast<std::size_t>(node.parent)];
-      t_max_[i] = node.t_max;
-      ends_[i] = node.ends;
-      int e = static_cast<int>(i) + 1;
-      for (int c : node.children) e = std::max(e, end_[static_cast<std::size_t>(index[static_cast<std::size_t>(c)])]);
-      end_[i] = e;
-      reach_ = std::max({reach_, std::abs(node.dx), std::abs(node.dy)});
-      radius_ = std::max(radius_, std::hypot(node.dx, node.dy));
+    nodes_.resize(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {  // parents come first
+      const Building& b = tree[static_cast<std::size_t>(order[i])];
+      Node& n = nodes_[i];
+      n.dx = b.dx;
+      n.dy = b.dy;
+      n.offset = b.dy * width + b.dx;
+      n.parent = b.parent < 0 ? -1 : index[static_cast<std::size_t>(b.parent)];
+      n.flags = static_cast<std::uint8_t>((b.t_max >= min_t ? kLate : 0) | (b.t_max >= min_t || b.ends ? kMarks : 0));
+      n.early_above = n.parent < 0 ? -1
+                      : (nodes_[static_cast<std::size_t>(n.parent)].flags & kMarks)
+                          ? nodes_[static_cast<std::size_t>(n.parent)].early_above
+                          : n.parent;
+      reach_ = std::max({reach_, std::abs(b.dx), std::abs(b.dy)});
+      radius_ = std::max(radius_, std::hypot(b.dx, b.dy));
     }
-    nodes_.clear();
+    for (std::size_t i = order.size(); i-- > 0;) {  // children come after
+      int e = static_cast<int>(i) + 1;
+      for (int c : tree[static_cast<std::size_t>(order[i])].children)
+        e = std::max(e, nodes_[static_cast<std::size_t>(index[static_cast<std::size_t>(c)])].end);
+      nodes_[i].end = e;
+    }
+    valid_.assign(nodes_.size(), 0);
   }
 
-  void markValid(int i) {
+  /// A ray through node `i` marks: so do `i` (if early) and its early ancestors.
+  void validate(int i) {
+    if (i >= 0 && (nodes_[static_cast<std::size_t>(i)].flags & kMarks)) i = nodes_[static_cast<std::size_t>(i)].early_above;
     while (i >= 0 && !valid_[static_cast<std::size_t>(i)]) {
       valid_[static_cast<std::size_t>(i)] = 1;
-      i = parent_[static_cast<std::size_t>(i)];
+      i = nodes_[static_cast<std::size_t>(i)].early_above;
     }
   }
 
   std::vector<Node> nodes_;
-  std::vector<int> dx_, dy_, parent_, end_, offset_;
-  std::vector<double> t_max_;
-  std::vector<char> ends_;
-  std::vector<std::uint8_t> valid_;  ///< per node, during view(); all 0 between calls
-  std::vector<int> opened_;          ///< the nodes view() found free
-  double min_t_{0.}, radius_{0.};
+  std::vector<std::uint8_t> valid_;  ///< per early node, during view(); all 0 between calls
+  std::vector<int> pending_;         ///< the free early nodes of a view()
+  std::vector<int> scratch_;         ///< a view() before it is copied out
+  double radius_{0.};
   int reach_{0};
 };
 
@@ -693,11 +719,9 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
         ++needed;
         for (int c : rows[(ny + 3) % 3][static_cast<std::size_t>(nx)]) {
           const auto cu = static_cast<std::size_t>(c);
-          if (count_stamp[cu] != pc) {
-            count_stamp[cu] = pc;
-            count[cu] = 0;
-          }
-          ++count[cu];
+          const bool fresh = count_stamp[cu] != pc;  // branch-free: the count restarts per pose
+          count[cu] = static_cast<std::uint8_t>(fresh ? 1 : count[cu] + 1);
+          count_stamp[cu] = pc;
         }
       }
       for (int c : mine) {
@@ -705,10 +729,9 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
         const std::uint8_t k = count_stamp[cu] == pc ? count[cu] : 0;
         const bool robust = k == needed;
         o.seen[cu] = 1;
-        if (robust) {
-          o.observable[cu] = 1;
-          if (d0 < o.reach_distance[cu]) o.reach_distance[cu] = d0;
-        }
+        o.observable[cu] |= static_cast<std::uint8_t>(robust);
+        const float r = o.reach_distance[cu];
+        o.reach_distance[cu] = robust && d0 < r ? d0 : r;
       }
     }
   }

@@ -4,11 +4,14 @@
 //   observability_benchmark --open 250 --resolution 0.05     (250 x 250 m room, start at its centre)
 //   observability_benchmark --map office_100 --robots 3      (a map and its start set)
 //
-// Prints one JSON line: cells, seconds, peak resident memory, the observable / seen cell counts and
-// a hash of the three result grids (equal hashes = equal results).
+// Prints one JSON line: cells, wall and CPU seconds (on a shared machine the CPU time does not count
+// waiting for a core), peak resident memory of the process, the observable / seen cell counts and a
+// hash of the three result grids (equal hashes = equal results). No cache is read or written.
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -94,16 +97,18 @@ int main(int argc, char** argv) {
     options.opening = config.observable_opening;
     options.exhaustive = exhaustive;
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     const sim::Observability o = sim::computeObservability(*world, start_poses, config.lidar, options);
+    const double cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf(
         "{\"map\": \"%s\", \"width\": %d, \"height\": %d, \"area_m2\": %.0f, \"seconds\": %.2f, "
-        "\"peak_rss_mb\": %.0f, \"observable\": %zu, \"seen\": %zu, \"max_reach_m\": %.3f, "
+        "\"cpu_seconds\": %.2f, \"peak_rss_mb\": %.0f, \"observable\": %zu, \"seen\": %zu, \"max_reach_m\": %.3f, "
         "\"hash\": \"%016llx\"}\n",
         world->name().c_str(), world->width(), world->height(),
         world->width() * world->height() * world->resolution() * world->resolution(), seconds,
-        peakRssMb(), o.count, o.seen_count, o.max_reach_distance,
+        cpu_seconds, peakRssMb(), o.count, o.seen_count, o.max_reach_distance,
         static_cast<unsigned long long>(resultHash(o)));
   } catch (const std::exception& e) {
     std::cerr << "observability_benchmark: " << e.what() << "\n";
