@@ -229,10 +229,9 @@ void checkUniqueKeys(const std::string& yaml, const std::string& file) {
 std::string readConfigFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
-    throw ParamError("",
-                     std::filesystem::exists(path, ec) ? "not a regular file"
-                                                       : "no such configuration file",
-                     path);
+    throw ParamError(
+        "", std::filesystem::exists(path, ec) ? "not a regular file" : "no such configuration file",
+        path);
   std::ifstream in(path);
   std::stringstream ss;
   ss << in.rdbuf();

@@ -11,8 +11,8 @@
 // 10,000 m^2 under 100 ms on one core.
 //
 // Usage: pipeline_scale_benchmark [--warmup S] [--measure S] [scenario ...]
-//   scenarios: <robots>_<map>, e.g. 3_office_40 (default: the robot sweep 1/3/10/20 on office_40 and
-//   the area sweep office_10/20/40/100 with 3 robots, plus 20_office_100)
+//   scenarios: <robots>_<map>, e.g. 3_office_40 (default: the robot sweep 1/3/10/20 on office_40
+//   and the area sweep office_10/20/40/100 with 3 robots, plus 20_office_100)
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -27,9 +27,9 @@
 
 #include <ompl/util/Console.h>
 
-#include "tmrrt/cli/args.h"
 #include "tmrrt/assigner/exploration_system.h"
 #include "tmrrt/assigner/pipeline_config.h"
+#include "tmrrt/cli/args.h"
 #include "tmrrt/sim/scenario.h"
 #include "tmrrt/sim/simulation.h"
 
@@ -41,9 +41,9 @@ struct Figures {
   double area_m2{0.};
   int cycles{0}, merges{0};
   double merge_ms{0.}, detect_ms{0.}, filter_ms{0.}, assign_ms{0.};  // means
-  double full_cycle_ms{0.};      // mean of cycles with a merge
-  double full_cycle_max_ms{0.};  // worst cycle
-  double frontiers{0.};          // mean filtered frontiers
+  double full_cycle_ms{0.};                                          // mean of cycles with a merge
+  double full_cycle_max_ms{0.};                                      // worst cycle
+  double frontiers{0.};                                              // mean filtered frontiers
   long peak_rss_kb{0};
 };
 
@@ -57,7 +57,8 @@ Figures measure(const std::string& map, std::size_t robots, double warmup, doubl
   base.time_cap = warmup + window + 10.;
   const std::string maps = std::string(TMRRT_SOURCE_DIR) + "/maps";
   tmrrt::sim::Scenario sc = tmrrt::sim::makeScenario(map, maps, robots, "far", base);
-  const auto config = tmrrt::assigner::loadPipelineConfig(std::string(TMRRT_SOURCE_DIR) + "/config/sim.yaml");
+  const auto config =
+      tmrrt::assigner::loadPipelineConfig(std::string(TMRRT_SOURCE_DIR) + "/config/sim.yaml");
   tmrrt::sim::Simulation sim(sc.world, sc.config, 1);
   tmrrt::assigner::ExplorationSystem system(sim.interface(), config, 1);
   const double period = 1. / config.exploration.cycle_rate;
@@ -65,7 +66,8 @@ Figures measure(const std::string& map, std::size_t robots, double warmup, doubl
   Figures f;
   const auto& gt = sim.world().truth();
   f.area_m2 = gt.width() * gt.height() * gt.resolution() * gt.resolution();
-  double next = 0., merge_sum = 0., detect_sum = 0., filter_sum = 0., assign_sum = 0., full_sum = 0.;
+  double next = 0., merge_sum = 0., detect_sum = 0., filter_sum = 0., assign_sum = 0.,
+         full_sum = 0.;
   double frontier_sum = 0.;
   while (sim.time() < warmup + window) {
     if (sim.time() + 1e-9 >= next) {
@@ -106,7 +108,8 @@ Figures measure(const std::string& map, std::size_t robots, double warmup, doubl
 }
 
 /// Run one scenario in a child process so that its peak memory is its own.
-bool runChild(const std::string& map, std::size_t robots, double warmup, double window, Figures& out) {
+bool runChild(const std::string& map, std::size_t robots, double warmup, double window,
+              Figures& out) {
   int fds[2];
   if (pipe(fds) != 0) return false;
   const pid_t pid = fork();
@@ -157,8 +160,8 @@ int main(int argc, char** argv) {
     }
   }
   if (scenarios.empty())
-    scenarios = {"1_office_40", "3_office_40", "10_office_40", "20_office_40", "3_office_10",
-                 "3_office_20", "3_office_100", "20_office_100"};
+    scenarios = {"1_office_40", "3_office_40", "10_office_40", "20_office_40",
+                 "3_office_10", "3_office_20", "3_office_100", "20_office_100"};
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
   std::printf("%-16s %9s %6s %9s %9s %9s %9s %11s %11s %9s %9s\n", "scenario", "area_m2", "robots",
@@ -168,7 +171,8 @@ int main(int argc, char** argv) {
   int status = 0;
   for (const std::string& s : scenarios) {
     const auto us = s.find('_');
-    const auto robots = static_cast<std::size_t>(tmrrt::cli::parseWhole("robots", s.substr(0, us), 1, 100));
+    const auto robots =
+        static_cast<std::size_t>(tmrrt::cli::parseWhole("robots", s.substr(0, us), 1, 100));
     const std::string map = s.substr(us + 1);
     Figures f;
     if (!runChild(map, robots, warmup, window, f)) {
@@ -176,18 +180,19 @@ int main(int argc, char** argv) {
       continue;
     }
     std::printf("%-16s %9.0f %6zu %9.2f %9.2f %9.2f %9.2f %11.2f %11.2f %9.1f %9.1f\n", s.c_str(),
-                f.area_m2, robots, f.merge_ms, f.detect_ms, f.filter_ms, f.assign_ms, f.full_cycle_ms,
-                f.full_cycle_max_ms, f.frontiers, f.peak_rss_kb / 1024.);
+                f.area_m2, robots, f.merge_ms, f.detect_ms, f.filter_ms, f.assign_ms,
+                f.full_cycle_ms, f.full_cycle_max_ms, f.frontiers, f.peak_rss_kb / 1024.);
     std::fflush(stdout);
     char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "%s\"%s\": {\"area_m2\": %.0f, \"robots\": %zu, \"cycles\": %d, \"merges\": %d, "
-                  "\"merge_ms\": %.3f, \"detect_ms\": %.3f, \"filter_ms\": %.3f, \"assign_ms\": %.3f, "
-                  "\"full_cycle_ms\": %.3f, \"max_cycle_ms\": %.3f, \"frontiers\": %.1f, "
-                  "\"peak_rss_mb\": %.1f}",
-                  json.size() > 1 ? ", " : "", s.c_str(), f.area_m2, robots, f.cycles, f.merges,
-                  f.merge_ms, f.detect_ms, f.filter_ms, f.assign_ms, f.full_cycle_ms,
-                  f.full_cycle_max_ms, f.frontiers, f.peak_rss_kb / 1024.);
+    std::snprintf(
+        buf, sizeof buf,
+        "%s\"%s\": {\"area_m2\": %.0f, \"robots\": %zu, \"cycles\": %d, \"merges\": %d, "
+        "\"merge_ms\": %.3f, \"detect_ms\": %.3f, \"filter_ms\": %.3f, \"assign_ms\": %.3f, "
+        "\"full_cycle_ms\": %.3f, \"max_cycle_ms\": %.3f, \"frontiers\": %.1f, "
+        "\"peak_rss_mb\": %.1f}",
+        json.size() > 1 ? ", " : "", s.c_str(), f.area_m2, robots, f.cycles, f.merges, f.merge_ms,
+        f.detect_ms, f.filter_ms, f.assign_ms, f.full_cycle_ms, f.full_cycle_max_ms, f.frontiers,
+        f.peak_rss_kb / 1024.);
     json += buf;
   }
   std::cout << json << "}\n";

@@ -11,8 +11,9 @@ namespace tmrrt::explore {
 namespace {
 
 [[noreturn]] void fail(const std::string& item, const std::string& why) {
-  throw std::invalid_argument("--faults: '" + item + "': " + why +
-                              " (forms: drop:R@T, mute:R@T1-T2, abort:R@T1-T2, slow:RxF, kidnap:R@T)");
+  throw std::invalid_argument(
+      "--faults: '" + item + "': " + why +
+      " (forms: drop:R@T, mute:R@T1-T2, abort:R@T1-T2, slow:RxF, kidnap:R@T)");
 }
 
 double number(const std::string& item, const std::string& text, const char* what) {
@@ -23,7 +24,8 @@ double number(const std::string& item, const std::string& text, const char* what
   } catch (const std::exception&) {
     fail(item, std::string(what) + " '" + text + "' is not a number");
   }
-  if (used != text.size() || !std::isfinite(v)) fail(item, std::string(what) + " '" + text + "' is not a number");
+  if (used != text.size() || !std::isfinite(v))
+    fail(item, std::string(what) + " '" + text + "' is not a number");
   return v;
 }
 
@@ -44,18 +46,25 @@ std::string at(double t) {
 
 const char* toString(FaultKind k) {
   switch (k) {
-    case FaultKind::Drop: return "drop";
-    case FaultKind::Mute: return "mute";
-    case FaultKind::Abort: return "abort";
-    case FaultKind::Slow: return "slow";
-    case FaultKind::Kidnap: return "kidnap";
+    case FaultKind::Drop:
+      return "drop";
+    case FaultKind::Mute:
+      return "mute";
+    case FaultKind::Abort:
+      return "abort";
+    case FaultKind::Slow:
+      return "slow";
+    case FaultKind::Kidnap:
+      return "kidnap";
   }
   return "?";
 }
 
 namespace {
 
-bool hasWindow(FaultKind k) { return k == FaultKind::Mute || k == FaultKind::Abort; }
+bool hasWindow(FaultKind k) {
+  return k == FaultKind::Mute || k == FaultKind::Abort;
+}
 
 /// Refuse a fault that can never take effect or contradicts an earlier one of the schedule.
 void checkAgainst(const Fault& f, const std::vector<Fault>& earlier, double time_limit) {
@@ -68,10 +77,11 @@ void checkAgainst(const Fault& f, const std::vector<Fault>& earlier, double time
     if (e.robot != f.robot) continue;
     const bool same = e.kind == f.kind;
     if (same && (f.kind == FaultKind::Drop || f.kind == FaultKind::Slow))
-      fail(f.text, std::string("robot ") + std::to_string(f.robot + 1) + " already has '" +
-                       e.text + "'");
+      fail(f.text,
+           std::string("robot ") + std::to_string(f.robot + 1) + " already has '" + e.text + "'");
     if (same && hasWindow(f.kind) && f.start < e.end && e.start < f.end)
-      fail(f.text, "overlaps '" + e.text + "' (windows of one kind for one robot must not overlap)");
+      fail(f.text,
+           "overlaps '" + e.text + "' (windows of one kind for one robot must not overlap)");
   }
 }
 
@@ -102,11 +112,16 @@ FaultSchedule parseFaultSchedule(const std::string& spec, std::size_t robots, do
       f.robot = robotIndex(item, rest.substr(0, a), robots);
       const std::string when = rest.substr(a + 1);
       const bool window = kind == "mute" || kind == "abort";
-      if (kind == "drop") f.kind = FaultKind::Drop;
-      else if (kind == "mute") f.kind = FaultKind::Mute;
-      else if (kind == "abort") f.kind = FaultKind::Abort;
-      else if (kind == "kidnap") f.kind = FaultKind::Kidnap;
-      else fail(item, "unknown fault kind '" + kind + "'");
+      if (kind == "drop")
+        f.kind = FaultKind::Drop;
+      else if (kind == "mute")
+        f.kind = FaultKind::Mute;
+      else if (kind == "abort")
+        f.kind = FaultKind::Abort;
+      else if (kind == "kidnap")
+        f.kind = FaultKind::Kidnap;
+      else
+        fail(item, "unknown fault kind '" + kind + "'");
       if (window) {
         const auto dash = when.find('-');
         if (dash == std::string::npos) fail(item, kind + " needs a window T1-T2");
@@ -150,7 +165,8 @@ void FaultSchedule::install(sim::Simulation& sim, std::vector<std::string>& log)
             rf.abort_goals = true;
             break;
           case FaultKind::Kidnap:
-            if (!s.kidnap(f.robot)) out->push_back(at(t) + ": kidnap " + who + " found no place to go");
+            if (!s.kidnap(f.robot))
+              out->push_back(at(t) + ": kidnap " + who + " found no place to go");
             *state = 2;
             break;
           case FaultKind::Slow:

@@ -19,7 +19,9 @@ std::string num(double v) {
 }
 
 /// -1 marks "did not happen" in the metrics: JSON null.
-std::string event(double v) { return v < 0. ? "null" : num(v); }
+std::string event(double v) {
+  return v < 0. ? "null" : num(v);
+}
 
 std::string str(const std::string& s) {
   std::string out = "\"";
@@ -41,7 +43,9 @@ std::string statsJson(const std::vector<double>& values) {
 }
 
 /// -1 marks "did not happen" in the metrics; NaN leaves the run out of the statistics.
-double happened(double v) { return v < 0. ? NAN : v; }
+double happened(double v) {
+  return v < 0. ? NAN : v;
+}
 
 /// The largest placement error of a run's robots; NaN if none is placed, +inf if some robot
 /// never was (the worst error is then unbounded).
@@ -80,13 +84,16 @@ const Metric kMetrics[] = {
     {"seen_coverage", "  of every cell seen", "",
      [](const EpisodeResult& r) { return r.metrics.seen_coverage; }},
     {"overlap", "overlap", "", [](const EpisodeResult& r) { return r.metrics.overlap; }},
-    {"goals", "goals sent", "", [](const EpisodeResult& r) { return static_cast<double>(r.goals); }},
+    {"goals", "goals sent", "",
+     [](const EpisodeResult& r) { return static_cast<double>(r.goals); }},
     {"aborted", "goals aborted", "",
      [](const EpisodeResult& r) { return static_cast<double>(r.aborted); }},
     {"aborted_no_plan", "  of which no plan", "",
      [](const EpisodeResult& r) { return static_cast<double>(r.metrics.goals_aborted_no_plan); }},
     {"aborted_no_progress", "  of which no progress", "",
-     [](const EpisodeResult& r) { return static_cast<double>(r.metrics.goals_aborted_no_progress); }},
+     [](const EpisodeResult& r) {
+       return static_cast<double>(r.metrics.goals_aborted_no_progress);
+     }},
     {"timeouts", "goal timeouts", "",
      [](const EpisodeResult& r) { return static_cast<double>(r.timeouts); }},
     {"t99_over_bound", "T_99 / lower bound", "",
@@ -112,10 +119,20 @@ bool anyEstimated(const std::vector<EpisodeResult>& runs) {
 }
 
 /// The table's rows, by summary.json key.
-const char* const kTableOrder[] = {"t90_s",    "t99_s",   "done_s", "t99_over_bound",
-                                   "distance_per_robot_m", "total_distance_m", "coverage", "seen_coverage",
-                                   "overlap",  "goals",   "aborted", "aborted_no_plan",
-                                   "aborted_no_progress", "timeouts"};
+const char* const kTableOrder[] = {"t90_s",
+                                   "t99_s",
+                                   "done_s",
+                                   "t99_over_bound",
+                                   "distance_per_robot_m",
+                                   "total_distance_m",
+                                   "coverage",
+                                   "seen_coverage",
+                                   "overlap",
+                                   "goals",
+                                   "aborted",
+                                   "aborted_no_plan",
+                                   "aborted_no_progress",
+                                   "timeouts"};
 
 /// The metric over the runs that ran (a failed run measured nothing and is left out).
 std::vector<double> column(const std::vector<EpisodeResult>& runs, const Metric& m) {
@@ -152,8 +169,9 @@ struct Totals {
 }  // namespace
 
 Stats stats(std::vector<double> values) {
-  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
-               values.end());
+  values.erase(
+      std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+      values.end());
   Stats s;
   s.n = values.size();
   if (values.empty()) return s;
@@ -188,13 +206,12 @@ std::string summaryJson(const BatchInfo& info, const std::vector<EpisodeResult>&
       << ", \"t99_s\": " << event(m.t99) << ", \"done_s\": " << event(r.done_s)
       << ", \"end_s\": " << num(m.time) << ", \"distance_m\": [";
     for (std::size_t i = 0; i < m.distance.size(); ++i) o << (i ? ", " : "") << num(m.distance[i]);
-    o << "], \"total_distance_m\": " << num(m.total_distance) << ", \"coverage\": " << num(m.coverage)
-      << ", \"seen_coverage\": " << num(m.seen_coverage) << ", \"overlap\": " << num(m.overlap) << ", \"goals\": " << r.goals
-      << ", \"aborted\": " << r.aborted
-      << ", \"aborted_no_plan\": " << m.goals_aborted_no_plan
+    o << "], \"total_distance_m\": " << num(m.total_distance)
+      << ", \"coverage\": " << num(m.coverage) << ", \"seen_coverage\": " << num(m.seen_coverage)
+      << ", \"overlap\": " << num(m.overlap) << ", \"goals\": " << r.goals
+      << ", \"aborted\": " << r.aborted << ", \"aborted_no_plan\": " << m.goals_aborted_no_plan
       << ", \"aborted_no_progress\": " << m.goals_aborted_no_progress
-      << ", \"timeouts\": " << r.timeouts
-      << ", \"lower_bound_s\": " << num(m.lower_bound)
+      << ", \"timeouts\": " << r.timeouts << ", \"lower_bound_s\": " << num(m.lower_bound)
       << ", \"t99_over_bound\": " << event(m.t99_over_bound) << ", \"wall_s\": " << num(r.wall_s)
       << ", \"all_merged_s\": " << event(r.all_merged_s) << ", \"placements\": [";
     for (std::size_t i = 0; i < r.placements.size(); ++i) {
@@ -208,11 +225,13 @@ std::string summaryJson(const BatchInfo& info, const std::vector<EpisodeResult>&
     o << "]}";
   }
   const Totals t(runs);
-  o << "\n  ],\n  \"summary\": {\n    \"runs\": " << runs.size() << ",\n    \"failed\": " << t.failed
+  o << "\n  ],\n  \"summary\": {\n    \"runs\": " << runs.size()
+    << ",\n    \"failed\": " << t.failed
     << ",\n    \"runs_in_statistics\": " << runs.size() - t.failed
-    << ",\n    \"completed\": " << t.completed
-    << ",\n    \"stuck\": " << t.stuck << ",\n    \"speedup\": " << num(t.wall > 0. ? t.simulated / t.wall : NAN);
-  for (const Metric& m : kMetrics) o << ",\n    \"" << m.key << "\": " << statsJson(column(runs, m));
+    << ",\n    \"completed\": " << t.completed << ",\n    \"stuck\": " << t.stuck
+    << ",\n    \"speedup\": " << num(t.wall > 0. ? t.simulated / t.wall : NAN);
+  for (const Metric& m : kMetrics)
+    o << ",\n    \"" << m.key << "\": " << statsJson(column(runs, m));
   o << "\n  }\n}\n";
   return o.str();
 }
@@ -235,13 +254,16 @@ void printTable(std::ostream& out, const BatchInfo& info, const std::vector<Epis
       return;
     }
     out << std::fixed << std::setprecision(2) << std::setw(10) << s.mean << " +- " << std::setw(8)
-        << s.std << "  median " << std::setw(9) << s.median << " " << unit << "  (n=" << s.n << ")\n";
+        << s.std << "  median " << std::setw(9) << s.median << " " << unit << "  (n=" << s.n
+        << ")\n";
   };
   const Totals t(runs);
-  out << "\n" << info.strategy << " on " << info.map << ", " << info.robots << " robots, " << runs.size()
+  out << "\n"
+      << info.strategy << " on " << info.map << ", " << info.robots << " robots, " << runs.size()
       << " runs: " << t.completed << " reached 99 %, " << t.stuck << " stuck";
   if (t.failed) out << ", " << t.failed << " FAILED (left out of the figures below)";
-  if (t.wall > 0.) out << ", " << std::fixed << std::setprecision(0) << t.simulated / t.wall << "x real time";
+  if (t.wall > 0.)
+    out << ", " << std::fixed << std::setprecision(0) << t.simulated / t.wall << "x real time";
   out << "\n";
   for (const char* key : kTableOrder) {
     const Metric& m = metric(key);

@@ -122,16 +122,24 @@ std::string runOne(const ExploreOptions& o, EpisodeSpec spec, EpisodeResult& res
     result = tmrrt::explore::runEpisode(spec);
     return commitRunFiles(files);
   } catch (const std::exception& e) {
-    for (const RunFile& f : files) tmrrt::cli::discardFile(f.temporary);
-    if (!mentionsAny(e.what(), files)) {
-      result.error = e.what();
+    std::string error = e.what();
+    if (!mentionsAny(error, files)) {  // the episode failed
+      for (const RunFile& f : files) tmrrt::cli::discardFile(f.temporary);
+      result.error = error;
       result.seed = spec.seed;
       return "";
     }
-    std::string error = e.what();
-    for (const RunFile& f : files)
-      if (const auto at = error.find(f.temporary); at != std::string::npos)
+    // A file failed: drop it, keep the ones written before it, and run again for the figures.
+    std::vector<RunFile> written;
+    for (const RunFile& f : files) {
+      if (const auto at = error.find(f.temporary); at != std::string::npos) {
         error.replace(at, f.temporary.size(), f.path);
+        tmrrt::cli::discardFile(f.temporary);
+      } else {
+        written.push_back(f);
+      }
+    }
+    const std::string more = commitRunFiles(written);
     spec.png = spec.pipeline_png = spec.aborts_csv = spec.video = "";
     try {
       result = tmrrt::explore::runEpisode(spec);
@@ -139,7 +147,7 @@ std::string runOne(const ExploreOptions& o, EpisodeSpec spec, EpisodeResult& res
       result.error = again.what();
       result.seed = spec.seed;
     }
-    return error + " (the run's results are kept)";
+    return error + (more.empty() ? "" : "; " + more) + " (the run's results are kept)";
   }
 }
 
@@ -224,8 +232,8 @@ int main(int argc, char** argv) {
   int status = 0;
   for (std::size_t k = 0; k < o.runs; ++k) {
     if (!results[k].error.empty()) {
-      std::cerr << "tmrrt_explore: run with seed " << o.seed + k
-                << " failed: " << results[k].error << "\n";
+      std::cerr << "tmrrt_explore: run with seed " << o.seed + k << " failed: " << results[k].error
+                << "\n";
       status = 1;
     }
     if (!file_errors[k].empty()) {

@@ -17,7 +17,9 @@ std::string bound(double v) {
   return s.str();
 }
 
-std::string quoted(const std::string& text) { return "'" + text + "'"; }
+std::string quoted(const std::string& text) {
+  return "'" + text + "'";
+}
 
 std::string joined(const std::vector<std::string>& options) {
   std::string out;
@@ -105,8 +107,8 @@ void ArgParser::real(const std::string& name, double& target, double lo, double 
   };
 }
 
-void ArgParser::count(const std::string& name, std::size_t& target, std::size_t lo,
-                      std::size_t hi, const std::string& help) {
+void ArgParser::count(const std::string& name, std::size_t& target, std::size_t lo, std::size_t hi,
+                      const std::string& help) {
   add(name, "N", help).set = [name, &target, lo, hi](const std::string& v) {
     target = static_cast<std::size_t>(parseWhole(name, v, lo, hi));
   };
@@ -199,8 +201,10 @@ std::string ArgParser::usage() const {
     << "\n  " << synopsis_ << "\n";
   auto line = [&s](const std::string& left, const std::string& help) {
     s << "  " << left;
-    if (left.size() < 24) s << std::string(24 - left.size(), ' ');
-    else s << "\n  " << std::string(24, ' ');
+    if (left.size() < 24)
+      s << std::string(24 - left.size(), ' ');
+    else
+      s << "\n  " << std::string(24, ' ');
     s << help << "\n";
   };
   for (const Option& o : options_)

@@ -47,8 +47,8 @@ std::string writeAndSync(const std::string& tmp, const std::string& contents) {
 std::string temporaryPath(const std::string& path) {
   static std::atomic<unsigned> counter{0};
   const fs::path p(path);
-  const std::string name = ".tmp-" + std::to_string(::getpid()) + "-" +
-                           std::to_string(counter++) + "-" + p.filename().string();
+  const std::string name = ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) +
+                           "-" + p.filename().string();
   return (p.parent_path() / name).string();
 }
 

@@ -9,7 +9,9 @@ namespace tmrrt::cli {
 namespace {
 
 /// Line of a node in the text it was parsed from (yaml-cpp counts from 0).
-int lineOf(const YAML::Node& n) { return n.Mark().line + 1; }
+int lineOf(const YAML::Node& n) {
+  return n.Mark().line + 1;
+}
 
 std::optional<DuplicateKey> findIn(const YAML::Node& node, const std::string& prefix) {
   if (node.IsSequence()) {

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include <yaml-cpp/yaml.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <yaml-cpp/yaml.h>
 
 namespace tmrrt::map2d {
 namespace fs = std::filesystem;
@@ -46,7 +46,7 @@ MapMetadata readMapMetadata(const std::string& yaml_path) {
   }
   if (!root.IsMap()) throw MapFileError(yaml_path, "", "must be a YAML mapping of map_server keys");
 
-  static const char* const kKnown[] = {"image", "resolution", "origin", "negate",
+  static const char* const kKnown[] = {"image",           "resolution",  "origin", "negate",
                                        "occupied_thresh", "free_thresh", "mode"};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
@@ -121,7 +121,8 @@ MapMetadata readMapMetadata(const std::string& yaml_path) {
 Map2D loadMap(const std::string& yaml_path) {
   const MapMetadata m = readMapMetadata(yaml_path);
   if (std::abs(m.origin_yaw) > 1e-9)
-    throw MapFileError(yaml_path, "origin", "yaw must be 0 (rotated map origins are not supported)");
+    throw MapFileError(yaml_path, "origin",
+                       "yaw must be 0 (rotated map origins are not supported)");
 
   fs::path image_path(m.image);
   if (image_path.is_relative()) image_path = fs::path(yaml_path).parent_path() / image_path;
@@ -142,7 +143,8 @@ Map2D loadMap(const std::string& yaml_path) {
   } catch (const std::invalid_argument& e) {
     throw MapFileError(yaml_path, "", e.what());
   }
-  if (info.width == 0 || info.height == 0) throw MapFileError(image_path.string(), "", "image is empty");
+  if (info.width == 0 || info.height == 0)
+    throw MapFileError(image_path.string(), "", "image is empty");
 
   const int channels = img.channels();
   const bool has_alpha = channels == 2 || channels == 4;
@@ -198,7 +200,8 @@ void saveMap(const Map2D& map, const std::string& base_path) {
     }
   }
   if (map.empty() || !cv::imwrite(pgm.string(), img))
-    throw MapFileError(pgm.string(), "", map.empty() ? "cannot save an empty map" : "cannot be written");
+    throw MapFileError(pgm.string(), "",
+                       map.empty() ? "cannot save an empty map" : "cannot be written");
   std::ofstream out(yaml);
   out.imbue(std::locale::classic());
   out.precision(17);
@@ -217,12 +220,15 @@ Map2D fromOccupancyGrid(const GridInfo& info, const std::vector<std::int8_t>& da
     throw std::invalid_argument("OccupancyGrid: data has " + std::to_string(data.size()) +
                                 " values, info.width * info.height is " + std::to_string(expected));
   if (occupied_threshold <= free_threshold || free_threshold < 0 || occupied_threshold > 100)
-    throw std::invalid_argument("OccupancyGrid: thresholds must satisfy 0 <= free < occupied <= 100");
+    throw std::invalid_argument(
+        "OccupancyGrid: thresholds must satisfy 0 <= free < occupied <= 100");
   Map2D map(info);
   map.assign(data, occupied_threshold, free_threshold);
   return map;
 }
 
-std::vector<std::int8_t> toOccupancyGrid(const Map2D& map) { return map.raster(); }
+std::vector<std::int8_t> toOccupancyGrid(const Map2D& map) {
+  return map.raster();
+}
 
 }  // namespace tmrrt::map2d

@@ -74,7 +74,9 @@ std::string num(double v, int prec = 3) {
   s << v;
   return s.str();
 }
-bool fileExists(const std::string& p) { return std::ifstream(p).good(); }
+bool fileExists(const std::string& p) {
+  return std::ifstream(p).good();
+}
 
 /// A synthetic 25 x 54 m corridors-and-rooms map at 0.05 m (used only when maps/map_c is absent).
 m2::Map2D syntheticMapC() {
@@ -99,10 +101,12 @@ m2::Map2D syntheticMapC() {
 }
 
 /// A robot map of the ground-truth cells whose world y lies in [y0, y1), in the robot's own frame.
-m2::Map2D windowMap(const om::bench::GroundTruth& gt, double y0, double y1, const om::Pose2D& pose) {
+m2::Map2D windowMap(const om::bench::GroundTruth& gt, double y0, double y1,
+                    const om::Pose2D& pose) {
   cv::Mat vis(gt.state.size(), CV_8U, cv::Scalar(0));
   const int r0 = std::max(0, static_cast<int>((y0 - gt.grid.origin_y) / gt.grid.resolution));
-  const int r1 = std::min(gt.grid.height, static_cast<int>((y1 - gt.grid.origin_y) / gt.grid.resolution));
+  const int r1 =
+      std::min(gt.grid.height, static_cast<int>((y1 - gt.grid.origin_y) / gt.grid.resolution));
   vis.rowRange(r0, r1).setTo(255);
   vis.setTo(0, gt.state == om::kStateUnknown);
   return om::bench::robotMap(gt, vis, pose, gt.grid.resolution);
@@ -115,8 +119,14 @@ void touch(m2::Map2D& m, int k) {
     for (int dx = 0; dx < 10; ++dx) {
       const int cx = x + dx, cy = (y + dy) % m.height();
       const m2::Cell c = m.get(cx, cy);
-      if (c == m2::Cell::Free) { m.set(cx, cy, m2::Cell::Occupied); return; }
-      if (c == m2::Cell::Occupied && k % 2) { m.set(cx, cy, m2::Cell::Free); return; }
+      if (c == m2::Cell::Free) {
+        m.set(cx, cy, m2::Cell::Occupied);
+        return;
+      }
+      if (c == m2::Cell::Occupied && k % 2) {
+        m.set(cx, cy, m2::Cell::Free);
+        return;
+      }
     }
 }
 
@@ -132,8 +142,10 @@ MergeFigures mergeTiming(const om::bench::GroundTruth& gt, int repeats) {
   MergeFigures f;
   // Three robots covering the map in overlapping bands, each in its own frame (known poses).
   const double h = gt.grid.height * gt.grid.resolution, oy = gt.grid.origin_y;
-  const std::vector<om::Pose2D> poses = {{1.0, 2.0, 0.0}, {24.0, 20.0, M_PI / 2}, {3.0, 50.0, -0.6}};
-  const double bands[3][2] = {{oy, oy + 0.4 * h}, {oy + 0.3 * h, oy + 0.7 * h}, {oy + 0.6 * h, oy + h}};
+  const std::vector<om::Pose2D> poses = {
+      {1.0, 2.0, 0.0}, {24.0, 20.0, M_PI / 2}, {3.0, 50.0, -0.6}};
+  const double bands[3][2] = {
+      {oy, oy + 0.4 * h}, {oy + 0.3 * h, oy + 0.7 * h}, {oy + 0.6 * h, oy + h}};
   std::vector<std::shared_ptr<m2::Map2D>> maps;
   for (int i = 0; i < 3; ++i)
     maps.push_back(std::make_shared<m2::Map2D>(windowMap(gt, bands[i][0], bands[i][1], poses[i])));
@@ -199,7 +211,8 @@ MergeFigures mergeTiming(const om::bench::GroundTruth& gt, int repeats) {
   return f;
 }
 
-// --- pose estimation over simulated pairs ----------------------------------------------------------
+// --- pose estimation over simulated pairs
+// ----------------------------------------------------------
 using om::bench::Pair;
 
 const std::vector<double> kBucketEdges = {0.1, 0.2, 0.3, 0.4, 0.5, 0.65, 0.8};
@@ -215,7 +228,10 @@ Eigen::Vector2d knownCentroid(const m2::Map2D& m) {
   long n = 0;
   for (int y = 0; y < m.height(); ++y)
     for (int x = 0; x < m.width(); ++x)
-      if (m.cellUnchecked(x, y) != m2::Cell::Unknown) { s += m.cellToWorld(x, y); ++n; }
+      if (m.cellUnchecked(x, y) != m2::Cell::Unknown) {
+        s += m.cellToWorld(x, y);
+        ++n;
+      }
   return n ? Eigen::Vector2d(s / n) : s;
 }
 
@@ -279,11 +295,14 @@ void dumpOverlay(const Pair& p, const om::Pose2D& a_from_b, const std::string& f
   const m2::GridInfo gb = p.b.info();
   // Grid covering both.
   m2::GridInfo g = ga;
-  const cv::Rect rb = om::coveredRect(gb, a_from_b, m2::GridInfo{100000, 100000, ga.resolution,
-                                                                 ga.origin_x - 5000 * ga.resolution,
-                                                                 ga.origin_y - 5000 * ga.resolution});
-  const double x0 = std::min(ga.origin_x, ga.origin_x - 5000 * ga.resolution + rb.x * ga.resolution);
-  const double y0 = std::min(ga.origin_y, ga.origin_y - 5000 * ga.resolution + rb.y * ga.resolution);
+  const cv::Rect rb = om::coveredRect(
+      gb, a_from_b,
+      m2::GridInfo{100000, 100000, ga.resolution, ga.origin_x - 5000 * ga.resolution,
+                   ga.origin_y - 5000 * ga.resolution});
+  const double x0 =
+      std::min(ga.origin_x, ga.origin_x - 5000 * ga.resolution + rb.x * ga.resolution);
+  const double y0 =
+      std::min(ga.origin_y, ga.origin_y - 5000 * ga.resolution + rb.y * ga.resolution);
   const double x1 = std::max(ga.origin_x + ga.width * ga.resolution,
                              ga.origin_x + (rb.x + rb.width - 5000) * ga.resolution);
   const double y1 = std::max(ga.origin_y + ga.height * ga.resolution,
@@ -312,10 +331,11 @@ struct EstimateFigures {
   std::vector<double> err_m, err_deg, time_ms;
   std::vector<int> b_pairs, b_acc, b_succ, b_wrong;
   // Failures at overlap >= 30 % (not accepted, or accepted but wrong), by cause:
-  int fail_no_candidate{0};      ///< no refined candidate within the success tolerance of the truth
-  int fail_no_candidate_truth_wins{0};  ///< ... and the truth, refined, outscores the best (search miss)
-  int fail_outscored{0};         ///< a candidate near the truth, but a wrong one scored >= it
-  int fail_refused{0};           ///< the best candidate is near the truth but was refused
+  int fail_no_candidate{0};  ///< no refined candidate within the success tolerance of the truth
+  int fail_no_candidate_truth_wins{
+      0};                 ///< ... and the truth, refined, outscores the best (search miss)
+  int fail_outscored{0};  ///< a candidate near the truth, but a wrong one scored >= it
+  int fail_refused{0};    ///< the best candidate is near the truth but was refused
   /// ... by which acceptance rule (the first words of the reason)
   std::map<std::string, int> refused_by;
   // Ambiguous by construction (overlap >= 30 %): a candidate farther than 0.5 m or 5 deg from the
@@ -329,15 +349,16 @@ struct EstimateFigures {
   int determinable30{0}, success_determinable30{0};
 };
 
-EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationParams& ep, bool verbose,
-                         const std::string& dump_dir, const std::vector<int>& only) {
+EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationParams& ep,
+                         bool verbose, const std::string& dump_dir, const std::vector<int>& only) {
   EstimateFigures f;
   const int nb = static_cast<int>(kBucketEdges.size()) - 1;
   f.b_pairs.assign(nb, 0);
   f.b_acc = f.b_succ = f.b_wrong = f.b_pairs;
   for (std::size_t index = 0; index < pairs.size(); ++index) {
     const Pair& p = pairs[index];
-    if (!only.empty() && std::find(only.begin(), only.end(), static_cast<int>(index)) == only.end()) {
+    if (!only.empty() &&
+        std::find(only.begin(), only.end(), static_cast<int>(index)) == only.end()) {
       ++f.pairs;  // keeps the pair numbers of the full run
       continue;
     }
@@ -358,15 +379,23 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
     ++f.b_pairs[b];
     const bool big = p.overlap >= 0.3;
     f.pairs30 += big;
-    const double em = (e.reference_from_moving.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm();
+    const double em =
+        (e.reference_from_moving.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm();
     const double ed =
         std::abs(om::Pose2D::wrapAngle(e.reference_from_moving.yaw - p.a_from_b.yaw)) * 180. / M_PI;
     if (verbose)
-      std::cerr << "pair " << f.pairs - 1 << " " << p.map << " overlap " << num(p.overlap, 2) << " acc " << e.accepted << " err "
-                << num(em, 3) << " m " << num(ed, 2) << " deg inl " << e.quality.inliers << "/"
-                << e.quality.matches << " conf " << num(e.quality.confidence, 2) << " agr "
-                << num(e.quality.agreement, 3) << " ov " << e.quality.overlap_cells << " hits " << e.quality.wall_hits << " sec " << e.quality.second_inliers << " score " << num(e.quality.score, 0) << "/" << num(e.quality.second_score, 0) << " feat " << e.quality.from_features << " ovf " << num(e.quality.overlap_fraction, 2) << " sc " << e.quality.structural_conflicts << " jk " << num(e.quality.jackknife_deg, 2) << " " << num(e.quality.jackknife_m, 3) << " far " << num(e.quality.jackknife_far_m, 3) << " weak " << num(e.quality.weakest_walls, 1) << " ls " << num(e.quality.fit_sd_deg, 3) << " " << num(e.quality.fit_sd_m, 4) << " "
-                << e.reason << "\n";
+      std::cerr << "pair " << f.pairs - 1 << " " << p.map << " overlap " << num(p.overlap, 2)
+                << " acc " << e.accepted << " err " << num(em, 3) << " m " << num(ed, 2)
+                << " deg inl " << e.quality.inliers << "/" << e.quality.matches << " conf "
+                << num(e.quality.confidence, 2) << " agr " << num(e.quality.agreement, 3) << " ov "
+                << e.quality.overlap_cells << " hits " << e.quality.wall_hits << " sec "
+                << e.quality.second_inliers << " score " << num(e.quality.score, 0) << "/"
+                << num(e.quality.second_score, 0) << " feat " << e.quality.from_features << " ovf "
+                << num(e.quality.overlap_fraction, 2) << " sc " << e.quality.structural_conflicts
+                << " jk " << num(e.quality.jackknife_deg, 2) << " " << num(e.quality.jackknife_m, 3)
+                << " far " << num(e.quality.jackknife_far_m, 3) << " weak "
+                << num(e.quality.weakest_walls, 1) << " ls " << num(e.quality.fit_sd_deg, 3) << " "
+                << num(e.quality.fit_sd_m, 4) << " " << e.reason << "\n";
     bool determinable = false;
     if (big && ep.map_search && diag.probe_result && diag.probe_result->score > 0.) {
       const double st = diag.probe_result->score;
@@ -447,13 +476,15 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
       if (verbose) {
         auto terms = [](const om::EstimateDiagnostics::Scored& c) {
           return "ov " + std::to_string(c.overlap) + " fa " + std::to_string(c.free_agree) +
-                 " wh " + std::to_string(c.wall_hits) + " wc " + std::to_string(c.wall_conflicts) + " sc " + std::to_string(c.structural_conflicts);
+                 " wh " + std::to_string(c.wall_hits) + " wc " + std::to_string(c.wall_conflicts) +
+                 " sc " + std::to_string(c.structural_conflicts);
         };
         if (diag.probe_result) {
           const auto& t = diag.probe_result->reference_from_moving;
           std::cerr << "  truth " << terms(*diag.probe_result) << " refined to "
                     << num((t.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm(), 3) << " m "
-                    << num(om::Pose2D::wrapAngle(t.yaw - p.a_from_b.yaw) * 180. / M_PI, 2) << " deg\n";
+                    << num(om::Pose2D::wrapAngle(t.yaw - p.a_from_b.yaw) * 180. / M_PI, 2)
+                    << " deg\n";
         }
         for (const auto& c : diag.candidates)
           if (!near(c.reference_from_moving)) {
@@ -464,8 +495,10 @@ EstimateFigures evaluate(const std::vector<Pair>& pairs, const om::EstimationPar
                   << (diag.probe_result ? num(diag.probe_result->score, 1) : "-") << " cands";
         for (std::size_t i = 0; i < std::min<std::size_t>(5, diag.candidates.size()); ++i) {
           const auto& c = diag.candidates[i];
-          const double dm = (c.reference_from_moving.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm();
-          const double dd = om::Pose2D::wrapAngle(c.reference_from_moving.yaw - p.a_from_b.yaw) * 180. / M_PI;
+          const double dm =
+              (c.reference_from_moving.apply(p.b_centre) - p.a_from_b.apply(p.b_centre)).norm();
+          const double dd =
+              om::Pose2D::wrapAngle(c.reference_from_moving.yaw - p.a_from_b.yaw) * 180. / M_PI;
           std::cerr << " [" << num(c.score, 1) << " " << num(dm, 2) << "m " << num(dd, 1) << "d]";
         }
         std::cerr << "\n";
@@ -536,9 +569,12 @@ std::string estimateJson(const EstimateFigures& f, const std::string& indent) {
     << ", \"equal\": " << f.ambiguous_equal << "},\n"
     << indent << "\"pairs_determinable_overlap_ge_30\": " << f.determinable30 << ",\n"
     << indent << "\"estimate_success_rate_determinable\": "
-    << num(f.determinable30 ? static_cast<double>(f.success_determinable30) / f.determinable30 : NAN, 3)
+    << num(f.determinable30 ? static_cast<double>(f.success_determinable30) / f.determinable30
+                            : NAN,
+           3)
     << ",\n"
-    << indent << "\"determinable_definition\": \"overlap >= 30 % and the truth, refined by the "
+    << indent
+    << "\"determinable_definition\": \"overlap >= 30 % and the truth, refined by the "
        "estimator's own local refinement, within 0.2 m and 2 deg of the truth, and no candidate "
        "farther than 0.5 m or 5 deg from the truth scoring >= 0.9 x the refined truth without "
        "structural conflicts\",\n"
@@ -567,7 +603,8 @@ int main(int argc, char** argv) {
   std::string only_list;
   cli::ArgParser args("map_merge_benchmark",
                       "merge / cleanup timing on map_c and pose-estimation accuracy; prints JSON");
-  args.text("--maps-dir", maps_dir, "DIR", "where map_c, map_b and willow-full are (default maps/)");
+  args.text("--maps-dir", maps_dir, "DIR",
+            "where map_c, map_b and willow-full are (default maps/)");
   args.integer("--repeats", repeats, 1, 100000, "timing repeats (default 21)");
   args.integer("--pairs-per-bucket", per_bucket, 1, 10000, "pairs per overlap bucket (default 6)");
   args.integer("--seed", seed_arg, 0, 2147483647, "seed of the pairs (default 7)");
@@ -613,8 +650,10 @@ int main(int argc, char** argv) {
     std::vector<om::bench::GroundTruth> gts;
     for (const std::string name : {"willow-full", "map_b", "map_c"}) {
       const std::string path = maps_dir + "/" + name + ".yaml";
-      if (name == std::string("map_c")) gts.push_back(gt_c);
-      else if (fileExists(path)) gts.push_back(om::bench::makeGroundTruth(name, m2::loadMap(path)));
+      if (name == std::string("map_c"))
+        gts.push_back(gt_c);
+      else if (fileExists(path))
+        gts.push_back(om::bench::makeGroundTruth(name, m2::loadMap(path)));
     }
     std::string names;
     for (const auto& gt : gts) names += (names.empty() ? "\"" : ", \"") + gt.name + "\"";
@@ -631,7 +670,8 @@ int main(int argc, char** argv) {
     }
 
     std::cout << "{\n"
-              << "  \"merge_map\": \"" << (have_c ? "maps/map_c.yaml" : "synthetic 25x54 m") << "\",\n"
+              << "  \"merge_map\": \"" << (have_c ? "maps/map_c.yaml" : "synthetic 25x54 m")
+              << "\",\n"
               << "  \"merge_cells\": " << mf.cells << ",\n"
               << "  \"robots\": 3,\n"
               << "  \"opencv_threads\": " << cv::getNumThreads() << ",\n"
@@ -646,7 +686,8 @@ int main(int argc, char** argv) {
               << "  \"merged_vs_ground_truth_agreement\": " << num(mf.agreement, 4) << ",\n"
               << "  \"estimate_maps\": [" << names << "],\n"
               << "  \"overlap_definition\": \"|A and B seen cells| / min(|A|, |B|)\",\n"
-              << "  \"success_criterion\": \"accepted and error <= 0.2 m (at the moving map's centroid) and <= 2 deg\",\n";
+              << "  \"success_criterion\": \"accepted and error <= 0.2 m (at the moving map's "
+                 "centroid) and <= 2 deg\",\n";
     const bool orb = feature != "akaze", akaze = feature != "orb";
     ep.map_search = map_search;
     ep.validate();

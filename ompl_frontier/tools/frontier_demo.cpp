@@ -46,8 +46,7 @@ int run(int argc, char** argv) {
   const m2::Map2D truth = m2::loadMap(map_file);
   const m2::CellIndex start =
       args.given("--start") ? of::startCell(truth, start_text) : of::defaultStart(truth);
-  const double radius =
-      args.given("--known-radius") ? known_radius : of::defaultKnownRadius(truth);
+  const double radius = args.given("--known-radius") ? known_radius : of::defaultKnownRadius(truth);
   auto explored = std::make_shared<const m2::Map2D>(of::partiallyExplored(truth, start, radius));
 
   of::RRTFrontier detector(explored);

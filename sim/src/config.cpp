@@ -21,9 +21,12 @@ namespace {
 class Section {
  public:
   Section(const YAML::Node& node, std::string prefix) : node_(node), prefix_(std::move(prefix)) {
-    if (node_ && !node_.IsNull() && !node_.IsMap()) fail(prefix_.empty() ? "<root>" : prefix_, "must be a map");
+    if (node_ && !node_.IsNull() && !node_.IsMap())
+      fail(prefix_.empty() ? "<root>" : prefix_, "must be a map");
   }
-  std::string name(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  std::string name(const std::string& key) const {
+    return prefix_.empty() ? key : prefix_ + "." + key;
+  }
 
   template <typename T>
   void get(const std::string& key, T& out) {
@@ -59,10 +62,12 @@ class Section {
 };
 
 void positive(const std::string& n, double v) {
-  if (!std::isfinite(v) || v <= 0.) fail(n, "must be finite and > 0 (got " + std::to_string(v) + ")");
+  if (!std::isfinite(v) || v <= 0.)
+    fail(n, "must be finite and > 0 (got " + std::to_string(v) + ")");
 }
 void nonNegative(const std::string& n, double v) {
-  if (!std::isfinite(v) || v < 0.) fail(n, "must be finite and >= 0 (got " + std::to_string(v) + ")");
+  if (!std::isfinite(v) || v < 0.)
+    fail(n, "must be finite and >= 0 (got " + std::to_string(v) + ")");
 }
 
 }  // namespace
@@ -87,20 +92,25 @@ void SimConfig::validate() const {
   positive("mapping.resolution", mapping.resolution);
   positive("mapping.logodds_hit", mapping.logodds_hit);
   if (!(mapping.logodds_miss < 0.)) fail("mapping.logodds_miss", "must be < 0");
-  if (!(mapping.logodds_min < mapping.free_threshold)) fail("mapping.logodds_min", "must be < mapping.free_threshold");
+  if (!(mapping.logodds_min < mapping.free_threshold))
+    fail("mapping.logodds_min", "must be < mapping.free_threshold");
   if (!(mapping.free_threshold < 0.)) fail("mapping.free_threshold", "must be < 0");
   if (!(mapping.occupied_threshold > 0.)) fail("mapping.occupied_threshold", "must be > 0");
-  if (!(mapping.logodds_max > mapping.occupied_threshold)) fail("mapping.logodds_max", "must be > mapping.occupied_threshold");
+  if (!(mapping.logodds_max > mapping.occupied_threshold))
+    fail("mapping.logodds_max", "must be > mapping.occupied_threshold");
   positive("mapping.publish_rate", mapping.publish_rate);
   nonNegative("navigator.inflation_margin", navigator.inflation_margin);
   nonNegative("navigator.caution_radius", navigator.caution_radius);
   nonNegative("navigator.caution_cost", navigator.caution_cost);
   nonNegative("navigator.unknown_cost", navigator.unknown_cost);
-  if (navigator.plan_downsample < 1 || navigator.plan_downsample > 8) fail("navigator.plan_downsample", "must be in [1, 8]");
+  if (navigator.plan_downsample < 1 || navigator.plan_downsample > 8)
+    fail("navigator.plan_downsample", "must be in [1, 8]");
   if (navigator.plan_downsample > 1 &&
-      navigator.inflation_margin < mapping.resolution * (navigator.plan_downsample - 1) * std::sqrt(2.))
-    fail("navigator.inflation_margin", "must be >= mapping.resolution * (plan_downsample - 1) * sqrt(2) "
-                                       "so that the coarse planning grid stays collision-free");
+      navigator.inflation_margin <
+          mapping.resolution * (navigator.plan_downsample - 1) * std::sqrt(2.))
+    fail("navigator.inflation_margin",
+         "must be >= mapping.resolution * (plan_downsample - 1) * sqrt(2) "
+         "so that the coarse planning grid stays collision-free");
   positive("navigator.planner_frequency", navigator.planner_frequency);
   nonNegative("navigator.planner_patience", navigator.planner_patience);
   if (navigator.recovery_behaviors < 0 || navigator.recovery_behaviors > 2)
@@ -226,9 +236,9 @@ SimConfig parseConfig(const YAML::Node& node) {
 SimConfig loadConfig(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
-    throw std::invalid_argument("sim config " + path + ": " +
-                                (std::filesystem::exists(path, ec) ? "not a regular file"
-                                                                   : "no such file"));
+    throw std::invalid_argument(
+        "sim config " + path + ": " +
+        (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
   YAML::Node node;
   try {
     node = YAML::LoadFile(path);

@@ -11,7 +11,6 @@
 #include <fstream>
 #include <limits>
 #include <optional>
-#include <queue>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -35,8 +34,8 @@ std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
   return h;
 }
 
-std::uint64_t cacheKey(const World& world, const std::vector<Pose2D>& starts, const LidarParams& lidar,
-                       const ObservabilityOptions& opt) {
+std::uint64_t cacheKey(const World& world, const std::vector<Pose2D>& starts,
+                       const LidarParams& lidar, const ObservabilityOptions& opt) {
   const double radius = opt.robot_radius + opt.reach_margin, stride = opt.stride;
   const double range = lidar.range_max, range_min = lidar.range_min;
   std::uint64_t h = 1469598103934665603ull;
@@ -45,7 +44,8 @@ std::uint64_t cacheKey(const World& world, const std::vector<Pose2D>& starts, co
   h = fnv(h, r.data(), r.size());
   const auto& i = world.info();
   const double robust = opt.robust_views ? 1. : 0.;
-  for (double v : {i.resolution, i.origin_x, i.origin_y, radius, range, range_min, stride, robust, opt.opening})
+  for (double v : {i.resolution, i.origin_x, i.origin_y, radius, range, range_min, stride, robust,
+                   opt.opening})
     h = fnv(h, &v, sizeof v);
   const int wh[3] = {i.width, i.height, lidar.beams};
   h = fnv(h, wh, sizeof wh);
@@ -65,7 +65,8 @@ bool readCache(const std::string& file, std::size_t n, Observability& o) {
   o.reach_distance.resize(n);
   f.read(reinterpret_cast<char*>(o.observable.data()), static_cast<std::streamsize>(n));
   f.read(reinterpret_cast<char*>(o.seen.data()), static_cast<std::streamsize>(n));
-  f.read(reinterpret_cast<char*>(o.reach_distance.data()), static_cast<std::streamsize>(n * sizeof(float)));
+  f.read(reinterpret_cast<char*>(o.reach_distance.data()),
+         static_cast<std::streamsize>(n * sizeof(float)));
   return static_cast<bool>(f);
 }
 
@@ -79,7 +80,8 @@ void writeCache(const std::string& file, const Observability& o) {
   f.write(reinterpret_cast<const char*>(&cells), sizeof cells);
   f.write(reinterpret_cast<const char*>(o.observable.data()), static_cast<std::streamsize>(cells));
   f.write(reinterpret_cast<const char*>(o.seen.data()), static_cast<std::streamsize>(cells));
-  f.write(reinterpret_cast<const char*>(o.reach_distance.data()), static_cast<std::streamsize>(cells * sizeof(float)));
+  f.write(reinterpret_cast<const char*>(o.reach_distance.data()),
+          static_cast<std::streamsize>(cells * sizeof(float)));
   f.close();
   std::filesystem::rename(tmp, file, ec);
 }
@@ -92,7 +94,8 @@ void finalise(Observability& o) {
     o.seen_count += o.seen[i] ? 1u : 0u;
     if (o.observable[i]) {
       ++o.count;
-      o.max_reach_distance = std::max(o.max_reach_distance, static_cast<double>(o.reach_distance[i]));
+      o.max_reach_distance =
+          std::max(o.max_reach_distance, static_cast<double>(o.reach_distance[i]));
     }
   }
 }
@@ -104,8 +107,10 @@ void openObservable(Observability& o, int w, int h, int iterations) {
   cv::Mat mask(h, w, CV_8U, o.observable.data());
   cv::Mat opened;
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(3, 3));
-  cv::erode(mask, opened, kernel, cv::Point(-1, -1), iterations, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::dilate(opened, opened, kernel, cv::Point(-1, -1), iterations, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::erode(mask, opened, kernel, cv::Point(-1, -1), iterations, cv::BORDER_CONSTANT,
+            cv::Scalar(0));
+  cv::dilate(opened, opened, kernel, cv::Point(-1, -1), iterations, cv::BORDER_CONSTANT,
+             cv::Scalar(0));
   for (std::size_t i = 0; i < o.observable.size(); ++i)
     if (o.observable[i] && !opened.data[i]) {
       o.observable[i] = 0;
@@ -136,16 +141,26 @@ class ProgressLine {
   std::chrono::steady_clock::time_point start_, last_;
 };
 
+/// Memory available to this process [bytes] (MemAvailable: free memory plus what the kernel can
+/// reclaim); 0 when unknown.
+double availableMemory() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double kib = 0.;
+  std::string unit;
+  while (in >> key >> kib >> unit)
+    if (key == "MemAvailable:") return kib * 1024.;
+  const long pages = sysconf(_SC_AVPHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.;
+}
+
 /// Refuse a map whose precomputation would not fit into the memory available, before
 /// allocating: about kBytesPerCell per world cell (distances, flags, stamps, the result grids).
 void checkMemory(const World& world) {
   constexpr double kBytesPerCell = 32.;
-  const double cells = static_cast<double>(world.width()) * world.height();
-  const double needed = cells * kBytesPerCell;
-  const long pages = sysconf(_SC_AVPHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-  if (pages <= 0 || page <= 0) return;
-  const double available = static_cast<double>(pages) * static_cast<double>(page);
-  if (needed > available) {
+  const double needed = static_cast<double>(world.width()) * world.height() * kBytesPerCell;
+  const double available = availableMemory();
+  if (available > 0. && needed > available) {
     char buf[320];
     std::snprintf(buf, sizeof buf,
                   "observability: map '%s' has %d x %d cells; its explorable-area precomputation "
@@ -191,7 +206,8 @@ class RayTree {
   /// The cells pose `cell` marks free, each once, as computeObservability's definition says:
   /// a ray marks the cells before the first blocked one, and nothing when that one is closer than
   /// range_min. `stamp` (one entry per world cell) and `call` deduplicate.
-  void view(const World& world, int cell, std::vector<int>& out, std::vector<int>& stamp, int call) {
+  void view(const World& world, int cell, std::vector<int>& out, std::vector<int>& stamp,
+            int call) {
     const int w = world.width(), h = world.height();
     const int cx = cell % w, cy = cell / w;
     const bool inside = cx - reach_ >= 0 && cy - reach_ >= 0 && cx + reach_ < w && cy + reach_ < h;
@@ -256,7 +272,7 @@ class RayTree {
   static constexpr std::uint8_t kLate = 1, kMarks = 2;
   /// A node in pre-order: its subtree is [index, end).
   struct Node {
-    int offset;       ///< dy * width + dx
+    int offset;  ///< dy * width + dx
     int end;
     int parent;
     int early_above;  ///< nearest early ancestor (-1: none)
@@ -266,7 +282,8 @@ class RayTree {
 
   static int child(std::vector<Building>& tree, int at, int dx, int dy) {
     for (int c : tree[static_cast<std::size_t>(at)].children)
-      if (tree[static_cast<std::size_t>(c)].dx == dx && tree[static_cast<std::size_t>(c)].dy == dy) return c;
+      if (tree[static_cast<std::size_t>(c)].dx == dx && tree[static_cast<std::size_t>(c)].dy == dy)
+        return c;
     tree.push_back({dx, dy, at, 0., false, {}});
     const int c = static_cast<int>(tree.size()) - 1;
     tree[static_cast<std::size_t>(at)].children.push_back(c);
@@ -283,7 +300,8 @@ class RayTree {
       for (auto it = ch.rbegin(); it != ch.rend(); ++it) stack.push_back(*it);
     }
     std::vector<int> index(tree.size());
-    for (std::size_t i = 0; i < order.size(); ++i) index[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
+    for (std::size_t i = 0; i < order.size(); ++i)
+      index[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
     nodes_.resize(order.size());
     for (std::size_t i = 0; i < order.size(); ++i) {  // parents come first
       const Building& b = tree[static_cast<std::size_t>(order[i])];
@@ -292,7 +310,8 @@ class RayTree {
       n.dy = b.dy;
       n.offset = b.dy * width + b.dx;
       n.parent = b.parent < 0 ? -1 : index[static_cast<std::size_t>(b.parent)];
-      n.flags = static_cast<std::uint8_t>((b.t_max >= min_t ? kLate : 0) | (b.t_max >= min_t || b.ends ? kMarks : 0));
+      n.flags = static_cast<std::uint8_t>((b.t_max >= min_t ? kLate : 0) |
+                                          (b.t_max >= min_t || b.ends ? kMarks : 0));
       n.early_above = n.parent < 0 ? -1
                       : (nodes_[static_cast<std::size_t>(n.parent)].flags & kMarks)
                           ? nodes_[static_cast<std::size_t>(n.parent)].early_above
@@ -311,7 +330,8 @@ class RayTree {
 
   /// A ray through node `i` marks: so do `i` (if early) and its early ancestors.
   void validate(int i) {
-    if (i >= 0 && (nodes_[static_cast<std::size_t>(i)].flags & kMarks)) i = nodes_[static_cast<std::size_t>(i)].early_above;
+    if (i >= 0 && (nodes_[static_cast<std::size_t>(i)].flags & kMarks))
+      i = nodes_[static_cast<std::size_t>(i)].early_above;
     while (i >= 0 && !valid_[static_cast<std::size_t>(i)]) {
       valid_[static_cast<std::size_t>(i)] = 1;
       i = nodes_[static_cast<std::size_t>(i)].early_above;
@@ -333,12 +353,15 @@ struct Run {
 
 /// The rows of a set of (dx, dy) offsets as runs of consecutive dx.
 std::vector<Run> rowRuns(std::vector<std::pair<int, int>> cells) {
-  std::sort(cells.begin(), cells.end(),
-            [](const auto& p, const auto& q) { return std::tie(p.second, p.first) < std::tie(q.second, q.first); });
+  std::sort(cells.begin(), cells.end(), [](const auto& p, const auto& q) {
+    return std::tie(p.second, p.first) < std::tie(q.second, q.first);
+  });
   std::vector<Run> runs;
   for (const auto& [dx, dy] : cells) {
-    if (!runs.empty() && runs.back().dy == dy && runs.back().b + 1 == dx) ++runs.back().b;
-    else runs.push_back({dy, dx, dx});
+    if (!runs.empty() && runs.back().dy == dy && runs.back().b + 1 == dx)
+      ++runs.back().b;
+    else
+      runs.push_back({dy, dx, dx});
   }
   return runs;
 }
@@ -351,13 +374,16 @@ std::vector<std::pair<int, int>> robustPart(const std::vector<std::pair<int, int
   std::vector<std::pair<int, int>> out;
   for (const auto& c : cells) {
     bool everywhere = true;
-    for (const auto& [sx, sy] : shifts) everywhere = everywhere && all.count({c.first - sx, c.second - sy});
+    for (const auto& [sx, sy] : shifts)
+      everywhere = everywhere && all.count({c.first - sx, c.second - sy});
     if (everywhere) out.push_back(c);
   }
   return out;
 }
 
-int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+int floorDiv(int a, int b) {
+  return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
 
 /// \brief A run of consecutive poses of one lattice row whose views are a template clipped to one
 /// box: value per lattice column (+infinity outside the run).
@@ -403,7 +429,9 @@ void spreadAny(const TemplateRow& row, int s, int a, int b, std::uint8_t* out) {
 struct Box {
   static constexpr int kOpen = std::numeric_limits<int>::max();
   int x0{-kOpen}, x1{kOpen}, y0{-kOpen}, y1{kOpen};
-  bool operator==(const Box& o) const { return x0 == o.x0 && x1 == o.x1 && y0 == o.y0 && y1 == o.y1; }
+  bool operator==(const Box& o) const {
+    return x0 == o.x0 && x1 == o.x1 && y0 == o.y0 && y1 == o.y1;
+  }
   bool operator!=(const Box& o) const { return !(*this == o); }
 };
 
@@ -430,7 +458,8 @@ class BlockedCounts {
     const int cx1 = std::min(x1, w_ - 1), cy1 = std::min(y1, h_ - 1);
     if (cx1 < cx0 || cy1 < cy0) return all;
     const long long inside = static_cast<long long>(cx1 - cx0 + 1) * (cy1 - cy0 + 1);
-    const long long blocked = get(cx1 + 1, cy1 + 1) - get(cx0, cy1 + 1) - get(cx1 + 1, cy0) + get(cx0, cy0);
+    const long long blocked =
+        get(cx1 + 1, cy1 + 1) - get(cx0, cy1 + 1) - get(cx1 + 1, cy0) + get(cx0, cy0);
     return all - inside + blocked;
   }
   bool allBlocked(int x0, int y0, int x1, int y1) const {
@@ -468,13 +497,17 @@ std::optional<Box> templateBox(const World& world, const BlockedCounts& blocked,
   if (blocked.count(wx0, wy0, wx1, wy1) != 0) return std::nullopt;
   const double cx = x + 0.5, cy = y + 0.5;
   // A side within the window must be a wall along the whole window, far enough.
-  if (b.x0 - 1 >= x - reach && (cx - b.x0 < min_t || !blocked.allBlocked(b.x0 - 1, wy0, b.x0 - 1, wy1)))
+  if (b.x0 - 1 >= x - reach &&
+      (cx - b.x0 < min_t || !blocked.allBlocked(b.x0 - 1, wy0, b.x0 - 1, wy1)))
     return std::nullopt;
-  if (b.x1 + 1 <= x + reach && (b.x1 + 1 - cx < min_t || !blocked.allBlocked(b.x1 + 1, wy0, b.x1 + 1, wy1)))
+  if (b.x1 + 1 <= x + reach &&
+      (b.x1 + 1 - cx < min_t || !blocked.allBlocked(b.x1 + 1, wy0, b.x1 + 1, wy1)))
     return std::nullopt;
-  if (b.y0 - 1 >= y - reach && (cy - b.y0 < min_t || !blocked.allBlocked(wx0, b.y0 - 1, wx1, b.y0 - 1)))
+  if (b.y0 - 1 >= y - reach &&
+      (cy - b.y0 < min_t || !blocked.allBlocked(wx0, b.y0 - 1, wx1, b.y0 - 1)))
     return std::nullopt;
-  if (b.y1 + 1 <= y + reach && (b.y1 + 1 - cy < min_t || !blocked.allBlocked(wx0, b.y1 + 1, wx1, b.y1 + 1)))
+  if (b.y1 + 1 <= y + reach &&
+      (b.y1 + 1 - cy < min_t || !blocked.allBlocked(wx0, b.y1 + 1, wx1, b.y1 + 1)))
     return std::nullopt;
   return b;
 }
@@ -492,20 +525,22 @@ Box within(const Box& b, int x, int y, int limit) {
 }  // namespace
 
 int observabilityYawOffsets(const LidarParams& lidar, double resolution) {
-  const double spacing = 2. * M_PI / lidar.beams * lidar.range_max;  // [m] between beams at full range
+  const double spacing =
+      2. * M_PI / lidar.beams * lidar.range_max;  // [m] between beams at full range
   return std::max(1, static_cast<int>(std::ceil(spacing / (0.5 * resolution) - 1e-9)));
 }
 
-Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, double radius,
-                                   double sensor_range, double stride, const std::string& cache_dir) {
+Observability computeObservability(const World& world, const std::vector<Pose2D>& starts,
+                                   double radius, double sensor_range, double stride,
+                                   const std::string& cache_dir) {
   LidarParams lidar;
   lidar.range_max = sensor_range;
   return computeObservability(world, starts, radius, lidar, stride, cache_dir);
 }
 
-Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, double radius,
-                                   const LidarParams& lidar, double stride, const std::string& cache_dir,
-                                   double reach_margin) {
+Observability computeObservability(const World& world, const std::vector<Pose2D>& starts,
+                                   double radius, const LidarParams& lidar, double stride,
+                                   const std::string& cache_dir, double reach_margin) {
   ObservabilityOptions opt;
   opt.robot_radius = radius;
   opt.reach_margin = reach_margin;
@@ -514,14 +549,16 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
   return computeObservability(world, starts, lidar, opt);
 }
 
-Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, const LidarParams& lidar,
-                                   const ObservabilityOptions& opt) {
+Observability computeObservability(const World& world, const std::vector<Pose2D>& starts,
+                                   const LidarParams& lidar, const ObservabilityOptions& opt) {
   const std::pair<const char*, double> checked[] = {{"robot_radius", opt.robot_radius},
-                                                     {"reach_margin", opt.reach_margin},
-                                                     {"stride", opt.stride},
-                                                     {"opening", opt.opening}};
+                                                    {"reach_margin", opt.reach_margin},
+                                                    {"stride", opt.stride},
+                                                    {"opening", opt.opening}};
   for (const auto& [key, v] : checked)
-    if (!std::isfinite(v) || v < 0.) throw std::invalid_argument(std::string("observability: ") + key + " must be finite and >= 0");
+    if (!std::isfinite(v) || v < 0.)
+      throw std::invalid_argument(std::string("observability: ") + key +
+                                  " must be finite and >= 0");
   const double radius = opt.robot_radius, reach_margin = opt.reach_margin, stride = opt.stride;
   const std::string& cache_dir = opt.cache_dir;
   const int w = world.width(), h = world.height();
@@ -531,16 +568,17 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
   for (std::size_t i = 0; i < starts.size(); ++i) {
     const auto c = world.truth().worldToCell(starts[i].x, starts[i].y);
     if (!c || world.discCollides(starts[i].x, starts[i].y, radius))
-      throw std::invalid_argument("starts[" + std::to_string(i) + "] is outside the map or in collision in world '" +
-                                  world.name() + "'");
+      throw std::invalid_argument("starts[" + std::to_string(i) +
+                                  "] is outside the map or in collision in world '" + world.name() +
+                                  "'");
     start_cells.push_back(c->y * w + c->x);
   }
   Observability o;
   std::string cache_file;
   if (!cache_dir.empty()) {
     std::ostringstream name;
-    name << cache_dir << "/observable_" << world.name() << "_" << std::hex << cacheKey(world, starts, lidar, opt)
-         << ".bin";
+    name << cache_dir << "/observable_" << world.name() << "_" << std::hex
+         << cacheKey(world, starts, lidar, opt) << ".bin";
     cache_file = name.str();
     if (readCache(cache_file, n, o)) {
       finalise(o);
@@ -561,7 +599,8 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
       auto& v = ok[static_cast<std::size_t>(i)];
       if (v < 0) {
         const auto c = world.truth().cellToWorld(i % w, i / w);
-        v = !world.blocked(i % w, i / w) && !world.discCollides(c.x(), c.y(), radius + reach_margin);
+        v = !world.blocked(i % w, i / w) &&
+            !world.discCollides(c.x(), c.y(), radius + reach_margin);
       }
       return v == 1;
     };
@@ -569,7 +608,7 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
     // is final when its bucket comes up; the same distances as a binary heap would settle (float
     // addition is monotone), in O(1) per cell.
     const float step = static_cast<float>(res), diagonal = static_cast<float>(res * std::sqrt(2.));
-    const double width = 0.99 * step;  // [m] of one bucket
+    const double width = 0.99 * step;                            // [m] of one bucket
     std::vector<std::vector<std::pair<float, int>>> buckets(4);  // > diagonal / width + 1, ring
     auto bucketOf = [&](float d) { return static_cast<std::size_t>(d / width); };
     std::size_t pending = 0;
@@ -586,9 +625,11 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
       pending -= current.size();
       for (const auto& [d, i] : current) {
         if (d > dist[static_cast<std::size_t>(i)]) continue;
-        if (++settled % 65536 == 0) progress.report("reachable poses", static_cast<double>(settled) / n);
+        if (++settled % 65536 == 0)
+          progress.report("reachable poses", static_cast<double>(settled) / n);
         const int cx = i % w, cy = i / w;
-        if (cx % s == 0 && cy % s == 0) on_lattice[static_cast<std::size_t>(cy / s) * lw + cx / s] = 1;
+        if (cx % s == 0 && cy % s == 0)
+          on_lattice[static_cast<std::size_t>(cy / s) * lw + cx / s] = 1;
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx) {
             if (!dx && !dy) continue;
@@ -633,7 +674,8 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
   // The pose lattice. With robust_views, a cell is observable from lattice pose P only if P's
   // reachable 4-neighbours on the lattice (one stride away) see it too.
   auto lattice = [&](int gx, int gy) {
-    return gx >= 0 && gy >= 0 && gx < lw && gy < lh && on_lattice[static_cast<std::size_t>(gy) * lw + gx];
+    return gx >= 0 && gy >= 0 && gx < lw && gy < lh &&
+           on_lattice[static_cast<std::size_t>(gy) * lw + gx];
   };
   auto cellOf = [&](int gx, int gy) { return gy * s * w + gx * s; };
   // Template poses: their view is the tree's whole template clipped to a box (templateBox), and
@@ -649,7 +691,8 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
     for (int gy = 0; gy < lh; ++gy)
       for (int gx = 0; gx < lw; ++gx) {
         if (!lattice(gx, gy)) continue;
-        const auto b = templateBox(world, blocked, gx * s, gy * s, reach, reach + 2 * s, lidar.range_min / res);
+        const auto b = templateBox(world, blocked, gx * s, gy * s, reach, reach + 2 * s,
+                                   lidar.range_min / res);
         if (!b) continue;
         boxes[static_cast<std::size_t>(gy) * lw + gx] = *b;
         boxed[static_cast<std::size_t>(gy) * lw + gx] = 1;
@@ -677,7 +720,9 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
         if (templated[i]) boxes[i] = within(boxes[i], gx * s, gy * s, reach + s);
       }
   }
-  auto isTemplated = [&](int gx, int gy) { return lattice(gx, gy) && templated[static_cast<std::size_t>(gy) * lw + gx]; };
+  auto isTemplated = [&](int gx, int gy) {
+    return lattice(gx, gy) && templated[static_cast<std::size_t>(gy) * lw + gx];
+  };
   // A pose's view is cast when the pose is not templated or a neighbour that is not needs it.
   auto needsView = [&](int gx, int gy) {
     if (!lattice(gx, gy)) return false;
@@ -687,7 +732,8 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
       if (lattice(gx + sx, gy + sy) && !isTemplated(gx + sx, gy + sy)) return true;
     return false;
   };
-  std::vector<std::vector<int>> rows[3];  // lattice rows gy - 1, gy, gy + 1 (index (gy + 3 + k) % 3)
+  std::vector<std::vector<int>>
+      rows[3];  // lattice rows gy - 1, gy, gy + 1 (index (gy + 3 + k) % 3)
   auto computeRow = [&](int gy) {
     auto& row = rows[(gy + 3) % 3];
     row.assign(static_cast<std::size_t>(lw), {});
@@ -746,7 +792,8 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
     if (!have_runs[neighbours]) {
       std::vector<std::pair<int, int>> shifts;
       for (int k = 0; k < 4; ++k)
-        if (neighbours & (1 << k)) shifts.emplace_back(nbr_steps[k].first * s, nbr_steps[k].second * s);
+        if (neighbours & (1 << k))
+          shifts.emplace_back(nbr_steps[k].first * s, nbr_steps[k].second * s);
       observable_runs[neighbours] = rowRuns(robustPart(whole, shifts));
       have_runs[neighbours] = true;
     }
@@ -777,14 +824,17 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
       const int y_lo = std::max(box.y0, 0), y_hi = std::min(box.y1, h - 1);
       for (const Run& r : seen_runs) {
         const int cy = gy * s + r.dy;
-        if (cy >= y_lo && cy <= y_hi) spreadAny(row, s, r.a, r.b, o.seen.data() + static_cast<std::size_t>(cy) * w);
+        if (cy >= y_lo && cy <= y_hi)
+          spreadAny(row, s, r.a, r.b, o.seen.data() + static_cast<std::size_t>(cy) * w);
       }
       for (const Run& r : observableRuns(kind - 1)) {
         const int cy = gy * s + r.dy;
         if (cy >= y_lo && cy <= y_hi)
-          spreadMinimum(row, s, r.a, r.b, o.reach_distance.data() + static_cast<std::size_t>(cy) * w);
+          spreadMinimum(row, s, r.a, r.b,
+                        o.reach_distance.data() + static_cast<std::size_t>(cy) * w);
       }
-      for (int g = row.first; g <= row.last; ++g) row.value[static_cast<std::size_t>(g)] = std::numeric_limits<float>::infinity();
+      for (int g = row.first; g <= row.last; ++g)
+        row.value[static_cast<std::size_t>(g)] = std::numeric_limits<float>::infinity();
     }
   }
   for (std::size_t i = 0; i < n; ++i)

@@ -1,18 +1,18 @@
 // observability_benchmark: wall time and peak memory of the explorable-area precomputation
 // (computeObservability with the simulator's options) on a map file or a generated open room.
 //
-//   observability_benchmark --open 250 --resolution 0.05     (250 x 250 m room, start at its centre)
-//   observability_benchmark --map office_100 --robots 3      (a map and its start set)
+//   observability_benchmark --open 250 --resolution 0.05     (250 x 250 m room, start at its
+//   centre) observability_benchmark --map office_100 --robots 3      (a map and its start set)
 //
-// Prints one JSON line: cells, wall and CPU seconds (on a shared machine the CPU time does not count
-// waiting for a core), peak resident memory of the process, the observable / seen cell counts and a
-// hash of the three result grids (equal hashes = equal results). No cache is read or written.
+// Prints one JSON line: cells, wall and CPU seconds (on a shared machine the CPU time does not
+// count waiting for a core), peak resident memory of the process, the observable / seen cell counts
+// and a hash of the three result grids (equal hashes = equal results). No cache is read or written.
 #include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <string>
 
@@ -84,8 +84,8 @@ int main(int argc, char** argv) {
       world = openRoom(open, resolution);
       start_poses = {{0.5 * world->width() * resolution, 0.5 * world->height() * resolution, 0.}};
     } else {
-      const sim::Scenario sc = sim::makeScenario(map, std::string(TMRRT_SOURCE_DIR) + "/maps",
-                                                 robots, starts, config);
+      const sim::Scenario sc =
+          sim::makeScenario(map, std::string(TMRRT_SOURCE_DIR) + "/maps", robots, starts, config);
       world = sc.world;
       start_poses = sc.config.starts;
     }
@@ -98,13 +98,15 @@ int main(int argc, char** argv) {
     options.exhaustive = exhaustive;
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
-    const sim::Observability o = sim::computeObservability(*world, start_poses, config.lidar, options);
+    const sim::Observability o =
+        sim::computeObservability(*world, start_poses, config.lidar, options);
     const double cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf(
         "{\"map\": \"%s\", \"width\": %d, \"height\": %d, \"area_m2\": %.0f, \"seconds\": %.2f, "
-        "\"cpu_seconds\": %.2f, \"peak_rss_mb\": %.0f, \"observable\": %zu, \"seen\": %zu, \"max_reach_m\": %.3f, "
+        "\"cpu_seconds\": %.2f, \"peak_rss_mb\": %.0f, \"observable\": %zu, \"seen\": %zu, "
+        "\"max_reach_m\": %.3f, "
         "\"hash\": \"%016llx\"}\n",
         world->name().c_str(), world->width(), world->height(),
         world->width() * world->height() * world->resolution() * world->resolution(), seconds,

@@ -26,8 +26,10 @@ struct Case {
 
 int main(int argc, char** argv) {
   using namespace tmrrt::sim;
-  std::vector<Case> cases = {{"3_map_a", "map_a", 3},       {"3_map_b", "map_b", 3},
-                             {"3_map_c", "map_c", 3},       {"1_turtlebot3_world", "turtlebot3_world", 1},
+  std::vector<Case> cases = {{"3_map_a", "map_a", 3},
+                             {"3_map_b", "map_b", 3},
+                             {"3_map_c", "map_c", 3},
+                             {"1_turtlebot3_world", "turtlebot3_world", 1},
                              {"10_willow_full", "willow-full", 10}};
   std::vector<std::string> wanted;
   std::uint64_t seed = 1;
@@ -54,12 +56,14 @@ int main(int argc, char** argv) {
   bool first = true;
   try {
     for (const auto& c : cases) {
-      if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), c.key) == wanted.end()) continue;
+      if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), c.key) == wanted.end())
+        continue;
       SimConfig base;
       base.cache_dir = std::string(TMRRT_BINARY_DIR) + "/cache";
       base.time_cap = 3600.;
       const auto t0 = std::chrono::steady_clock::now();
-      Scenario sc = makeScenario(c.map, std::string(TMRRT_SOURCE_DIR) + "/maps", c.robots, "close", base);
+      Scenario sc =
+          makeScenario(c.map, std::string(TMRRT_SOURCE_DIR) + "/maps", c.robots, "close", base);
       Simulation sim(sc.world, sc.config, seed);
       const auto t1 = std::chrono::steady_clock::now();
       const std::clock_t c1 = std::clock();
@@ -78,12 +82,16 @@ int main(int argc, char** argv) {
       }
       char buf[704];
       std::snprintf(buf, sizeof buf,
-                    "%s\n  \"%s\": {\"speedup\": %.1f, \"sim_time\": %.2f, \"wall_time\": %.3f, \"cpu_time\": %.3f, \"cpu_speedup\": %.1f, \"setup_time\": %.3f, "
-                    "\"coverage\": %.4f, \"t90\": %.2f, \"t99\": %.2f, \"lower_bound\": %.2f, \"total_distance\": %.2f, "
-                    "\"goals_sent\": %zu, \"goals_aborted\": %zu, \"plans\": %zu, \"expanded_per_plan\": %zu, \"done\": %s}",
-                    first ? "" : ",", c.key.c_str(), sim.time() / wall, sim.time(), wall, cpu, cpu > 0. ? sim.time() / cpu : 0., setup, m.coverage, m.t90,
-                    m.t99, m.lower_bound, m.total_distance, m.goals_sent, m.goals_aborted, plans, plans ? expanded / plans : 0,
-                    sim.done() ? "true" : "false");
+                    "%s\n  \"%s\": {\"speedup\": %.1f, \"sim_time\": %.2f, \"wall_time\": %.3f, "
+                    "\"cpu_time\": %.3f, \"cpu_speedup\": %.1f, \"setup_time\": %.3f, "
+                    "\"coverage\": %.4f, \"t90\": %.2f, \"t99\": %.2f, \"lower_bound\": %.2f, "
+                    "\"total_distance\": %.2f, "
+                    "\"goals_sent\": %zu, \"goals_aborted\": %zu, \"plans\": %zu, "
+                    "\"expanded_per_plan\": %zu, \"done\": %s}",
+                    first ? "" : ",", c.key.c_str(), sim.time() / wall, sim.time(), wall, cpu,
+                    cpu > 0. ? sim.time() / cpu : 0., setup, m.coverage, m.t90, m.t99,
+                    m.lower_bound, m.total_distance, m.goals_sent, m.goals_aborted, plans,
+                    plans ? expanded / plans : 0, sim.done() ? "true" : "false");
       std::cout << buf << std::flush;
       first = false;
     }

@@ -1,5 +1,6 @@
-// sim_run: one episode with the nearest-frontier picker; prints the metrics as JSON and writes a PNG.
-// Usage: sim_run [--map NAME|YAML] [--robots N] [--starts close|far] [--seed S] [--config YAML]
+// sim_run: one episode with the nearest-frontier picker; prints the metrics as JSON and writes a
+// PNG. Usage: sim_run [--map NAME|YAML] [--robots N] [--starts close|far] [--seed S] [--config
+// YAML]
 //                [--png FILE] [--video FILE.avi] [--time-cap S] [--curve]
 #include <iostream>
 #include <string>

@@ -23,7 +23,9 @@ std::string errorOf(const std::string& yaml, const std::vector<ConfigOverride>& 
   return "";
 }
 
-ConfigOverride set(const std::string& assignment) { return {"--set", assignment, assignment}; }
+ConfigOverride set(const std::string& assignment) {
+  return {"--set", assignment, assignment};
+}
 
 TEST(ResolveConfig, DuplicateKeysAreRefusedWithBothLines) {
   // rp_dist given twice (18, then -3): the first was read, and --set changed only that one, so
@@ -71,9 +73,9 @@ TEST(ExploreCommandLine, NumbersAreCheckedAndOverridesKeepTheirOrder) {
   ExploreOptions o;
   cli::ArgParser args("tmrrt_explore", "");
   declareExploreOptions(args, o);
-  const char* argv[] = {"tmrrt_explore", "--map",   "map_a",      "--out",     "/tmp/x",
-                        "--set",         "a=1",     "--strategy", "greedy",    "--set",
-                        "b=2",           "--poses", "estimate",   "--robots",  "2"};
+  const char* argv[] = {"tmrrt_explore", "--map",   "map_a",      "--out",    "/tmp/x",
+                        "--set",         "a=1",     "--strategy", "greedy",   "--set",
+                        "b=2",           "--poses", "estimate",   "--robots", "2"};
   ASSERT_TRUE(args.parse(15, argv));
   const auto overrides = configOverrides(o);
   ASSERT_EQ(overrides.size(), 4u);

@@ -24,9 +24,9 @@ TEST(FaultSchedule, ParsesEveryKind) {
 }
 
 TEST(FaultSchedule, MalformedItemsAreRefusedWithTheItem) {
-  for (const char* bad : {"drop:4@10", "drop:0@10", "drop:2", "mute:1@90-60", "mute:1@60",
-                          "slow:1x0", "slow:1x2", "slow:1", "fly:1@3", "drop:x@1", "drop:1@-5",
-                          "drop1@5", "abort:1@a-b"}) {
+  for (const char* bad :
+       {"drop:4@10", "drop:0@10", "drop:2", "mute:1@90-60", "mute:1@60", "slow:1x0", "slow:1x2",
+        "slow:1", "fly:1@3", "drop:x@1", "drop:1@-5", "drop1@5", "abort:1@a-b"}) {
     try {
       parseFaultSchedule(bad, 3);
       ADD_FAILURE() << "accepted " << bad;

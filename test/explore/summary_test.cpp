@@ -30,11 +30,29 @@ TEST(Summary, JsonHasTheFieldsOfTheIssue) {
   info.strategy = "tmrrt";
   info.robots = 3;
   const std::string json = summaryJson(info, {r});
-  for (const char* key : {"\"map\"", "\"strategy\"", "\"robots\"", "\"config\"", "\"runs\"", "\"seed\": 3",
-                          "\"completed\": false", "\"stuck\": true", "\"t90_s\": 50", "\"t99_s\": null",
-                          "\"done_s\"", "\"distance_m\": [1, 2, 3]", "\"total_distance_m\": 6",
-                          "\"coverage\"", "\"overlap\"", "\"goals\"", "\"aborted\"", "\"timeouts\"",
-                          "\"lower_bound_s\"", "\"wall_s\"", "\"summary\"", "\"speedup\"", "\"median\""})
+  for (const char* key : {"\"map\"",
+                          "\"strategy\"",
+                          "\"robots\"",
+                          "\"config\"",
+                          "\"runs\"",
+                          "\"seed\": 3",
+                          "\"completed\": false",
+                          "\"stuck\": true",
+                          "\"t90_s\": 50",
+                          "\"t99_s\": null",
+                          "\"done_s\"",
+                          "\"distance_m\": [1, 2, 3]",
+                          "\"total_distance_m\": 6",
+                          "\"coverage\"",
+                          "\"overlap\"",
+                          "\"goals\"",
+                          "\"aborted\"",
+                          "\"timeouts\"",
+                          "\"lower_bound_s\"",
+                          "\"wall_s\"",
+                          "\"summary\"",
+                          "\"speedup\"",
+                          "\"median\""})
     EXPECT_NE(json.find(key), std::string::npos) << key;
 }
 

@@ -3,10 +3,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -82,6 +84,42 @@ TEST(ToolsBadInput, ConfigAndMapThatAreNotRegularFilesAreRefused) {
   expectUsageError("tmrrt_explore", "--map " + kScratch.string() + " " + out,
                    kScratch.string() + ": is not a regular file");
   EXPECT_FALSE(fs::exists(kScratch / "explore_out" / "summary.json"));
+}
+
+TEST(ToolsBadInput, AMapTooCoarseForTheRobotsMapsNamesTheFileAndField) {
+  // Was "robot map: width/height exceed 32768 cells", naming neither.
+  fs::create_directories(kScratch);
+  const fs::path pgm = kScratch / "coarse.pgm", yaml = kScratch / "coarse.yaml";
+  std::ofstream(pgm, std::ios::binary) << "P5\n4 4\n255\n" << std::string(16, '\xfe');
+  std::ofstream(yaml) << "image: coarse.pgm\nresolution: 1000000\norigin: [0, 0, 0]\n";
+  expectUsageError("tmrrt_explore",
+                   "--map " + yaml.string() + " --out " + (kScratch / "explore_out").string(),
+                   yaml.string() + ": field 'resolution'");
+}
+
+TEST(ToolsBadInput, ARunWritesItsFilesUnderTheirNamesAndNothingElse) {
+  const fs::path out = kScratch / "good_run";
+  fs::remove_all(out);
+  const ToolRun r = runTool("tmrrt_explore",
+                            "--map map_a --robots 1 --runs 1 --seed 4 "
+                            "--time-limit 3 --out " +
+                                out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  // Was a literal "run_<seed>.png".
+  EXPECT_NE(r.out.find("run_4.png"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("<seed>"), std::string::npos) << r.out;
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
+  for (const char* name : {"coverage.csv", "run_4.png", "run_4_aborts.csv", "summary.json"})
+    EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
+  for (const std::string& name : names)  // no temporary left behind
+    EXPECT_TRUE(name == "coverage.csv" || name == "summary.json" || name.rfind("run_4", 0) == 0)
+        << name;
+  std::ifstream in(out / "summary.json");
+  std::stringstream json;
+  json << in.rdbuf();
+  EXPECT_NE(json.str().find("\"error\": null"), std::string::npos) << json.str();
+  EXPECT_NE(json.str().find("\"runs_in_statistics\": 1"), std::string::npos) << json.str();
 }
 
 TEST(ToolsBadInput, FlagErrorsNameTheFlag) {

@@ -57,8 +57,8 @@ void expectRefused(const std::vector<std::string>& words, const std::vector<std:
 
 TEST(ArgParser, ReadsEveryKindOfOption) {
   Tool t;
-  ASSERT_TRUE(t.parse({"--map", "map_a", "--robots", "7", "--time-limit", "12.5", "--starts",
-                       "far", "--curve", "--set", "a=1", "--set", "b=2"}));
+  ASSERT_TRUE(t.parse({"--map", "map_a", "--robots", "7", "--time-limit", "12.5", "--starts", "far",
+                       "--curve", "--set", "a=1", "--set", "b=2"}));
   EXPECT_EQ(t.map, "map_a");
   EXPECT_EQ(t.robots, 7u);
   EXPECT_DOUBLE_EQ(t.limit, 12.5);
@@ -170,7 +170,8 @@ TEST(CheckedWrites, AnUnwritableFolderIsAnErrorNamingThePath) {
 }
 
 TEST(DuplicateKeys, FoundWithBothLines) {
-  const auto d = tmrrt::cli::findDuplicateKey("tmrrt:\n  rp_dist: 18\n  lambda: 3\n  rp_dist: -3\n");
+  const auto d =
+      tmrrt::cli::findDuplicateKey("tmrrt:\n  rp_dist: 18\n  lambda: 3\n  rp_dist: -3\n");
   ASSERT_TRUE(d);
   EXPECT_EQ(d->key, "tmrrt.rp_dist");
   EXPECT_EQ(d->first_line, 2);

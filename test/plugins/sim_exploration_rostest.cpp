@@ -50,21 +50,21 @@ double num(const YAML::Node& n, const char* key) {
 class SimExploration : public ::testing::Test {
  protected:
   void SetUp() override {
-    metrics_sub_ = nh_.subscribe<std_msgs::String>(
-        "/tmrrt_sim/metrics", 10, [this](const std_msgs::String::ConstPtr& s) {
-          std::lock_guard<std::mutex> lock(o_.m);
-          o_.metrics = YAML::Load(s->data);
-        });
-    status_sub_ = nh_.subscribe<std_msgs::String>(
-        "/exploration_status", 10, [this](const std_msgs::String::ConstPtr& s) {
-          std::lock_guard<std::mutex> lock(o_.m);
-          o_.status = YAML::Load(s->data);
-        });
-    log_sub_ = nh_.subscribe<rosgraph_msgs::Log>(
-        "/rosout", 1000, [this](const rosgraph_msgs::Log::ConstPtr& l) {
-          std::lock_guard<std::mutex> lock(o_.m);
-          o_.logs.push_back(l->name + ": " + l->msg);
-        });
+    metrics_sub_ = nh_.subscribe<std_msgs::String>("/tmrrt_sim/metrics", 10,
+                                                   [this](const std_msgs::String::ConstPtr& s) {
+                                                     std::lock_guard<std::mutex> lock(o_.m);
+                                                     o_.metrics = YAML::Load(s->data);
+                                                   });
+    status_sub_ = nh_.subscribe<std_msgs::String>("/exploration_status", 10,
+                                                  [this](const std_msgs::String::ConstPtr& s) {
+                                                    std::lock_guard<std::mutex> lock(o_.m);
+                                                    o_.status = YAML::Load(s->data);
+                                                  });
+    log_sub_ = nh_.subscribe<rosgraph_msgs::Log>("/rosout", 1000,
+                                                 [this](const rosgraph_msgs::Log::ConstPtr& l) {
+                                                   std::lock_guard<std::mutex> lock(o_.m);
+                                                   o_.logs.push_back(l->name + ": " + l->msg);
+                                                 });
   }
   YAML::Node metrics() {
     std::lock_guard<std::mutex> lock(o_.m);
@@ -99,12 +99,14 @@ TEST_F(SimExploration, Run) {
     const double time_limit = pnh_.param("time_limit", 600.);
     const std::string result_file = pnh_.param<std::string>("result_file", "");
     // The sim node writes the result file when the episode is over (done or time limit).
-    const bool over = spinUntil([&] {
-      const auto s = status();
-      const auto m = metrics();
-      return (s && s["done"] && s["done"].as<bool>() && num(m, "done_time") >= 0.) ||
-             num(m, "time") >= time_limit;
-    }, wall_limit);
+    const bool over = spinUntil(
+        [&] {
+          const auto s = status();
+          const auto m = metrics();
+          return (s && s["done"] && s["done"].as<bool>() && num(m, "done_time") >= 0.) ||
+                 num(m, "time") >= time_limit;
+        },
+        wall_limit);
     ASSERT_TRUE(over) << "neither done nor at the time limit after " << wall_limit << " s wall";
     spinUntil([&] { return std::ifstream(result_file).good(); }, 10.);
     const auto m = metrics();
@@ -140,15 +142,22 @@ TEST_F(SimExploration, Run) {
   } else if (check == "missing_move_base") {
     const std::string missing = pnh_.param<std::string>("missing", "robot_2");
     const double explore_s = pnh_.param("explore_s", 60.);
-    EXPECT_TRUE(spinUntil([&] { return logged({missing, "move_base", "not connected"}); }, wall_limit))
+    EXPECT_TRUE(spinUntil(
+        [&] {
+          return logged({missing, "move_base", "not connected"});
+        },
+        wall_limit))
         << "no per-robot report of the missing move_base";
-    EXPECT_TRUE(spinUntil([&] {
-      const auto s = status();
-      if (!s || !s["lost"]) return false;
-      for (const auto& r : s["lost"])
-        if (r.as<std::string>() == missing) return true;
-      return false;
-    }, 30.)) << missing << " not marked lost by the pipeline";
+    EXPECT_TRUE(spinUntil(
+        [&] {
+          const auto s = status();
+          if (!s || !s["lost"]) return false;
+          for (const auto& r : s["lost"])
+            if (r.as<std::string>() == missing) return true;
+          return false;
+        },
+        30.))
+        << missing << " not marked lost by the pipeline";
     ASSERT_TRUE(spinUntil([&] { return num(metrics(), "time") >= explore_s; }, wall_limit));
     const auto m = metrics();
     std::cout << "metrics: " << m << "\n";
@@ -187,11 +196,16 @@ TEST_F(SimExploration, Run) {
     bad.info.origin.orientation.w = 1.;
     bad.data.assign(100 * 100, 0);
     // Between the simulator's maps (1 Hz simulated), a bad one every 0.1 s of wall time.
-    ros::WallTimer spam = nh_.createWallTimer(ros::WallDuration(0.1), [&](const ros::WallTimerEvent&) {
-      bad.header.stamp = ros::Time::now();
-      bad_pub.publish(bad);
-    });
-    EXPECT_TRUE(spinUntil([&] { return logged({topic, "info.resolution", "map refused"}); }, wall_limit))
+    ros::WallTimer spam =
+        nh_.createWallTimer(ros::WallDuration(0.1), [&](const ros::WallTimerEvent&) {
+          bad.header.stamp = ros::Time::now();
+          bad_pub.publish(bad);
+        });
+    EXPECT_TRUE(spinUntil(
+        [&] {
+          return logged({topic, "info.resolution", "map refused"});
+        },
+        wall_limit))
         << "no report of the refused map on " << topic;
     ASSERT_TRUE(spinUntil([&] { return num(metrics(), "time") >= explore_s; }, wall_limit));
     spam.stop();
@@ -201,7 +215,8 @@ TEST_F(SimExploration, Run) {
     EXPECT_GE(num(m, "goals_sent"), 4.);
     const auto dist = m["distance"];
     ASSERT_TRUE(dist && dist.size() == 3u);
-    for (int i = 0; i < 3; ++i) EXPECT_GT(dist[i].as<double>(), 2.0) << "robot_" << i + 1 << " did not explore";
+    for (int i = 0; i < 3; ++i)
+      EXPECT_GT(dist[i].as<double>(), 2.0) << "robot_" << i + 1 << " did not explore";
     EXPECT_GT(num(m, "coverage"), 0.3);
   } else if (check == "map_rate") {
     // Counts merged maps per simulated second from two pipelines differing in pipeline.merge_rate.
@@ -209,19 +224,26 @@ TEST_F(SimExploration, Run) {
     const double window = pnh_.param("window_s", 10.);
     std::mutex mm;
     std::vector<double> a, b;
-    auto sa = nh_.subscribe<nav_msgs::OccupancyGrid>("/a/map", 100, [&](const nav_msgs::OccupancyGrid::ConstPtr& g) {
-      std::lock_guard<std::mutex> lock(mm);
-      a.push_back(g->header.stamp.toSec());
-    });
-    auto sb = nh_.subscribe<nav_msgs::OccupancyGrid>("/b/map", 100, [&](const nav_msgs::OccupancyGrid::ConstPtr& g) {
-      std::lock_guard<std::mutex> lock(mm);
-      b.push_back(g->header.stamp.toSec());
-    });
-    auto span = [&](const std::vector<double>& v) { return v.size() < 2 ? 0. : v.back() - v.front(); };
-    ASSERT_TRUE(spinUntil([&] {
-      std::lock_guard<std::mutex> lock(mm);
-      return span(a) >= window && span(b) >= window;
-    }, wall_limit)) << "maps: /a " << a.size() << ", /b " << b.size();
+    auto sa = nh_.subscribe<nav_msgs::OccupancyGrid>(
+        "/a/map", 100, [&](const nav_msgs::OccupancyGrid::ConstPtr& g) {
+          std::lock_guard<std::mutex> lock(mm);
+          a.push_back(g->header.stamp.toSec());
+        });
+    auto sb = nh_.subscribe<nav_msgs::OccupancyGrid>(
+        "/b/map", 100, [&](const nav_msgs::OccupancyGrid::ConstPtr& g) {
+          std::lock_guard<std::mutex> lock(mm);
+          b.push_back(g->header.stamp.toSec());
+        });
+    auto span = [&](const std::vector<double>& v) {
+      return v.size() < 2 ? 0. : v.back() - v.front();
+    };
+    ASSERT_TRUE(spinUntil(
+        [&] {
+          std::lock_guard<std::mutex> lock(mm);
+          return span(a) >= window && span(b) >= window;
+        },
+        wall_limit))
+        << "maps: /a " << a.size() << ", /b " << b.size();
     std::lock_guard<std::mutex> lock(mm);
     const double ra = (a.size() - 1) / span(a), rb = (b.size() - 1) / span(b);
     std::cout << "merged map rate: /a " << ra << " Hz, /b " << rb << " Hz (sim time)\n";

@@ -48,7 +48,8 @@ TEST(Observability, ReachMarginClosesDoorsTheNavigatorCannotPass) {
   b.room(2, 2, 42, 42).room(60, 2, 100, 42).room(42, 17, 60, 27);
   auto world = b.world();
   const auto wide = computeObservability(*world, {{1.1, 1.1, 0.}}, 0.22, 3.5, 0.05, "");
-  const auto kept = computeObservability(*world, {{1.1, 1.1, 0.}}, 0.22, LidarParams{}, 0.05, "", 0.08);
+  const auto kept =
+      computeObservability(*world, {{1.1, 1.1, 0.}}, 0.22, LidarParams{}, 0.05, "", 0.08);
   EXPECT_EQ(wide.count, 2u * 40u * 40u + 18u * 10u);
   EXPECT_LT(kept.count, wide.count - 200u);
   EXPECT_TRUE(kept.observable[static_cast<std::size_t>(22) * 102 + 30]);  // room A
@@ -85,7 +86,7 @@ TEST(Observability, OpeningDropsThinStripsAndKeepsRooms) {
   EXPECT_EQ(opened.seen, all.seen);
   EXPECT_EQ(all.count, all.seen_count);
   EXPECT_LT(opened.count, all.count - 5u * 20u);  // at least the alcove's 100 cells
-  EXPECT_GT(opened.count, 40u * 40u - 4u * 21u);   // the room, less its four corner triangles
+  EXPECT_GT(opened.count, 40u * 40u - 4u * 21u);  // the room, less its four corner triangles
 }
 
 TEST(Observability, ViewsThroughACrackAreNotRobust) {

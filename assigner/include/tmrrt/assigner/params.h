@@ -40,8 +40,8 @@ std::string readConfigFile(const std::string& path);
 enum class CostMode { Euclidean, Path };
 /// When TM-RRT may give a busy robot a new goal (Algorithm 2's skip_Assign).
 ///  - Paper: as printed and described in the text: only when the robot is very close to its goal
-///    (d <= interrupt_near_factor * h_rad) or very far from it (d > interrupt_far_factor * rp_dist),
-///    and not within non_interrupt_time of the assignment.
+///    (d <= interrupt_near_factor * h_rad) or very far from it (d > interrupt_far_factor *
+///    rp_dist), and not within non_interrupt_time of the assignment.
 ///  - Code: what the authors' public assigner.py does: a busy robot keeps its goal when
 ///    h_rad <= d <= 1.5 rp_dist, and also when d < h_rad once non_interrupt_time has passed (so a
 ///    near robot can only be re-assigned right after it got its goal); a new goal for a busy robot

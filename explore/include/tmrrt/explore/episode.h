@@ -17,25 +17,26 @@ namespace tmrrt::explore {
 
 /// \brief What to run.
 struct EpisodeSpec {
-  std::string map;                 ///< map_server YAML path or a name in maps_dir
-  std::string maps_dir;            ///< where map names are looked up
+  std::string map;       ///< map_server YAML path or a name in maps_dir
+  std::string maps_dir;  ///< where map names are looked up
   std::size_t robots{3};
-  std::string starts{"close"};     ///< start set of the map: close | far
+  std::string starts{"close"};  ///< start set of the map: close | far
   assigner::PipelineConfig config;
-  sim::SimConfig sim;              ///< starts are filled from the map's start set
+  sim::SimConfig sim;  ///< starts are filled from the map's start set
   std::uint64_t seed{1};
-  std::string faults;              ///< fault schedule (see fault_schedule.h); "" = none
-  std::string png;                 ///< picture of the end of the episode ("" = none)
-  std::string pipeline_png;        ///< the pipeline's view at the end (pipeline_render.h; "" = none)
-  std::string aborts_csv;          ///< every aborted goal: time, robot, goal, cause ("" = none)
-  std::string video;               ///< video of the episode ("" = none)
-  double video_period{2.};         ///< [s] of simulated time per frame
+  std::string faults;        ///< fault schedule (see fault_schedule.h); "" = none
+  std::string png;           ///< picture of the end of the episode ("" = none)
+  std::string pipeline_png;  ///< the pipeline's view at the end (pipeline_render.h; "" = none)
+  std::string aborts_csv;    ///< every aborted goal: time, robot, goal, cause ("" = none)
+  std::string video;         ///< video of the episode ("" = none)
+  double video_period{2.};   ///< [s] of simulated time per frame
 };
 
 /// \brief What an episode produced (the fields of summary.json's "runs").
 /// \brief How one robot's map frame was placed in the merged map (known or estimated pose).
 struct RobotPlacement {
-  std::string source;       ///< octomap_merge::PoseSource at the end: known, reference, estimated, pending
+  std::string
+      source;  ///< octomap_merge::PoseSource at the end: known, reference, estimated, pending
   double merged_at_s{-1.};  ///< first time its map was in the merged map [s]; -1 = never
   /// Error of its final transform against the truth, at its final position [m] / [deg]; NaN
   /// while it is not placed. The merged frame is aligned to the truth on the first robot with a
@@ -51,7 +52,7 @@ struct EpisodeResult {
   double done_s{-1.};     ///< when the system declared itself done [s]
   std::size_t goals{0}, aborted{0}, timeouts{0};
   std::size_t invalid_left{0};  ///< invalid frontiers still listed at the end
-  double wall_s{0.};      ///< wall-clock duration of the episode [s] (measured by the caller)
+  double wall_s{0.};            ///< wall-clock duration of the episode [s] (measured by the caller)
   std::vector<std::string> log;  ///< notable events (faults noticed, robots lost/recovered)
   std::vector<RobotPlacement> placements;  ///< one per robot
   double all_merged_s{-1.};  ///< first time every robot's map was in the merged map [s]; -1 = never

@@ -14,7 +14,7 @@ struct BatchInfo {
   std::string map;
   std::string strategy;
   std::size_t robots{0};
-  std::string config;   ///< configuration file
+  std::string config;  ///< configuration file
   std::string starts;
   std::string faults;
   bool noise{false};

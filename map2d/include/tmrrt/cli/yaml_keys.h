@@ -10,7 +10,7 @@ namespace tmrrt::cli {
 
 /// \brief A key given twice in one mapping.
 struct DuplicateKey {
-  std::string key;  ///< dotted path ("tmrrt.rp_dist", "starts[0].x")
+  std::string key;                    ///< dotted path ("tmrrt.rp_dist", "starts[0].x")
   int first_line{0}, second_line{0};  ///< 1-based lines in the text
 };
 

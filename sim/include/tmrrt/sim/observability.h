@@ -14,11 +14,11 @@ namespace tmrrt::sim {
 /// 8-connected to a start; the simulator passes the navigator's inflation margin, so "reachable"
 /// means reachable by a robot whose planner keeps that clearance), and
 /// for each such cell the shortest path length [m] from the nearest start to a pose that sees it.
-/// Poses are sampled every `stride` on the reachable cells (plus the start cells). From each pose the
-/// LiDAR's own beams are cast (its beam count, range_min, range_max) at several yaw offsets, enough
-/// that neighbouring beams are at most half a cell apart at full range (the robot turns, so any
-/// yaw occurs); a beam marks free the cells it crosses before the obstacle cell it ends in, as the
-/// robots' mappers do, and nothing when its return is closer than range_min.
+/// Poses are sampled every `stride` on the reachable cells (plus the start cells). From each pose
+/// the LiDAR's own beams are cast (its beam count, range_min, range_max) at several yaw offsets,
+/// enough that neighbouring beams are at most half a cell apart at full range (the robot turns, so
+/// any yaw occurs); a beam marks free the cells it crosses before the obstacle cell it ends in, as
+/// the robots' mappers do, and nothing when its return is closer than range_min.
 ///
 /// Two sets come out. `seen`: every cell some sampled pose's beam marks free. `observable` (the
 /// explorable area that coverage and T_99 are measured on): the seen cells that (1) with
@@ -62,19 +62,21 @@ struct ObservabilityOptions {
 /// naming the option when one is negative or not finite, and giving the map's size and the limit
 /// when the computation would need more memory than is available. A computation that takes more
 /// than 2 s reports its progress on stderr every 5 s.
-Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, const LidarParams& lidar,
-                                   const ObservabilityOptions& options);
+Observability computeObservability(const World& world, const std::vector<Pose2D>& starts,
+                                   const LidarParams& lidar, const ObservabilityOptions& options);
 
 /// Compute (or read from `cache_dir` when a matching file exists; "" = no cache). Throws
 /// std::invalid_argument naming the start ("starts[i]") when a start pose is in collision.
 /// The start poses themselves need only clear the robot radius. Every seen cell is observable (no
 /// view area, no opening).
-Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, double robot_radius,
-                                   const LidarParams& lidar, double stride, const std::string& cache_dir,
-                                   double reach_margin = 0.);
-/// The same with the default LiDAR (360 beams, range_min 0.12 m) and range_max = `sensor_range` [m].
-Observability computeObservability(const World& world, const std::vector<Pose2D>& starts, double robot_radius,
-                                   double sensor_range, double stride, const std::string& cache_dir);
+Observability computeObservability(const World& world, const std::vector<Pose2D>& starts,
+                                   double robot_radius, const LidarParams& lidar, double stride,
+                                   const std::string& cache_dir, double reach_margin = 0.);
+/// The same with the default LiDAR (360 beams, range_min 0.12 m) and range_max = `sensor_range`
+/// [m].
+Observability computeObservability(const World& world, const std::vector<Pose2D>& starts,
+                                   double robot_radius, double sensor_range, double stride,
+                                   const std::string& cache_dir);
 
 /// Yaw offsets per beam the observable-area pass casts (>= 1): beams at most half a cell apart at
 /// full range.
