@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <set>
@@ -522,6 +523,282 @@ Box within(const Box& b, int x, int y, int limit) {
   return n;
 }
 
+/// The lattice neighbours of a pose, one stride away; bit k of a neighbour mask is entry k.
+constexpr std::pair<int, int> kNeighbourSteps[4] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+
+/// \brief The pose lattice: every s-th cell in x and y; its poses are the reachable ones.
+struct Lattice {
+  int w{0}, h{0}, s{1}, lw{0}, lh{0};
+  std::vector<std::uint8_t> reachable;  ///< per lattice pose
+
+  Lattice(int width, int height, int stride)
+      : w(width),
+        h(height),
+        s(stride),
+        lw((width + stride - 1) / stride),
+        lh((height + stride - 1) / stride),
+        reachable(static_cast<std::size_t>(lw) * lh, 0) {}
+  std::size_t index(int gx, int gy) const { return static_cast<std::size_t>(gy) * lw + gx; }
+  bool on(int gx, int gy) const {
+    return gx >= 0 && gy >= 0 && gx < lw && gy < lh && reachable[index(gx, gy)];
+  }
+  int cell(int gx, int gy) const { return gy * s * w + gx * s; }
+};
+
+/// Shortest path length [m] from the nearest start to every cell whose disc of `clearance` [m] is
+/// collision-free, 8-connected (infinity elsewhere); marks the lattice's reachable poses. A bucket
+/// queue (Dial) with buckets narrower than the shortest step: a cell's distance is final when its
+/// bucket comes up, the same distances a binary heap would settle (float addition is monotone),
+/// in O(1) per cell.
+std::vector<float> reachablePoses(const World& world, const std::vector<int>& start_cells,
+                                  double clearance, Lattice& lattice, ProgressLine& progress) {
+  const int w = world.width(), h = world.height(), s = lattice.s;
+  const auto n = static_cast<std::size_t>(w) * h;
+  const double res = world.resolution();
+  std::vector<float> dist(n, std::numeric_limits<float>::infinity());
+  std::vector<std::int8_t> ok(n, -1);  // -1 not tested, 0 collides, 1 free
+  auto free_pose = [&](int i) {
+    auto& v = ok[static_cast<std::size_t>(i)];
+    if (v < 0) {
+      const auto c = world.truth().cellToWorld(i % w, i / w);
+      v = !world.blocked(i % w, i / w) && !world.discCollides(c.x(), c.y(), clearance);
+    }
+    return v == 1;
+  };
+  const float step = static_cast<float>(res), diagonal = static_cast<float>(res * std::sqrt(2.));
+  const double width = 0.99 * step;                            // [m] of one bucket
+  std::vector<std::vector<std::pair<float, int>>> buckets(4);  // > diagonal / width + 1, a ring
+  std::size_t pending = 0, settled = 0;
+  for (int st : start_cells) {
+    dist[static_cast<std::size_t>(st)] = 0.f;
+    buckets[0].push_back({0.f, st});
+    ++pending;
+  }
+  std::vector<std::pair<float, int>> current;
+  for (std::size_t b = 0; pending > 0; ++b) {
+    current.swap(buckets[b % buckets.size()]);
+    pending -= current.size();
+    for (const auto& [d, i] : current) {
+      if (d > dist[static_cast<std::size_t>(i)]) continue;
+      if (++settled % 65536 == 0)
+        progress.report("reachable poses", static_cast<double>(settled) / n);
+      const int cx = i % w, cy = i / w;
+      if (cx % s == 0 && cy % s == 0) lattice.reachable[lattice.index(cx / s, cy / s)] = 1;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (!dx && !dy) continue;
+          const int nx = cx + dx, ny = cy + dy;
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          const int ni = ny * w + nx;
+          if (!free_pose(ni)) continue;
+          const float nd = d + ((dx && dy) ? diagonal : step);
+          if (nd < dist[static_cast<std::size_t>(ni)]) {
+            dist[static_cast<std::size_t>(ni)] = nd;
+            buckets[static_cast<std::size_t>(nd / width) % buckets.size()].push_back({nd, ni});
+            ++pending;
+          }
+        }
+    }
+    current.clear();
+  }
+  return dist;
+}
+
+/// \brief The template poses: their view is the tree's whole template clipped to a box
+/// (templateBox), and with robust views their lattice neighbours' views are clipped to the same
+/// box (within reach + s of them). Their views are not cast: the template, shifted to each of
+/// them, is spread over the map row by row.
+struct TemplatePoses {
+  /// Per lattice pose: 0 = its view is cast; else 1 + the mask of its lattice neighbours.
+  std::vector<std::uint8_t> kind;
+  std::vector<Box> boxes;  ///< per template pose: the box its view is clipped to
+
+  bool has(const Lattice& l, int gx, int gy) const {
+    return !kind.empty() && l.on(gx, gy) && kind[l.index(gx, gy)] != 0;
+  }
+};
+
+TemplatePoses findTemplatePoses(const World& world, const Lattice& l, int reach, double min_t,
+                                bool robust_views) {
+  TemplatePoses t;
+  t.kind.assign(static_cast<std::size_t>(l.lw) * l.lh, 0);
+  t.boxes.resize(t.kind.size());
+  const BlockedCounts blocked(world);
+  std::vector<std::uint8_t> boxed(t.kind.size(), 0);
+  for (int gy = 0; gy < l.lh; ++gy)
+    for (int gx = 0; gx < l.lw; ++gx) {
+      if (!l.on(gx, gy)) continue;
+      const auto b = templateBox(world, blocked, gx * l.s, gy * l.s, reach, reach + 2 * l.s, min_t);
+      if (!b) continue;
+      t.boxes[l.index(gx, gy)] = *b;
+      boxed[l.index(gx, gy)] = 1;
+    }
+  for (int gy = 0; gy < l.lh; ++gy)
+    for (int gx = 0; gx < l.lw; ++gx) {
+      const std::size_t i = l.index(gx, gy);
+      if (!boxed[i]) continue;
+      const Box mine = within(t.boxes[i], gx * l.s, gy * l.s, reach + l.s);
+      bool same = true;
+      int neighbours = 0;
+      for (int k = 0; k < 4 && robust_views; ++k) {
+        const int nx = gx + kNeighbourSteps[k].first, ny = gy + kNeighbourSteps[k].second;
+        if (!l.on(nx, ny)) continue;
+        neighbours |= 1 << k;
+        const std::size_t j = l.index(nx, ny);
+        same = same && boxed[j] && within(t.boxes[j], gx * l.s, gy * l.s, reach + l.s) == mine;
+      }
+      t.kind[i] = same ? static_cast<std::uint8_t>(1 + neighbours) : 0;
+    }
+  for (int gy = 0; gy < l.lh; ++gy)
+    for (int gx = 0; gx < l.lw; ++gx) {
+      const std::size_t i = l.index(gx, gy);
+      if (t.kind[i]) t.boxes[i] = within(t.boxes[i], gx * l.s, gy * l.s, reach + l.s);
+    }
+  return t;
+}
+
+/// \brief What the poses' views mark into the result.
+struct Marker {
+  Observability& o;
+  /// Every cell of `cells` is seen; with `observable` also observable, reached at `d0` [m].
+  void mark(const std::vector<int>& cells, float d0, bool observable) {
+    for (int c : cells) {
+      const auto cu = static_cast<std::size_t>(c);
+      o.seen[cu] = 1;
+      if (!observable) continue;
+      o.observable[cu] = 1;
+      if (d0 < o.reach_distance[cu]) o.reach_distance[cu] = d0;
+    }
+  }
+};
+
+/// Cast the views of the lattice poses that are not template poses and mark what they see; with
+/// robust views a cell counts only if the pose's lattice neighbours see it too. The views are cast
+/// row by row, three lattice rows kept (a template pose's view only when a neighbour needs it).
+void castPoses(const Lattice& l, const TemplatePoses& templates, bool robust_views,
+               const std::vector<float>& dist,
+               const std::function<void(int, std::vector<int>&)>& view, Observability& o,
+               ProgressLine& progress) {
+  auto needsView = [&](int gx, int gy) {
+    if (!l.on(gx, gy)) return false;
+    if (!templates.has(l, gx, gy)) return true;
+    if (!robust_views) return false;
+    for (const auto& [sx, sy] : kNeighbourSteps)
+      if (l.on(gx + sx, gy + sy) && !templates.has(l, gx + sx, gy + sy)) return true;
+    return false;
+  };
+  std::vector<std::vector<int>> rows[3];  // lattice rows gy - 1, gy, gy + 1 at (gy + 3 + k) % 3
+  auto computeRow = [&](int gy) {
+    auto& row = rows[(gy + 3) % 3];
+    row.assign(static_cast<std::size_t>(l.lw), {});
+    if (gy < 0 || gy >= l.lh) return;
+    for (int gx = 0; gx < l.lw; ++gx)
+      if (needsView(gx, gy)) view(l.cell(gx, gy), row[static_cast<std::size_t>(gx)]);
+  };
+  const auto n = o.seen.size();
+  std::vector<std::uint8_t> count(n, 0);
+  std::vector<int> count_stamp(n, -1);
+  Marker marker{o};
+  computeRow(-1);
+  computeRow(0);
+  for (int gy = 0; gy < l.lh; ++gy) {
+    progress.report("views", static_cast<double>(gy) / l.lh);
+    computeRow(gy + 1);
+    const auto& here = rows[(gy + 3) % 3];
+    for (int gx = 0; gx < l.lw; ++gx) {
+      if (!l.on(gx, gy) || templates.has(l, gx, gy)) continue;
+      const int pc = l.cell(gx, gy);
+      const auto& mine = here[static_cast<std::size_t>(gx)];
+      const float d0 = dist[static_cast<std::size_t>(pc)];
+      if (!robust_views) {
+        marker.mark(mine, d0, true);
+        continue;
+      }
+      std::uint8_t needed = 0;
+      for (const auto& [sx, sy] : kNeighbourSteps) {
+        const int nx = gx + sx, ny = gy + sy;
+        if (!l.on(nx, ny)) continue;
+        ++needed;
+        for (int c : rows[(ny + 3) % 3][static_cast<std::size_t>(nx)]) {
+          const auto cu = static_cast<std::size_t>(c);
+          const bool fresh = count_stamp[cu] != pc;  // branch-free: the count restarts per pose
+          count[cu] = static_cast<std::uint8_t>(fresh ? 1 : count[cu] + 1);
+          count_stamp[cu] = pc;
+        }
+      }
+      for (int c : mine) {
+        const auto cu = static_cast<std::size_t>(c);
+        const std::uint8_t k = count_stamp[cu] == pc ? count[cu] : 0;
+        const bool robust = k == needed;
+        o.seen[cu] = 1;
+        o.observable[cu] |= static_cast<std::uint8_t>(robust);
+        const float r = o.reach_distance[cu];
+        o.reach_distance[cu] = robust && d0 < r ? d0 : r;
+      }
+    }
+  }
+}
+
+/// The template poses' views: each sees the template in its box (seen) and the template's robust
+/// part for its lattice neighbours (observable, reached at the pose's distance). Runs of poses of
+/// one lattice row with one box and the same neighbours are spread together.
+void spreadTemplatePoses(const Lattice& l, const TemplatePoses& templates,
+                         const std::vector<std::pair<int, int>>& whole,
+                         const std::vector<float>& dist, Observability& o, ProgressLine& progress) {
+  const std::vector<Run> seen_runs = rowRuns(whole);
+  std::vector<Run> observable_runs[16];  // per neighbour mask, when needed
+  bool have_runs[16] = {};
+  auto observableRuns = [&](int neighbours) -> const std::vector<Run>& {
+    if (!have_runs[neighbours]) {
+      std::vector<std::pair<int, int>> shifts;
+      for (int k = 0; k < 4; ++k)
+        if (neighbours & (1 << k))
+          shifts.emplace_back(kNeighbourSteps[k].first * l.s, kNeighbourSteps[k].second * l.s);
+      observable_runs[neighbours] = rowRuns(robustPart(whole, shifts));
+      have_runs[neighbours] = true;
+    }
+    return observable_runs[neighbours];
+  };
+  const int s = l.s, w = l.w, h = l.h;
+  TemplateRow row;
+  row.value.assign(static_cast<std::size_t>(l.lw), std::numeric_limits<float>::infinity());
+  for (int gy = 0; gy < l.lh; ++gy) {
+    progress.report("template views", static_cast<double>(gy) / l.lh);
+    for (int gx = 0; gx < l.lw;) {
+      if (!templates.has(l, gx, gy)) {
+        ++gx;
+        continue;
+      }
+      const Box& box = templates.boxes[l.index(gx, gy)];
+      const std::uint8_t kind = templates.kind[l.index(gx, gy)];
+      row.first = gx;
+      for (; gx < l.lw && templates.kind[l.index(gx, gy)] == kind &&
+             templates.boxes[l.index(gx, gy)] == box;
+           ++gx)
+        row.value[static_cast<std::size_t>(gx)] = dist[static_cast<std::size_t>(l.cell(gx, gy))];
+      row.last = gx - 1;
+      row.x_lo = std::max(box.x0, 0);
+      row.x_hi = std::min(box.x1, w - 1);
+      const int y_lo = std::max(box.y0, 0), y_hi = std::min(box.y1, h - 1);
+      for (const Run& r : seen_runs) {
+        const int cy = gy * s + r.dy;
+        if (cy >= y_lo && cy <= y_hi)
+          spreadAny(row, s, r.a, r.b, o.seen.data() + static_cast<std::size_t>(cy) * w);
+      }
+      for (const Run& r : observableRuns(kind - 1)) {
+        const int cy = gy * s + r.dy;
+        if (cy >= y_lo && cy <= y_hi)
+          spreadMinimum(row, s, r.a, r.b,
+                        o.reach_distance.data() + static_cast<std::size_t>(cy) * w);
+      }
+      for (int g = row.first; g <= row.last; ++g)
+        row.value[static_cast<std::size_t>(g)] = std::numeric_limits<float>::infinity();
+    }
+  }
+  for (std::size_t i = 0; i < o.observable.size(); ++i)
+    if (std::isfinite(o.reach_distance[i])) o.observable[i] = 1;
+}
+
 }  // namespace
 
 int observabilityYawOffsets(const LidarParams& lidar, double resolution) {
@@ -559,15 +836,13 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
     if (!std::isfinite(v) || v < 0.)
       throw std::invalid_argument(std::string("observability: ") + key +
                                   " must be finite and >= 0");
-  const double radius = opt.robot_radius, reach_margin = opt.reach_margin, stride = opt.stride;
-  const std::string& cache_dir = opt.cache_dir;
   const int w = world.width(), h = world.height();
   const auto n = static_cast<std::size_t>(w) * h;
   const double res = world.resolution();
   std::vector<int> start_cells;
   for (std::size_t i = 0; i < starts.size(); ++i) {
     const auto c = world.truth().worldToCell(starts[i].x, starts[i].y);
-    if (!c || world.discCollides(starts[i].x, starts[i].y, radius))
+    if (!c || world.discCollides(starts[i].x, starts[i].y, opt.robot_radius))
       throw std::invalid_argument("starts[" + std::to_string(i) +
                                   "] is outside the map or in collision in world '" + world.name() +
                                   "'");
@@ -575,9 +850,9 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
   }
   Observability o;
   std::string cache_file;
-  if (!cache_dir.empty()) {
+  if (!opt.cache_dir.empty()) {
     std::ostringstream name;
-    name << cache_dir << "/observable_" << world.name() << "_" << std::hex
+    name << opt.cache_dir << "/observable_" << world.name() << "_" << std::hex
          << cacheKey(world, starts, lidar, opt) << ".bin";
     cache_file = name.str();
     if (readCache(cache_file, n, o)) {
@@ -587,258 +862,31 @@ Observability computeObservability(const World& world, const std::vector<Pose2D>
   }
   checkMemory(world);
   ProgressLine progress(world);
-  const int s = std::max(1, static_cast<int>(std::lround(stride / res)));
-  const int lw = (w + s - 1) / s, lh = (h + s - 1) / s;
-  // Reachable poses: Dijkstra (octile) over collision-free cells from all starts; the lattice
-  // (every s-th cell in x and y) keeps the reachable ones.
-  std::vector<float> dist(n, std::numeric_limits<float>::infinity());
-  std::vector<std::uint8_t> on_lattice(static_cast<std::size_t>(lw) * lh, 0);
-  {
-    std::vector<std::int8_t> ok(n, -1);  // -1 not tested, 0 collides, 1 free
-    auto free_pose = [&](int i) {
-      auto& v = ok[static_cast<std::size_t>(i)];
-      if (v < 0) {
-        const auto c = world.truth().cellToWorld(i % w, i / w);
-        v = !world.blocked(i % w, i / w) &&
-            !world.discCollides(c.x(), c.y(), radius + reach_margin);
-      }
-      return v == 1;
-    };
-    // A bucket queue (Dial): buckets narrower than the shortest step, so that a cell's distance
-    // is final when its bucket comes up; the same distances as a binary heap would settle (float
-    // addition is monotone), in O(1) per cell.
-    const float step = static_cast<float>(res), diagonal = static_cast<float>(res * std::sqrt(2.));
-    const double width = 0.99 * step;                            // [m] of one bucket
-    std::vector<std::vector<std::pair<float, int>>> buckets(4);  // > diagonal / width + 1, ring
-    auto bucketOf = [&](float d) { return static_cast<std::size_t>(d / width); };
-    std::size_t pending = 0;
-    for (int st : start_cells) {
-      dist[static_cast<std::size_t>(st)] = 0.f;
-      buckets[0].push_back({0.f, st});
-      ++pending;
-    }
-    std::size_t settled = 0;
-    std::vector<std::pair<float, int>> current;
-    for (std::size_t b = 0; pending > 0; ++b) {
-      current.swap(buckets[b % buckets.size()]);
-      buckets[b % buckets.size()].clear();
-      pending -= current.size();
-      for (const auto& [d, i] : current) {
-        if (d > dist[static_cast<std::size_t>(i)]) continue;
-        if (++settled % 65536 == 0)
-          progress.report("reachable poses", static_cast<double>(settled) / n);
-        const int cx = i % w, cy = i / w;
-        if (cx % s == 0 && cy % s == 0)
-          on_lattice[static_cast<std::size_t>(cy / s) * lw + cx / s] = 1;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            if (!dx && !dy) continue;
-            const int nx = cx + dx, ny = cy + dy;
-            if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-            const int ni = ny * w + nx;
-            if (!free_pose(ni)) continue;
-            const float nd = d + ((dx && dy) ? diagonal : step);
-            if (nd < dist[static_cast<std::size_t>(ni)]) {
-              dist[static_cast<std::size_t>(ni)] = nd;
-              buckets[bucketOf(nd) % buckets.size()].push_back({nd, ni});
-              ++pending;
-            }
-          }
-      }
-      current.clear();
-    }
-  }
-  // Visibility from sampled poses: the LiDAR's beams at several yaw offsets each (RayTree).
+  Lattice lattice(w, h, std::max(1, static_cast<int>(std::lround(opt.stride / res))));
+  const std::vector<float> dist =
+      reachablePoses(world, start_cells, opt.robot_radius + opt.reach_margin, lattice, progress);
   RayTree tree(lidar, res, w);
   o.observable.assign(n, 0);
   o.seen.assign(n, 0);
   o.reach_distance.assign(n, std::numeric_limits<float>::infinity());
   std::vector<int> stamp(n, -1);
   int calls = 0;
-  auto view = [&](int cell, std::vector<int>& out) { tree.view(world, cell, out, stamp, calls++); };
-  auto mark = [&](const std::vector<int>& cells, float d0, bool observable) {
-    for (int c : cells) {
-      const auto cu = static_cast<std::size_t>(c);
-      o.seen[cu] = 1;
-      if (!observable) continue;
-      o.observable[cu] = 1;
-      if (d0 < o.reach_distance[cu]) o.reach_distance[cu] = d0;
-    }
+  const std::function<void(int, std::vector<int>&)> view = [&](int cell, std::vector<int>& out) {
+    tree.view(world, cell, out, stamp, calls++);
   };
   // The start poses' own views count as they are (the robots stand there).
   std::vector<int> cells;
+  Marker marker{o};
   for (int st : start_cells) {
     view(st, cells);
-    mark(cells, 0.f, true);
+    marker.mark(cells, 0.f, true);
   }
-  // The pose lattice. With robust_views, a cell is observable from lattice pose P only if P's
-  // reachable 4-neighbours on the lattice (one stride away) see it too.
-  auto lattice = [&](int gx, int gy) {
-    return gx >= 0 && gy >= 0 && gx < lw && gy < lh &&
-           on_lattice[static_cast<std::size_t>(gy) * lw + gx];
-  };
-  auto cellOf = [&](int gx, int gy) { return gy * s * w + gx * s; };
-  // Template poses: their view is the tree's whole template clipped to a box (templateBox), and
-  // with robust_views their lattice neighbours' views are clipped to the same box. Their views are
-  // not cast: the template, shifted to each of them, is spread over the map row by row.
-  const std::pair<int, int> nbr_steps[4] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
-  std::vector<std::uint8_t> templated(static_cast<std::size_t>(lw) * lh, 0);
-  std::vector<Box> boxes(opt.exhaustive ? 0 : static_cast<std::size_t>(lw) * lh);
-  if (!opt.exhaustive) {
-    const BlockedCounts blocked(world);
-    const int reach = tree.reach();
-    std::vector<std::uint8_t> boxed(static_cast<std::size_t>(lw) * lh, 0);
-    for (int gy = 0; gy < lh; ++gy)
-      for (int gx = 0; gx < lw; ++gx) {
-        if (!lattice(gx, gy)) continue;
-        const auto b = templateBox(world, blocked, gx * s, gy * s, reach, reach + 2 * s,
-                                   lidar.range_min / res);
-        if (!b) continue;
-        boxes[static_cast<std::size_t>(gy) * lw + gx] = *b;
-        boxed[static_cast<std::size_t>(gy) * lw + gx] = 1;
-      }
-    // A template pose and its neighbours clip their views (within reach + s of it) alike.
-    for (int gy = 0; gy < lh; ++gy)
-      for (int gx = 0; gx < lw; ++gx) {
-        const std::size_t i = static_cast<std::size_t>(gy) * lw + gx;
-        if (!boxed[i]) continue;
-        const Box mine = within(boxes[i], gx * s, gy * s, reach + s);
-        bool t = true;
-        int neighbours = 0;  // bit k: nbr_steps[k] is on the lattice
-        for (int k = 0; k < 4 && opt.robust_views; ++k) {
-          const int nx = gx + nbr_steps[k].first, ny = gy + nbr_steps[k].second;
-          if (!lattice(nx, ny)) continue;
-          neighbours |= 1 << k;
-          const std::size_t j = static_cast<std::size_t>(ny) * lw + nx;
-          t = t && boxed[j] && within(boxes[j], gx * s, gy * s, reach + s) == mine;
-        }
-        templated[i] = t ? static_cast<std::uint8_t>(1 + neighbours) : 0;
-      }
-    for (int gy = 0; gy < lh; ++gy)
-      for (int gx = 0; gx < lw; ++gx) {
-        const std::size_t i = static_cast<std::size_t>(gy) * lw + gx;
-        if (templated[i]) boxes[i] = within(boxes[i], gx * s, gy * s, reach + s);
-      }
-  }
-  auto isTemplated = [&](int gx, int gy) {
-    return lattice(gx, gy) && templated[static_cast<std::size_t>(gy) * lw + gx];
-  };
-  // A pose's view is cast when the pose is not templated or a neighbour that is not needs it.
-  auto needsView = [&](int gx, int gy) {
-    if (!lattice(gx, gy)) return false;
-    if (!isTemplated(gx, gy)) return true;
-    if (!opt.robust_views) return false;
-    for (const auto& [sx, sy] : nbr_steps)
-      if (lattice(gx + sx, gy + sy) && !isTemplated(gx + sx, gy + sy)) return true;
-    return false;
-  };
-  std::vector<std::vector<int>>
-      rows[3];  // lattice rows gy - 1, gy, gy + 1 (index (gy + 3 + k) % 3)
-  auto computeRow = [&](int gy) {
-    auto& row = rows[(gy + 3) % 3];
-    row.assign(static_cast<std::size_t>(lw), {});
-    if (gy < 0 || gy >= lh) return;
-    for (int gx = 0; gx < lw; ++gx)
-      if (needsView(gx, gy)) view(cellOf(gx, gy), row[static_cast<std::size_t>(gx)]);
-  };
-  std::vector<std::uint8_t> count(n, 0);
-  std::vector<int> count_stamp(n, -1);
-  computeRow(-1);
-  computeRow(0);
-  for (int gy = 0; gy < lh; ++gy) {
-    progress.report("views", static_cast<double>(gy) / lh);
-    computeRow(gy + 1);
-    const auto& here = rows[(gy + 3) % 3];
-    for (int gx = 0; gx < lw; ++gx) {
-      if (!lattice(gx, gy) || isTemplated(gx, gy)) continue;
-      const int pc = cellOf(gx, gy);
-      const auto& mine = here[static_cast<std::size_t>(gx)];
-      const float d0 = dist[static_cast<std::size_t>(pc)];
-      if (!opt.robust_views) {
-        mark(mine, d0, true);
-        continue;
-      }
-      std::uint8_t needed = 0;
-      for (const auto& [sx, sy] : nbr_steps) {
-        const int nx = gx + sx, ny = gy + sy;
-        if (!lattice(nx, ny)) continue;
-        ++needed;
-        for (int c : rows[(ny + 3) % 3][static_cast<std::size_t>(nx)]) {
-          const auto cu = static_cast<std::size_t>(c);
-          const bool fresh = count_stamp[cu] != pc;  // branch-free: the count restarts per pose
-          count[cu] = static_cast<std::uint8_t>(fresh ? 1 : count[cu] + 1);
-          count_stamp[cu] = pc;
-        }
-      }
-      for (int c : mine) {
-        const auto cu = static_cast<std::size_t>(c);
-        const std::uint8_t k = count_stamp[cu] == pc ? count[cu] : 0;
-        const bool robust = k == needed;
-        o.seen[cu] = 1;
-        o.observable[cu] |= static_cast<std::uint8_t>(robust);
-        const float r = o.reach_distance[cu];
-        o.reach_distance[cu] = robust && d0 < r ? d0 : r;
-      }
-    }
-  }
-  // The templated poses: each sees the template (seen) and its robust part (observable, reached
-  // at the pose's distance).
-  const std::vector<std::pair<int, int>> whole = tree.cells();
-  const std::vector<Run> seen_runs = rowRuns(whole);
-  // The observable part for each set of lattice neighbours (bit k: nbr_steps[k]), when needed.
-  std::vector<Run> observable_runs[16];
-  bool have_runs[16] = {};
-  auto observableRuns = [&](int neighbours) -> const std::vector<Run>& {
-    if (!have_runs[neighbours]) {
-      std::vector<std::pair<int, int>> shifts;
-      for (int k = 0; k < 4; ++k)
-        if (neighbours & (1 << k))
-          shifts.emplace_back(nbr_steps[k].first * s, nbr_steps[k].second * s);
-      observable_runs[neighbours] = rowRuns(robustPart(whole, shifts));
-      have_runs[neighbours] = true;
-    }
-    return observable_runs[neighbours];
-  };
-  TemplateRow row;
-  row.value.assign(static_cast<std::size_t>(lw), std::numeric_limits<float>::infinity());
-  for (int gy = 0; gy < lh && !opt.exhaustive; ++gy) {
-    progress.report("template views", static_cast<double>(gy) / lh);
-    for (int gx = 0; gx < lw;) {
-      if (!isTemplated(gx, gy)) {
-        ++gx;
-        continue;
-      }
-      // A run of template poses with one box and the same lattice neighbours.
-      const std::size_t i0 = static_cast<std::size_t>(gy) * lw + gx;
-      const Box& box = boxes[i0];
-      const std::uint8_t kind = templated[i0];
-      row.first = gx;
-      while (gx < lw && templated[static_cast<std::size_t>(gy) * lw + gx] == kind &&
-             boxes[static_cast<std::size_t>(gy) * lw + gx] == box) {
-        row.value[static_cast<std::size_t>(gx)] = dist[static_cast<std::size_t>(cellOf(gx, gy))];
-        ++gx;
-      }
-      row.last = gx - 1;
-      row.x_lo = std::max(box.x0, 0);
-      row.x_hi = std::min(box.x1, w - 1);
-      const int y_lo = std::max(box.y0, 0), y_hi = std::min(box.y1, h - 1);
-      for (const Run& r : seen_runs) {
-        const int cy = gy * s + r.dy;
-        if (cy >= y_lo && cy <= y_hi)
-          spreadAny(row, s, r.a, r.b, o.seen.data() + static_cast<std::size_t>(cy) * w);
-      }
-      for (const Run& r : observableRuns(kind - 1)) {
-        const int cy = gy * s + r.dy;
-        if (cy >= y_lo && cy <= y_hi)
-          spreadMinimum(row, s, r.a, r.b,
-                        o.reach_distance.data() + static_cast<std::size_t>(cy) * w);
-      }
-      for (int g = row.first; g <= row.last; ++g)
-        row.value[static_cast<std::size_t>(g)] = std::numeric_limits<float>::infinity();
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i)
-    if (std::isfinite(o.reach_distance[i])) o.observable[i] = 1;
+  const TemplatePoses templates = opt.exhaustive
+                                      ? TemplatePoses{}
+                                      : findTemplatePoses(world, lattice, tree.reach(),
+                                                          lidar.range_min / res, opt.robust_views);
+  castPoses(lattice, templates, opt.robust_views, dist, view, o, progress);
+  if (!opt.exhaustive) spreadTemplatePoses(lattice, templates, tree.cells(), dist, o, progress);
   openObservable(o, w, h, static_cast<int>(std::lround(opt.opening / res)));
   if (!cache_file.empty()) writeCache(cache_file, o);
   finalise(o);

@@ -55,6 +55,7 @@ TEST(ToolsBadInput, AnUnwritableOutputFolderFailsAndLeavesNoFile) {
   // Was "wrote .../summary.json, coverage.csv" and exit 0 with nothing on disk. Root ignores
   // permission bits, so root tries a sysfs folder, where nobody can create a file.
   std::string dir = "/sys/kernel";
+  if (geteuid() == 0 && !fs::is_directory(dir)) GTEST_SKIP() << "no " << dir << " to test as root";
   const fs::path mine = kScratch / "read_only";
   if (geteuid() != 0) {
     fs::create_directories(mine);

@@ -155,6 +155,7 @@ TEST(CheckedWrites, AnUnwritableFolderIsAnErrorNamingThePath) {
   const fs::path scratch = fs::path(TMRRT_BINARY_DIR) / "test_cli_readonly";
   if (fs::exists(scratch)) fs::permissions(scratch, fs::perms::owner_all, fs::perm_options::add);
   fs::remove_all(scratch);
+  if (geteuid() == 0 && !fs::is_directory("/sys/kernel")) GTEST_SKIP() << "no /sys/kernel as root";
   const std::string dir = unwritableFolder(scratch);
   const auto before = listing(dir);
   try {

@@ -147,9 +147,9 @@ std::shared_ptr<const World> hall(double res) {
   return b.world();
 }
 
-void expectSameAsExhaustive(const World& world, bool robust, double opening) {
+void expectSameAsExhaustive(const World& world, bool robust, double opening, double range) {
   LidarParams lidar;
-  lidar.range_max = 1.5;  // [m] a short range: many poses have whole or clipped template views
+  lidar.range_max = range;  // [m] short: many poses have whole or clipped template views
   ObservabilityOptions fast;
   fast.reach_margin = 0.08;
   fast.robust_views = robust;
@@ -171,7 +171,7 @@ void expectSameAsExhaustive(const World& world, bool robust, double opening) {
 
 TEST(Observability, OpenAreaTemplateGivesTheSameSetsAsCastingEveryPose) {
   const auto coarse = hall(0.1);
-  expectSameAsExhaustive(*coarse, true, 0.3);
-  expectSameAsExhaustive(*coarse, false, 0.);
-  expectSameAsExhaustive(*hall(0.05), true, 0.3);
+  expectSameAsExhaustive(*coarse, true, 0.3, 1.5);
+  expectSameAsExhaustive(*coarse, false, 0., 1.5);
+  expectSameAsExhaustive(*hall(0.05), true, 0.3, 0.8);
 }
