@@ -15,6 +15,7 @@
 
 #include "start_cell.h"
 #include "tmrrt/cli/args.h"
+#include "tmrrt/cli/output.h"
 #include "tmrrt/map2d/map_io.h"
 #include "tmrrt/ompl_frontier/frontier_extraction.h"
 #include "tmrrt/ompl_frontier/partial_map.h"
@@ -92,7 +93,12 @@ int run(int argc, char** argv) {
   const std::filesystem::path out(out_dir);
   std::filesystem::create_directories(out);
   const std::string png = (out / "frontiers.png").string();
-  if (!cv::imwrite(png, img)) throw std::runtime_error("cannot write '" + png + "'");
+  const std::string tmp = tmrrt::cli::temporaryPath(png);  // renamed into place when complete
+  if (!cv::imwrite(tmp, img)) {
+    tmrrt::cli::discardFile(tmp);
+    throw std::runtime_error("cannot write '" + png + "'");
+  }
+  tmrrt::cli::commitFile(tmp, png);
   m2::saveMap(*explored, (out / "explored").string());
 
   std::cout << "map            " << map_file << " (" << w << " x " << h << " cells, "

@@ -25,6 +25,7 @@
 
 #include "start_cell.h"
 #include "tmrrt/cli/args.h"
+#include "tmrrt/cli/output.h"
 #include "tmrrt/map2d/map_io.h"
 #include "tmrrt/ompl_frontier/frontier_extraction.h"
 #include "tmrrt/ompl_frontier/frontier_goal.h"
@@ -236,7 +237,12 @@ int run(int argc, char** argv) {
   bench.benchmark(req);
   if (!std::filesystem::path(out).parent_path().empty())
     std::filesystem::create_directories(std::filesystem::path(out).parent_path());
-  if (!bench.saveResultsToFile(out.c_str())) throw std::runtime_error("cannot write '" + out + "'");
+  const std::string tmp = tmrrt::cli::temporaryPath(out);  // renamed into place when complete
+  if (!bench.saveResultsToFile(tmp.c_str())) {
+    tmrrt::cli::discardFile(tmp);
+    throw std::runtime_error("cannot write '" + out + "'");
+  }
+  tmrrt::cli::commitFile(tmp, out);
 
   // Mean over the benchmark's runs of frontiers found and recall at the time limit.
   std::map<std::string, std::pair<double, double>> per_run;  // frontiers, recall
