@@ -498,16 +498,16 @@ std::optional<Box> templateBox(const World& world, const BlockedCounts& blocked,
   if (blocked.count(wx0, wy0, wx1, wy1) != 0) return std::nullopt;
   const double cx = x + 0.5, cy = y + 0.5;
   // A side within the window must be a wall along the whole window, far enough.
-  if (b.x0 - 1 >= x - reach &&
+  if (b.x0 != -Box::kOpen && b.x0 - 1 >= x - reach &&
       (cx - b.x0 < min_t || !blocked.allBlocked(b.x0 - 1, wy0, b.x0 - 1, wy1)))
     return std::nullopt;
-  if (b.x1 + 1 <= x + reach &&
+  if (b.x1 != Box::kOpen && b.x1 + 1 <= x + reach &&
       (b.x1 + 1 - cx < min_t || !blocked.allBlocked(b.x1 + 1, wy0, b.x1 + 1, wy1)))
     return std::nullopt;
-  if (b.y0 - 1 >= y - reach &&
+  if (b.y0 != -Box::kOpen && b.y0 - 1 >= y - reach &&
       (cy - b.y0 < min_t || !blocked.allBlocked(wx0, b.y0 - 1, wx1, b.y0 - 1)))
     return std::nullopt;
-  if (b.y1 + 1 <= y + reach &&
+  if (b.y1 != Box::kOpen && b.y1 + 1 <= y + reach &&
       (b.y1 + 1 - cy < min_t || !blocked.allBlocked(wx0, b.y1 + 1, wx1, b.y1 + 1)))
     return std::nullopt;
   return b;
@@ -516,10 +516,10 @@ std::optional<Box> templateBox(const World& world, const BlockedCounts& blocked,
 /// `b` as it clips views within `limit` cells of (x, y): farther sides clip nothing there.
 Box within(const Box& b, int x, int y, int limit) {
   Box n = b;
-  if (x - (b.x0 - 1) > limit) n.x0 = -Box::kOpen;
-  if (b.x1 + 1 - x > limit) n.x1 = Box::kOpen;
-  if (y - (b.y0 - 1) > limit) n.y0 = -Box::kOpen;
-  if (b.y1 + 1 - y > limit) n.y1 = Box::kOpen;
+  if (b.x0 != -Box::kOpen && x - (b.x0 - 1) > limit) n.x0 = -Box::kOpen;
+  if (b.x1 != Box::kOpen && b.x1 + 1 - x > limit) n.x1 = Box::kOpen;
+  if (b.y0 != -Box::kOpen && y - (b.y0 - 1) > limit) n.y0 = -Box::kOpen;
+  if (b.y1 != Box::kOpen && b.y1 + 1 - y > limit) n.y1 = Box::kOpen;
   return n;
 }
 
