@@ -253,5 +253,20 @@ TEST(MapIoGrid, TransformsAtTheEdges) {
   EXPECT_FALSE(map.worldToCell(1e300, 1e300).has_value());
 }
 
+TEST_F(MapIoFiles, AFolderIsNotAMapFile) {
+  // Was "basic_filebuf::underflow ... Is a directory".
+  fs::create_directories(dir_ / "maps.yaml");
+  try {
+    loadMap((dir_ / "maps.yaml").string());
+    ADD_FAILURE() << "loaded a folder";
+  } catch (const MapFileError& e) {
+    EXPECT_EQ(e.file(), (dir_ / "maps.yaml").string());
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+  fs::create_directories(dir_ / "img.pgm");
+  EXPECT_EQ(errorField(yaml("image: img.pgm\nresolution: 0.5\norigin: [0, 0, 0]\n", false)),
+            "image");
+}
+
 }  // namespace
 }  // namespace tmrrt::map2d

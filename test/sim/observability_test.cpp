@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "test_worlds.h"
@@ -47,7 +48,8 @@ TEST(Observability, ReachMarginClosesDoorsTheNavigatorCannotPass) {
   b.room(2, 2, 42, 42).room(60, 2, 100, 42).room(42, 17, 60, 27);
   auto world = b.world();
   const auto wide = computeObservability(*world, {{1.1, 1.1, 0.}}, 0.22, 3.5, 0.05, "");
-  const auto kept = computeObservability(*world, {{1.1, 1.1, 0.}}, 0.22, LidarParams{}, 0.05, "", 0.08);
+  const auto kept =
+      computeObservability(*world, {{1.1, 1.1, 0.}}, 0.22, LidarParams{}, 0.05, "", 0.08);
   EXPECT_EQ(wide.count, 2u * 40u * 40u + 18u * 10u);
   EXPECT_LT(kept.count, wide.count - 200u);
   EXPECT_TRUE(kept.observable[static_cast<std::size_t>(22) * 102 + 30]);  // room A
@@ -84,7 +86,7 @@ TEST(Observability, OpeningDropsThinStripsAndKeepsRooms) {
   EXPECT_EQ(opened.seen, all.seen);
   EXPECT_EQ(all.count, all.seen_count);
   EXPECT_LT(opened.count, all.count - 5u * 20u);  // at least the alcove's 100 cells
-  EXPECT_GT(opened.count, 40u * 40u - 4u * 21u);   // the room, less its four corner triangles
+  EXPECT_GT(opened.count, 40u * 40u - 4u * 21u);  // the room, less its four corner triangles
 }
 
 TEST(Observability, ViewsThroughACrackAreNotRobust) {
@@ -158,4 +160,47 @@ TEST(Observability, RoomSeenOnlyThroughASlitIsNotExplorable) {
   EXPECT_GT(b_robust, 200u);     // seen robustly through the slit ...
   EXPECT_LT(b_explorable, 10u);  // ... but not explorable, but for the cells at the slit's exit
   EXPECT_GT(a_explorable, 45u * 45u - 4u * 21u - 10u);
+}
+
+namespace {
+
+/// A 10 x 8 m hall at `res` with pillars and a side room behind a door: open space and straight
+/// walls, where views are the clipped template, and corners, pillars and a door, where the beams
+/// are cast.
+std::shared_ptr<const World> hall(double res) {
+  const auto m = [&](double metres) { return static_cast<int>(std::lround(metres / res)); };
+  test::Builder b(m(13), m(9), res);
+  b.room(m(0.5), m(0.5), m(10.5), m(8.5)).room(m(11.5), m(2), m(12.5), m(6));
+  b.fill(m(10.5), m(3), m(11.5), m(4.5), Cell::Free);  // the door
+  b.fill(m(3), m(3), m(3.5), m(3.5), Cell::Occupied).fill(m(7), m(5), m(8), m(5.2), Cell::Occupied);
+  return b.world();
+}
+
+void expectSameAsExhaustive(const World& world, bool robust, double opening, double range) {
+  LidarParams lidar;
+  lidar.range_max = range;  // [m] short: many poses have whole or clipped template views
+  ObservabilityOptions fast;
+  fast.reach_margin = 0.08;
+  fast.robust_views = robust;
+  fast.opening = opening;
+  ObservabilityOptions exhaustive = fast;
+  exhaustive.exhaustive = true;
+  const std::vector<Pose2D> starts{{2., 2., 0.}, {6., 6., 0.}};
+  const auto a = computeObservability(world, starts, lidar, fast);
+  const auto b = computeObservability(world, starts, lidar, exhaustive);
+  EXPECT_GT(a.count, 0u);
+  EXPECT_EQ(a.count, b.count);
+  EXPECT_EQ(a.seen_count, b.seen_count);
+  EXPECT_TRUE(a.observable == b.observable);
+  EXPECT_TRUE(a.seen == b.seen);
+  EXPECT_TRUE(a.reach_distance == b.reach_distance);
+}
+
+}  // namespace
+
+TEST(Observability, OpenAreaTemplateGivesTheSameSetsAsCastingEveryPose) {
+  const auto coarse = hall(0.1);
+  expectSameAsExhaustive(*coarse, true, 0.3, 1.5);
+  expectSameAsExhaustive(*coarse, false, 0., 1.5);
+  expectSameAsExhaustive(*hall(0.05), true, 0.3, 0.8);
 }
