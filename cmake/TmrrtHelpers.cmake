@@ -29,16 +29,24 @@ function(tmrrt_add_executable name)
   tmrrt_target_settings(${name})
 endfunction()
 
-# tmrrt_add_gtest(<name> SOURCES ... DEPS ... [TIMEOUT s]): a GoogleTest binary run by ctest.
+# tmrrt_add_gtest(<name> SOURCES ... DEPS ... [TIMEOUT s] [SANITIZE_FILTER pattern]): a GoogleTest
+# binary run by ctest. In a sanitizer build (TMRRT_SANITIZE) only the tests matching
+# SANITIZE_FILTER (a --gtest_filter pattern) run, when one is given: whole exploration episodes run
+# in the normal build, the sanitizers see the units and one short episode.
 # Tests find bundled data through the TMRRT_SOURCE_DIR definition.
 function(tmrrt_add_gtest name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;SANITIZE_FILTER" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main Threads::Threads)
   target_compile_definitions(${name} PRIVATE TMRRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              TMRRT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   tmrrt_target_settings(${name})
-  add_test(NAME ${name} COMMAND ${name} --gtest_color=no WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  set(filter "")
+  if(TMRRT_SANITIZE AND ARG_SANITIZE_FILTER)
+    set(filter "--gtest_filter=${ARG_SANITIZE_FILTER}")
+  endif()
+  add_test(NAME ${name} COMMAND ${name} --gtest_color=no ${filter}
+           WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()

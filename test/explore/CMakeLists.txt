@@ -3,7 +3,8 @@ tmrrt_add_gtest(test_explore
     mislocalisation_test.cpp
     summary_test.cpp estimated_poses_test.cpp termination_test.cpp
   DEPS tmrrt_explore_lib
-  TIMEOUT 900)
+  TIMEOUT 900
+  SANITIZE_FILTER "FaultSchedule.*:Summary.*:Termination.NoFrontierDetectedIsNotDone")
 tmrrt_add_gtest(test_explore_command_line SOURCES command_line_test.cpp DEPS tmrrt_explore_lib
   TIMEOUT 60)
 # Runs the tools in build/bin against bad input.
