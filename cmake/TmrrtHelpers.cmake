@@ -4,8 +4,9 @@
 function(tmrrt_target_settings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   if(TMRRT_SANITIZE)
+    # -O1: ASan's recommended level; the checks stay, the tests run several times faster than at -O0.
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all
-                                             -fno-omit-frame-pointer)
+                                             -fno-omit-frame-pointer -O1)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()

@@ -94,6 +94,7 @@ std::vector<GridFrontier> searchFrontiers(const map2d::Map2D& map, const Eigen::
       const Eigen::Vector2d wpos = map.cellToWorld(x, y);
       sum += wpos;
       ++f.cells;
+      f.points.push_back(wpos);
       const double d = (wpos - robot).norm();
       if (d < f.min_distance) {
         f.min_distance = d;

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <optional>
+
+#include "tmrrt/assigner/map_queries.h"
 
 namespace tmrrt::assigner {
 
@@ -32,6 +36,54 @@ double GreedyStrategy::frontierCost(const GridFrontier& f) const {
   return p_.potential_scale * f.min_distance - p_.gain_scale * f.size;
 }
 
+Eigen::Vector2d GreedyStrategy::goalOf(const GridFrontier& f, const Eigen::Vector2d& robot,
+                                       const RobotMemory& m, const map2d::Map2D& map) const {
+  // explore_lite drives to a frontier's centroid. When the frontier is a ring or a wide arc (an
+  // open hall: every beam ends at full range), the centroid lies inside the known free space,
+  // metres from the frontier - at the robot itself at the start -, and the robot stands still or,
+  // once it moved, is sent back to where it came from (m-explore's maintained explore_lite then
+  // takes a frontier point 1 m or more from the robot, which turns the robot back and forth as
+  // the centroid follows it). When the frontier wraps around furniture, the centroid can lie in
+  // it, where no plan goes. Such a frontier's goal is one of its cells clear of obstacles, 1 m or
+  // more from the robot, the one nearest to the robot's previous goal (to the robot at first).
+  constexpr double kOffFrontier = 1.0;  // [m] a centroid this far from every cell is off it
+  constexpr double kClearance = 0.3;    // [m] the navigator's lethal radius
+  double off = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : f.points) off = std::min(off, (p - f.centroid).norm());
+  if (off <= kOffFrontier && !anyCellWithin(map, f.centroid, kClearance, map2d::Cell::Occupied))
+    return f.centroid;
+  const Eigen::Vector2d anchor = m.has_prev_goal ? m.prev_goal : robot;
+  const Eigen::Vector2d* best = nullptr;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : f.points) {
+    const double d = (p - anchor).norm();
+    if (d >= best_d || (p - robot).norm() < kOffFrontier) continue;
+    if (anyCellWithin(map, p, kClearance, map2d::Cell::Occupied)) continue;
+    best = &p, best_d = d;
+  }
+  return best ? *best : f.centroid;
+}
+
+std::optional<Eigen::Vector2d> GreedyStrategy::targetOf(const GridFrontier& f,
+                                                        const Eigen::Vector2d& robot,
+                                                        const RobotMemory& m,
+                                                        const map2d::Map2D& map) const {
+  const double res = map.resolution();
+  const Eigen::Vector2d goal = goalOf(f, robot, m, map);
+  if (!onBlacklist(m, goal, res) && !onBlacklist(m, f.centroid, res)) return goal;
+  // Its goal failed: the frontier is tried once more at its cell nearest to the robot that is clear
+  // of obstacles (explore_lite's "middle"), from where the robot sees past what hid it.
+  constexpr double kClearance = 0.3;  // [m] the navigator's lethal radius
+  const Eigen::Vector2d* near = nullptr;
+  double near_d = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : f.points) {
+    const double d = (p - robot).norm();
+    if (d < near_d && !anyCellWithin(map, p, kClearance, map2d::Cell::Occupied)) near = &p, near_d = d;
+  }
+  if (near && !onBlacklist(m, *near, res)) return *near;
+  return std::nullopt;
+}
+
 bool GreedyStrategy::onBlacklist(const RobotMemory& m, const Eigen::Vector2d& p,
                                  double resolution) const {
   const double tolerance = 5. * resolution;  // explore_lite: 5 cells per axis
@@ -58,15 +110,17 @@ void GreedyStrategy::plan(const AssignmentInput& input, std::size_t i, std::vect
   bool cancelled_for_timeout = false;
   for (std::size_t attempt = 0; attempt <= all.size(); ++attempt) {
     const GridFrontier* best = nullptr;
+    Eigen::Vector2d target(0., 0.);
     m.frontiers = 0;
     for (std::size_t k : order) {
-      if (onBlacklist(m, all[k].centroid, map->resolution())) continue;
+      const std::optional<Eigen::Vector2d> t = targetOf(all[k], r.position(), m, *map);
+      if (!t) continue;
       bool invalid = false;
       for (const auto& q : input.invalid)
         invalid = invalid || (q - all[k].centroid).norm() <= invalid_distance_;
       if (invalid) continue;
       ++m.frontiers;
-      if (!best) best = &all[k];
+      if (!best) best = &all[k], target = *t;
     }
     if (!best) {
       // explore_lite stops: cancels the running goal.
@@ -74,7 +128,6 @@ void GreedyStrategy::plan(const AssignmentInput& input, std::size_t i, std::vect
         out.push_back(Decision::cancel(i, DecisionReason::NoFrontier));
       return;
     }
-    const Eigen::Vector2d target = best->centroid;
     const bool same_goal = m.has_prev_goal && m.prev_goal == target;
     m.prev_goal = target;
     m.has_prev_goal = true;

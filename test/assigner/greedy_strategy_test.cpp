@@ -141,3 +141,37 @@ TEST(GreedyStrategy, NothingLeftCancelsTheGoal) {
 
 }  // namespace
 }  // namespace tmrrt::assigner
+
+namespace tmrrt::assigner {
+namespace {
+
+/// 20 x 20 m at 0.1 m, unknown but a free disc of radius 3.5 m around (10, 10): what one scan of an
+/// open hall leaves, a ring of frontier whose centroid is the robot's own position.
+std::shared_ptr<map2d::Map2D> openHallScan() {
+  auto m = test::makeMap(200, 200, 0.1, Cell::Unknown);
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 200; ++x)
+      if ((m->cellToWorld(x, y) - Eigen::Vector2d(10., 10.)).norm() <= 3.5) m->set(x, y, Cell::Free);
+  return m;
+}
+
+TEST(GreedyStrategy, ARingOfFrontierSendsTheRobotToTheRingNotToItself) {
+  ExplorationParams params;
+  GreedyStrategy s;
+  s.configure(params);
+  std::mt19937 rng{1};
+  AssignmentInput in;
+  in.rng = &rng;
+  in.map = openHallScan();
+  in.robots = {idleRobot(10.02, 10.01)};
+  const auto fs = searchFrontiers(*in.map, in.robots[0].position(), 0.75);
+  ASSERT_EQ(fs.size(), 1u);
+  EXPECT_LT((fs[0].centroid - in.robots[0].position()).norm(), 0.1);  // the ring's centroid
+  const auto d = s.step(in);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].type, Decision::Type::SendGoal);
+  EXPECT_GT((d[0].point - in.robots[0].position()).norm(), 3.);  // on the ring, 3.5 m away
+}
+
+}  // namespace
+}  // namespace tmrrt::assigner

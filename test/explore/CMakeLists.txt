@@ -1,10 +1,10 @@
 tmrrt_add_gtest(test_explore
   SOURCES episode_test.cpp fault_schedule_test.cpp faults_test.cpp kidnap_test.cpp
     mislocalisation_test.cpp
-    summary_test.cpp estimated_poses_test.cpp termination_test.cpp
+    summary_test.cpp estimated_poses_test.cpp termination_test.cpp baselines_test.cpp
   DEPS tmrrt_explore_lib
   TIMEOUT 900
-  SANITIZE_FILTER "FaultSchedule.*:Summary.*:Termination.NoFrontierDetectedIsNotDone")
+  SANITIZE_FILTER "FaultSchedule.*:Summary.*:Episode.OneMinuteOfMapA:Episode.BadMapIsRefusedWithItsName")
 tmrrt_add_gtest(test_explore_command_line SOURCES command_line_test.cpp DEPS tmrrt_explore_lib
   TIMEOUT 60)
 # Runs the tools in build/bin against bad input.

@@ -76,6 +76,18 @@ TEST(Episode, EstimatedPosesPlaceEveryRobotRight) {
   }
 }
 
+// The short episode the sanitizer build runs (whole episodes run in the normal build): one
+// simulated minute of the whole pipeline on map_a, every stage exercised.
+TEST(Episode, OneMinuteOfMapA) {
+  EpisodeSpec spec = mapASpec(1);
+  spec.sim.time_cap = 60.;
+  const EpisodeResult r = runEpisode(spec);
+  EXPECT_TRUE(r.error.empty()) << r.error;
+  EXPECT_GT(r.goals, 3u);
+  EXPECT_GT(r.metrics.coverage, 0.5);
+  EXPECT_GT(r.metrics.total_distance, 5.);
+}
+
 TEST(Episode, BadMapIsRefusedWithItsName) {
   EpisodeSpec spec = mapASpec(1);
   spec.map = "no_such_map";

@@ -1,10 +1,13 @@
 // When the system may declare itself done, end to end: not before every frontier a robot can reach
 // has been explored, and surely once only unreachable ones are left.
+#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "map_a_spec.h"
+#include "tmrrt/map2d/map_io.h"
+#include "tmrrt/sim/layout_generator.h"
 
 namespace tmrrt::explore {
 namespace {
@@ -41,6 +44,33 @@ TEST(Termination, GoalsAbortedInALoopAreGivenUpAndTheRunEnds) {
   const EpisodeResult u = runEpisode(unguarded);
   EXPECT_TRUE(u.stuck) << "without the guard rrt loops to the cap (done at " << u.done_s << ")";
   EXPECT_GT(u.aborted, r.aborted);
+}
+
+// A small office shaped like a tree (a spine corridor, side corridors, rooms at their dead ends;
+// the layout generator's seed 3, 400 m^2). TM-RRT's published memory refuses for good every
+// frontier once given to a robot: after interruptions only refused frontiers are left, and the
+// run ends with branches never entered (52 % here). The default memory (tmrrt.memory fallback)
+// lets an idle robot take a refused frontier and explores the whole tree.
+TEST(Termination, TreeBranchesThePapersMemoryClosesAreExploredByDefault) {
+  sim::LayoutSpec layout;
+  layout.kind = sim::LayoutKind::Tree;
+  layout.seed = 3;
+  layout.area = 400.;
+  const sim::Layout tree = sim::generateLayout(layout);
+  const std::string dir = std::string(TMRRT_BINARY_DIR) + "/test_maps";
+  std::filesystem::create_directories(dir);
+  map2d::saveMap(tree.map, dir + "/tree_3");
+  EpisodeSpec spec = mapASpec(1);
+  spec.map = dir + "/tree_3.yaml";
+  spec.sim.starts.assign(tree.close.begin(), tree.close.begin() + 3);
+  spec.sim.time_cap = 1800.;
+  const EpisodeResult full = runEpisode(spec, /*stop_at_99=*/true);
+  EXPECT_TRUE(full.completed) << "coverage " << full.metrics.coverage << ", done at " << full.done_s;
+  EXPECT_FALSE(full.endedEarly());
+  spec.config.exploration.tmrrt.memory = assigner::TmrrtMemory::Paper;
+  const EpisodeResult paper = runEpisode(spec);
+  EXPECT_TRUE(paper.endedEarly()) << "the paper's memory explored it all: " << paper.metrics.coverage;
+  EXPECT_LT(paper.metrics.coverage, 0.9);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ struct GridFrontier {
   double min_distance{0.};           ///< straight-line distance robot -> nearest cell [m]
   double size{0.};                   ///< number of cells * resolution [m]
   std::size_t cells{0};
+  std::vector<Eigen::Vector2d> points;  ///< the frontier cells' centres [m], in search order
 };
 
 /// All frontiers reachable from `robot` [m] through free cells, of size >= min_size [m]. The BFS

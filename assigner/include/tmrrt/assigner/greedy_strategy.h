@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,10 +22,13 @@ namespace tmrrt::assigner {
 /// searchFrontiers (BFS from the robot through free cells, size >= min_frontier_size), those on the
 /// robot's blacklist dropped (within 5 cells per axis of a blacklisted goal), cost =
 /// potential_scale
-/// * min_distance - gain_scale * size, goal = the min-cost frontier's centroid. The same goal
+/// * min_distance - gain_scale * size, goal = the min-cost frontier's centroid (or, when that lies
+/// off the frontier - a ring of frontier around the robot in an open hall - or next to an
+/// obstacle, one of its cells: goalOf). The same goal
 /// (exact equality, as explore_lite) is not re-sent; progress = the frontier's min_distance
 /// decreasing; a goal without progress for progress_timeout is blacklisted and the robot re-plans;
-/// a goal the navigator ABORTED (or REJECTED / LOST) is blacklisted. Blacklists are per robot and
+/// a goal the navigator ABORTED (or REJECTED / LOST) is blacklisted. A frontier whose goal is
+/// blacklisted is tried once more at its nearest clear cell (targetOf) before it is skipped. Blacklists are per robot and
 /// never shared (no MarkInvalid decisions); the filter's frontiers are not used. The pipeline's
 /// invalid list (input.invalid: its livelock guard, goal_progress.h) is honoured like the
 /// blacklist: a frontier whose centroid is within invalid_distance of an entry is skipped.
@@ -60,6 +64,16 @@ class GreedyStrategy : public AssignmentStrategy {
     std::size_t frontiers{0};
   };
   bool onBlacklist(const RobotMemory& m, const Eigen::Vector2d& p, double resolution) const;
+  /// The goal for frontier f: its centroid, or when that lies more than 1 m from every cell of f
+  /// (a ring or a wide arc) or within 0.3 m of an occupied cell of `map`, the cell of f clear of
+  /// obstacles and at least 1 m from the robot that is nearest to the robot's previous goal (to
+  /// the robot, at first).
+  Eigen::Vector2d goalOf(const GridFrontier& f, const Eigen::Vector2d& robot, const RobotMemory& m,
+                         const map2d::Map2D& map) const;
+  /// What to send for frontier f: goalOf, or when that (or f's centroid) is blacklisted f's cell
+  /// nearest to the robot clear of obstacles; nullopt when that is blacklisted too.
+  std::optional<Eigen::Vector2d> targetOf(const GridFrontier& f, const Eigen::Vector2d& robot,
+                                          const RobotMemory& m, const map2d::Map2D& map) const;
   void plan(const AssignmentInput& input, std::size_t i, std::vector<Decision>& out);
 
   GreedyParams p_;
