@@ -21,6 +21,8 @@ tmrrt_add_library(tmrrt_assigner
     src/rrt_strategy.cpp
     src/greedy_strategy.cpp
     src/utility_strategy.cpp
+    src/frontier_targets.cpp
+    src/coordinated_strategy.cpp
     src/strategy_registry.cpp
     src/termination.cpp
     src/invalid_lifetimes.cpp
@@ -28,8 +30,8 @@ tmrrt_add_library(tmrrt_assigner
     src/map_consistency.cpp
     src/localisation_monitor.cpp
   PUBLIC_DEPS tmrrt_robot_interface tmrrt_map2d Eigen3::Eigen
-  PRIVATE_DEPS yaml-cpp ${OMPL_LIBRARIES})
-target_include_directories(tmrrt_assigner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  PRIVATE_DEPS tmrrt_ompl_frontier yaml-cpp ${OMPL_LIBRARIES} ${OpenCV_LIBS})
+target_include_directories(tmrrt_assigner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
 # tmrrt_pipeline: the exploration pipeline (merge -> cleanup -> detectors -> filter -> assignment)
 # driven through the robot interface, and its combined configuration.

@@ -2,7 +2,7 @@
 # 3 Jackals, 25 x 54 m, "[rp_dist = 25.0 m, k = 6.0, h = 5.0]"; k is t_pm [s/m], h is h_gain).
 # Keys not given keep the defaults of tmrrt::assigner::ExplorationParams (doc/assigner.md lists
 # them all with sources).
-strategy: tmrrt          # tmrrt | rrt | greedy | utility
+strategy: tmrrt          # tmrrt | rrt | greedy | utility | coordinated
 cycle_rate: 20.0         # decision cycles per second [Hz]
 info_radius: 1.0         # radius of the information gain I [m]
 cost_mode: euclidean     # navigation cost C: euclidean | path
@@ -41,6 +41,20 @@ utility:                 # Burgard et al. 2005
   max_range: 3.5         # TurtleBot3 LDS range [m]
   initial_utility: one
   discount: subtract
+
+coordinated:             # the project's own strategy (doc/assigner.md)
+  assignment: minpos     # minpos | joint | independent
+  replan_period: 1.0     # every robot re-planned this often [s]
+  gain_weight: 1.0       # metres of path one m^2 of visible unknown area is worth [m/m^2]
+  switch_margin: 3.0     # a robot's own target scores this much more [m]
+  sensor_range: 3.5      # LiDAR range of the gain and the discount [m]
+  segment_length: 2.0    # frontier clusters cut into squares of this side [m]
+  min_frontier_size: 0.75 # smaller frontier clusters are no targets [m] (explore_lite)
+  min_gain: 0.1          # targets seeing less unknown area are not targets [m^2]
+  progress_timeout: 30.0 # no 0.5 m of path-cost progress for this long: invalid [s]
+  cost: path             # path | euclidean
+  gain: visible          # visible | disc
+  frontiers: exhaustive  # exhaustive | detected
 
 filter:
   bandwidth: 0.3

@@ -16,4 +16,10 @@
          base_class_type="tmrrt::assigner::AssignmentStrategy">
     <description>Coordinated utility-based assignment (Burgard et al., T-RO 2005).</description>
   </class>
+  <class name="tmrrt_exploration/coordinated" type="tmrrt::assigner::CoordinatedStrategy"
+         base_class_type="tmrrt::assigner::AssignmentStrategy">
+    <description>The project's coordinated strategy: every robot decided together on path costs,
+      for the frontier segments of the merged map and the area a LiDAR would see there, goals kept
+      until they pay.</description>
+  </class>
 </library>

@@ -169,6 +169,10 @@ std::shared_ptr<const map2d::Map2D> ExplorationSystem::cleanedSnapshot() const {
 std::vector<Eigen::Vector2d> ExplorationSystem::detect(double now) {
   std::vector<Eigen::Vector2d> points;
   if (!have_map_ || cleanedMap().empty()) return points;
+  if (!strategy_->usesDetectedFrontiers()) {  // it finds its frontiers in the map itself
+    refreshRobots(now);
+    return points;
+  }
   const double dt = last_detect_ < 0. ? 1. / config_.exploration.cycle_rate : now - last_detect_;
   last_detect_ = now;
   if (dt <= 0.) return points;
@@ -306,7 +310,7 @@ std::vector<Decision> ExplorationSystem::assign(double now) {
   std::size_t open = strategy_->openFrontiers(input);
   if (any_busy || frontierAwaitsRetry()) open = std::max<std::size_t>(open, 1);
   // Nothing open: make sure the detectors missed nothing before the settle time runs out.
-  if (open == 0 && sweepForMissedFrontiers(now) > 0) open = 1;
+  if (open == 0 && strategy_->usesDetectedFrontiers() && sweepForMissedFrontiers(now) > 0) open = 1;
   if (termination_.update(now, open) && done_time_ < 0.) done_time_ = now;
   states_ = std::move(input.robots);
   invalid_ = std::move(input.invalid);
@@ -347,10 +351,12 @@ bool ExplorationSystem::frontierAwaitsRetry() const {
   // map; the filter itself drops frontiers near invalid entries, so frontiers_ does not hold it).
   const auto& f = config_.exploration.filter;
   const map2d::Map2D& map = cleanedMap();
-  for (std::size_t i = 0; i < invalid_.size(); ++i)
-    if (lifetimes_.expires(i) &&
-        informationGain(map, invalid_[i], f.gain_radius) >= f.min_info_gain)
+  for (std::size_t i = 0; i < invalid_.size(); ++i) {
+    if (!lifetimes_.expires(i)) continue;
+    const std::optional<bool> own = strategy_->frontierAt(invalid_[i]);
+    if (own ? *own : informationGain(map, invalid_[i], f.gain_radius) >= f.min_info_gain)
       return true;
+  }
   return false;
 }
 

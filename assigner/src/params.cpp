@@ -171,6 +171,27 @@ FieldTable makeTable(ExplorationParams& p, const std::string& file) {
       "utility.discount", p.utility.discount,
       {{"subtract", UtilityDiscount::Subtract}, {"multiply", UtilityDiscount::Multiply}});
 
+  t.number("coordinated.replan_period", p.coordinated.replan_period);
+  t.number("coordinated.gain_weight", p.coordinated.gain_weight);
+  t.number("coordinated.switch_margin", p.coordinated.switch_margin);
+  t.number("coordinated.sensor_range", p.coordinated.sensor_range);
+  t.number("coordinated.segment_length", p.coordinated.segment_length);
+  t.number("coordinated.progress_timeout", p.coordinated.progress_timeout);
+  t.number("coordinated.min_frontier_size", p.coordinated.min_frontier_size);
+  t.number("coordinated.min_gain", p.coordinated.min_gain);
+  t.choice<CostMode>("coordinated.cost", p.coordinated.cost,
+                     {{"path", CostMode::Path}, {"euclidean", CostMode::Euclidean}});
+  t.choice<CoordinatedGain>(
+      "coordinated.gain", p.coordinated.gain,
+      {{"visible", CoordinatedGain::Visible}, {"disc", CoordinatedGain::Disc}});
+  t.choice<CoordinatedAssignment>("coordinated.assignment", p.coordinated.assignment,
+                                  {{"joint", CoordinatedAssignment::Joint},
+                                   {"independent", CoordinatedAssignment::Independent},
+                                   {"minpos", CoordinatedAssignment::MinPos}});
+  t.choice<CoordinatedFrontiers>("coordinated.frontiers", p.coordinated.frontiers,
+                                 {{"exhaustive", CoordinatedFrontiers::Exhaustive},
+                                  {"detected", CoordinatedFrontiers::Detected}});
+
   t.number("filter.bandwidth", p.filter.bandwidth);
   t.choice<MeanShiftKernel>(
       "filter.kernel", p.filter.kernel,
@@ -293,6 +314,15 @@ static void validateParams(const ExplorationParams& p, const std::string& file) 
   nonNegative("utility.beta", p.utility.beta);
   positive("utility.max_range", p.utility.max_range);
 
+  positive("coordinated.replan_period", p.coordinated.replan_period);
+  nonNegative("coordinated.gain_weight", p.coordinated.gain_weight);
+  nonNegative("coordinated.switch_margin", p.coordinated.switch_margin);
+  positive("coordinated.sensor_range", p.coordinated.sensor_range);
+  positive("coordinated.segment_length", p.coordinated.segment_length);
+  positive("coordinated.progress_timeout", p.coordinated.progress_timeout);
+  nonNegative("coordinated.min_frontier_size", p.coordinated.min_frontier_size);
+  nonNegative("coordinated.min_gain", p.coordinated.min_gain);
+
   positive("filter.bandwidth", p.filter.bandwidth);
   positive("filter.gain_radius", p.filter.gain_radius);
   nonNegative("filter.min_info_gain", p.filter.min_info_gain);
@@ -371,6 +401,23 @@ const char* toString(Interruption i) {
 }
 const char* toString(TmrrtMemory m) {
   return m == TmrrtMemory::Paper ? "paper" : "fallback";
+}
+const char* toString(CoordinatedFrontiers f) {
+  return f == CoordinatedFrontiers::Detected ? "detected" : "exhaustive";
+}
+const char* toString(CoordinatedAssignment a) {
+  switch (a) {
+    case CoordinatedAssignment::Independent:
+      return "independent";
+    case CoordinatedAssignment::MinPos:
+      return "minpos";
+    case CoordinatedAssignment::Joint:
+      break;
+  }
+  return "joint";
+}
+const char* toString(CoordinatedGain g) {
+  return g == CoordinatedGain::Disc ? "disc" : "visible";
 }
 const char* toString(MeanShiftKernel k) {
   return k == MeanShiftKernel::Gaussian ? "gaussian" : "flat";

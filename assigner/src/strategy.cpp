@@ -17,6 +17,8 @@ const char* toString(DecisionReason r) {
       return "navigator_failure";
     case DecisionReason::NoFrontier:
       return "no_frontier";
+    case DecisionReason::ReachedUnseen:
+      return "reached_unseen";
   }
   return "?";
 }

@@ -1,5 +1,6 @@
 #include "tmrrt/assigner/strategy_registry.h"
 
+#include "tmrrt/assigner/coordinated_strategy.h"
 #include "tmrrt/assigner/greedy_strategy.h"
 #include "tmrrt/assigner/rrt_strategy.h"
 #include "tmrrt/assigner/tmrrt_strategy.h"
@@ -8,7 +9,8 @@
 namespace tmrrt::assigner {
 
 const std::vector<std::string>& strategyNames() {
-  static const std::vector<std::string> names{"tmrrt", "rrt", "greedy", "utility"};
+  static const std::vector<std::string> names{"tmrrt", "rrt", "greedy", "utility",
+                                              "coordinated"};
   return names;
 }
 
@@ -17,6 +19,7 @@ std::unique_ptr<AssignmentStrategy> makeStrategy(const std::string& name) {
   if (name == "rrt") return std::make_unique<RrtStrategy>();
   if (name == "greedy") return std::make_unique<GreedyStrategy>();
   if (name == "utility") return std::make_unique<UtilityStrategy>();
+  if (name == "coordinated") return std::make_unique<CoordinatedStrategy>();
   std::string known;
   for (const auto& n : strategyNames()) known += (known.empty() ? "" : " | ") + n;
   throw ParamError("strategy", "'" + name + "' is not one of " + known);

@@ -34,7 +34,7 @@ void declareExploreOptions(cli::ArgParser& args, ExploreOptions& o) {
   args.text("--out", o.out, "DIR", "where summary.json, coverage.csv and the pictures go");
   args.count("--robots", o.robots, 1, 100, "robots (default 3)");
   args.text("--strategy", o.strategy, "NAME",
-            "tmrrt | rrt | greedy | utility (default: the config's)");
+            "tmrrt | rrt | greedy | utility | coordinated (default: the config's)");
   args.text("--config", o.config_path, "FILE", "YAML configuration (default config/sim.yaml)");
   args.list("--set", o.overrides, "KEY=VALUE",
             "override one parameter after the file (dotted key, e.g. tmrrt.rp_dist=13); "

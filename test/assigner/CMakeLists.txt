@@ -7,6 +7,7 @@ tmrrt_add_gtest(test_assigner
     tmrrt_strategy_test.cpp
     rrt_strategy_test.cpp
     greedy_strategy_test.cpp
+    coordinated_strategy_test.cpp
     utility_strategy_test.cpp
     termination_test.cpp
     episode_test.cpp

@@ -3,7 +3,7 @@
 //
 //   robots' maps -> merge (octomap_merge) -> cleanup -> global RRT detector on the cleaned merged
 //   map + one local RRT detector per robot -> frontier filter (mean shift, drop rules) ->
-//   assignment strategy (tmrrt | rrt | greedy | utility) -> goals to the robots' navigators.
+//   assignment strategy (tmrrt | rrt | greedy | utility | coordinated) -> goals to the robots' navigators.
 //
 // Time comes from RobotInterface::now() only; nothing reads a wall clock or a global, so the same
 // object runs in the simulator (tmrrt_explore) and inside the ROS nodelets. The driver calls

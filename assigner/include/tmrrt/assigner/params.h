@@ -114,6 +114,39 @@ struct UtilityParams {
   UtilityDiscount discount{UtilityDiscount::Subtract};
 };
 
+/// Where the coordinated strategy takes its targets from.
+enum class CoordinatedFrontiers {
+  Exhaustive,  ///< every frontier cluster of the cleaned merged map, cut into segments
+  Detected,    ///< the frontier filter's centres (the RRT detectors' points, clustered)
+};
+/// How the coordinated strategy decides.
+enum class CoordinatedAssignment {
+  Joint,        ///< all robots together: best pair first, utility near it discounted
+  Independent,  ///< each robot its own best target (no discount, no exclusivity)
+  MinPos,       ///< Bautin et al. 2012: each robot where it ranks best by path cost among robots
+};
+/// Gain of a coordinated target.
+enum class CoordinatedGain {
+  Visible,  ///< unknown area a LiDAR at the target would see (ray cast on the cleaned map)
+  Disc,     ///< unknown area in a disc of sensor_range
+};
+
+/// \brief The project's coordinated strategy (doc/assigner.md, "coordinated").
+struct CoordinatedParams {
+  double replan_period{1.0};      ///< full re-assignment of every robot [s] (> 0)
+  double gain_weight{1.0};        ///< utility of a m^2 of unknown against a metre of path [m/m^2]
+  double switch_margin{3.0};      ///< a busy robot changes target only for this much more [m]; >= 0
+  double sensor_range{3.5};       ///< LiDAR range of the gain and the discount [m] (> 0)
+  double segment_length{2.0};     ///< frontier clusters are cut into squares of this side [m] (> 0)
+  double progress_timeout{30.0};  ///< no shorter path to the goal for this long: invalid [s] (> 0)
+  double min_frontier_size{0.75};  ///< smaller frontier clusters are no targets [m] (explore_lite)
+  double min_gain{0.1};  ///< targets seeing less unknown area are not targets [m^2] (>= 0)
+  CostMode cost{CostMode::Path};
+  CoordinatedGain gain{CoordinatedGain::Visible};
+  CoordinatedAssignment assignment{CoordinatedAssignment::MinPos};
+  CoordinatedFrontiers frontiers{CoordinatedFrontiers::Exhaustive};
+};
+
 /// \brief Frontier filter: mean-shift clustering and the drop rules.
 struct FilterParams {
   double bandwidth{0.3};  ///< mean-shift bandwidth [m]
@@ -133,7 +166,7 @@ struct DetectorParams {
 
 /// \brief Everything the exploration decision logic reads.
 struct ExplorationParams {
-  std::string strategy{"tmrrt"};  ///< tmrrt | rrt | greedy | utility
+  std::string strategy{"tmrrt"};  ///< tmrrt | rrt | greedy | utility | coordinated
   double cycle_rate{20.0};        ///< decision cycles per second [Hz] (TM-RRT 3-robot launch)
   double info_radius{1.0};        ///< radius of the information gain I [m]
   CostMode cost_mode{CostMode::Euclidean};
@@ -143,6 +176,7 @@ struct ExplorationParams {
   RrtParams rrt;
   GreedyParams greedy;
   UtilityParams utility;
+  CoordinatedParams coordinated;
   FilterParams filter;
   DetectorParams detector;
 
@@ -162,6 +196,9 @@ std::string toYamlString(const ExplorationParams& params);
 const char* toString(CostMode m);
 const char* toString(Interruption i);
 const char* toString(TmrrtMemory m);
+const char* toString(CoordinatedFrontiers f);
+const char* toString(CoordinatedAssignment a);
+const char* toString(CoordinatedGain g);
 const char* toString(MeanShiftKernel k);
 const char* toString(UtilityDiscount d);
 const char* toString(UtilityInit u);

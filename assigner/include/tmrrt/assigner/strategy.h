@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -70,6 +71,7 @@ enum class DecisionReason {
   Timeout,           ///< now >= t_ge (tmrrt), or no progress for progress_timeout (greedy)
   NavigatorFailure,  ///< navigator reported ABORTED / REJECTED / LOST
   NoFrontier,        ///< nothing left to explore for this robot (greedy)
+  ReachedUnseen,     ///< the goal was reached and its frontier is still there (coordinated)
 };
 const char* toString(DecisionReason r);
 
@@ -125,9 +127,21 @@ class AssignmentStrategy {
   /// greedy reports its own frontier search.
   virtual std::size_t openFrontiers(const AssignmentInput& input) const;
 
+  /// Does it read input.frontiers (the detectors' points through the filter)? A strategy that finds
+  /// its targets in the map itself says false, and the pipeline runs no detector for it.
+  virtual bool usesDetectedFrontiers() const { return true; }
+
   /// Do the entries this strategy adds to the invalid list expire as pipeline.invalid_ttl says?
   /// (false: they stay for good whatever the pipeline's setting, as in TM-RRT's published rules).
   virtual bool invalidEntriesExpire() const { return true; }
+
+  /// Would this strategy take a frontier at `p` [m, world] once its invalid entry there expires?
+  /// nullopt: the pipeline asks the frontier filter's gain test (the strategies that read
+  /// input.frontiers); a strategy with targets of its own answers from them.
+  virtual std::optional<bool> frontierAt(const Eigen::Vector2d& p) const {
+    (void)p;
+    return std::nullopt;
+  }
 
   /// The pipeline lost robot `robot` (no fresh pose, no navigator) while it held `goal` [m, world]:
   /// forget that goal in the strategy's memory so that the other robots may take it. Default: none.

@@ -1,0 +1,113 @@
+#include "tmrrt/assigner/frontier_targets.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <utility>
+
+#include <opencv2/imgproc.hpp>
+
+#include "tmrrt/assigner/map_queries.h"
+#include "tmrrt/ompl_frontier/frontier_extraction.h"
+
+namespace tmrrt::assigner {
+namespace {
+
+/// Distance [cells] of every cell to the nearest occupied cell (rows = map rows y).
+cv::Mat obstacleDistance(const map2d::Map2D& map) {
+  cv::Mat clear(map.height(), map.width(), CV_8U);
+  for (int y = 0; y < map.height(); ++y) {
+    auto* row = clear.ptr<std::uint8_t>(y);
+    for (int x = 0; x < map.width(); ++x)
+      row[x] = map.cellUnchecked(x, y) == map2d::Cell::Occupied ? 0 : 255;
+  }
+  cv::Mat dist;
+  cv::distanceTransform(clear, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  return dist;
+}
+
+}  // namespace
+
+double visibleUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, double range,
+                          int rays) {
+  if (map.empty() || rays < 1) return 0.;
+  const double res = map.resolution();
+  const auto& info = map.info();
+  const double ox = (p.x() - info.origin_x) / res, oy = (p.y() - info.origin_y) / res;
+  const double max_t = range / res;
+  const int n = static_cast<int>(std::ceil(max_t)) + 1;
+  // Cells seen, on a (2n+1)^2 window around p.
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(2 * n + 1) * (2 * n + 1), 0);
+  const int cx = static_cast<int>(std::floor(ox)), cy = static_cast<int>(std::floor(oy));
+  std::size_t unknown = 0;
+  for (int k = 0; k < rays; ++k) {
+    const double a = 2. * M_PI * k / rays;
+    const double dx = std::cos(a), dy = std::sin(a);
+    // Amanatides-Woo through the cells.
+    int ix = cx, iy = cy;
+    const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+    const double tdx = dx != 0. ? std::abs(1. / dx) : std::numeric_limits<double>::infinity();
+    const double tdy = dy != 0. ? std::abs(1. / dy) : std::numeric_limits<double>::infinity();
+    double tx = dx != 0. ? ((dx > 0 ? ix + 1 - ox : ox - ix) * tdx) : tdx;
+    double ty = dy != 0. ? ((dy > 0 ? iy + 1 - oy : oy - iy) * tdy) : tdy;
+    double t = 0.;
+    while (t <= max_t) {
+      const map2d::Cell c = map.get(ix, iy);
+      if (c == map2d::Cell::Occupied) break;
+      auto& s = seen[static_cast<std::size_t>(iy - cy + n) * (2 * n + 1) + (ix - cx + n)];
+      if (c == map2d::Cell::Unknown && !s) ++unknown;
+      s = 1;
+      if (tx < ty) {
+        t = tx, tx += tdx, ix += sx;
+      } else {
+        t = ty, ty += tdy, iy += sy;
+      }
+      if (std::abs(ix - cx) > n || std::abs(iy - cy) > n) break;
+    }
+  }
+  return static_cast<double>(unknown) * res * res;
+}
+
+std::vector<FrontierTarget> frontierTargets(const map2d::Map2D& map, const TargetParams& p) {
+  std::vector<FrontierTarget> out;
+  if (map.empty()) return out;
+  const cv::Mat dist = obstacleDistance(map);
+  const double res = map.resolution();
+  const double clear_cells = p.clearance / res;
+  for (const auto& cluster : ompl_frontier::extractFrontiers(map, std::max(1, p.min_cells))) {
+    // Segments: the cluster's cells binned into squares of segment_length.
+    std::map<std::pair<int, int>, std::vector<map2d::CellIndex>> bins;
+    for (const map2d::CellIndex& c : cluster.cells) {
+      const Eigen::Vector2d w = map.cellToWorld(c);
+      bins[{static_cast<int>(std::floor(w.x() / p.segment_length)),
+            static_cast<int>(std::floor(w.y() / p.segment_length))}]
+          .push_back(c);
+    }
+    for (const auto& [key, cells] : bins) {
+      if (static_cast<int>(cells.size()) * 2 < p.min_cells) continue;  // a sliver of a cluster
+      Eigen::Vector2d mean(0., 0.);
+      for (const auto& c : cells) mean += map.cellToWorld(c);
+      mean /= static_cast<double>(cells.size());
+      const map2d::CellIndex* best = nullptr;
+      bool best_clear = false;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (const auto& c : cells) {
+        const bool clear = dist.at<float>(c.y, c.x) >= clear_cells;
+        const double d = (map.cellToWorld(c) - mean).norm();
+        if ((clear && !best_clear) || (clear == best_clear && d < best_d))
+          best = &c, best_clear = clear, best_d = d;
+      }
+      FrontierTarget t;
+      t.position = map.cellToWorld(*best);
+      t.cells = cells.size();
+      t.gain = p.visible_gain
+                   ? visibleUnknownArea(map, t.position, p.sensor_range, std::max(8, p.gain_rays))
+                   : informationGain(map, t.position, p.sensor_range);
+      out.push_back(t);
+    }
+  }
+  return out;
+}
+
+}  // namespace tmrrt::assigner
