@@ -78,7 +78,8 @@ std::optional<Eigen::Vector2d> GreedyStrategy::targetOf(const GridFrontier& f,
   double near_d = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector2d& p : f.points) {
     const double d = (p - robot).norm();
-    if (d < near_d && !anyCellWithin(map, p, kClearance, map2d::Cell::Occupied)) near = &p, near_d = d;
+    if (d < near_d && !anyCellWithin(map, p, kClearance, map2d::Cell::Occupied))
+      near = &p, near_d = d;
   }
   if (near && !onBlacklist(m, *near, res)) return *near;
   return std::nullopt;

@@ -190,8 +190,9 @@ std::vector<Decision> TmrrtStrategy::assign(const AssignmentInput& input) {
         goals[i] = c;
         working[i] = true;
         taken[k] = true;
-        out.push_back(Decision::sendGoal(i, c, input.now + adaptiveDuration((r.position() - c).norm(), p_),
-                                         DecisionReason::Assigned));
+        out.push_back(
+            Decision::sendGoal(i, c, input.now + adaptiveDuration((r.position() - c).norm(), p_),
+                               DecisionReason::Assigned));
         break;
       }
     }

@@ -54,15 +54,17 @@ void writeAborts(const sim::Simulation& sim, const std::string& path) {
     const sim::SimRobot& r = sim.robot(i);
     for (const sim::AbortRecord& a : r.aborts) {
       const sim::Pose2D g = sim::compose(r.start, a.goal);
-      f << a.time << "," << i + 1 << "," << g.x << "," << g.y << "," << sim::toString(a.cause) << ","
-        << a.truth.x << "," << a.truth.y << "," << std::hypot(g.x - a.truth.x, g.y - a.truth.y)
-        << "\n";
+      f << a.time << "," << i + 1 << "," << g.x << "," << g.y << "," << sim::toString(a.cause)
+        << "," << a.truth.x << "," << a.truth.y << ","
+        << std::hypot(g.x - a.truth.x, g.y - a.truth.y) << "\n";
     }
   }
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 
-octomap_merge::Pose2D toMerge(const sim::Pose2D& p) { return {p.x, p.y, p.yaw}; }
+octomap_merge::Pose2D toMerge(const sim::Pose2D& p) {
+  return {p.x, p.y, p.yaw};
+}
 
 /// The final placement of every robot's map frame against the truth (its start pose).
 void measurePlacements(const sim::Simulation& sim, const assigner::ExplorationSystem& system,
@@ -79,8 +81,9 @@ void measurePlacements(const sim::Simulation& sim, const assigner::ExplorationSy
     const Eigen::Vector2d at(sim.robot(i).truth.x, sim.robot(i).truth.y);  // world frame
     const Eigen::Vector2d at_map = start.inverse().apply(at);
     p.error_m = ((*truth_from_world * *w).apply(at_map) - at).norm();
-    p.error_deg = std::abs(octomap_merge::Pose2D::wrapAngle((*truth_from_world * *w).yaw - start.yaw)) *
-                  180. / M_PI;
+    p.error_deg =
+        std::abs(octomap_merge::Pose2D::wrapAngle((*truth_from_world * *w).yaw - start.yaw)) *
+        180. / M_PI;
   }
 }
 
@@ -88,7 +91,8 @@ void measurePlacements(const sim::Simulation& sim, const assigner::ExplorationSy
 
 EpisodeResult runEpisode(const EpisodeSpec& spec, bool stop_at_99,
                          const std::function<void(double)>& on_cycle) {
-  sim::Scenario scenario = sim::makeScenario(spec.map, spec.maps_dir, spec.robots, spec.starts, spec.sim);
+  sim::Scenario scenario =
+      sim::makeScenario(spec.map, spec.maps_dir, spec.robots, spec.starts, spec.sim);
   sim::Simulation sim(scenario.world, scenario.config, spec.seed);
   if (!spec.video.empty()) sim.recordVideo(spec.video, spec.video_period);
 
@@ -111,19 +115,22 @@ EpisodeResult runEpisode(const EpisodeSpec& spec, bool stop_at_99,
       bool all = merged.size() == result.placements.size();
       for (std::size_t i = 0; i < result.placements.size(); ++i) {
         const bool in = i < merged.size() && merged[i].merged;
-        if (in && result.placements[i].merged_at_s < 0.) result.placements[i].merged_at_s = sim.time();
+        if (in && result.placements[i].merged_at_s < 0.)
+          result.placements[i].merged_at_s = sim.time();
         all = all && in;
       }
       if (all && result.all_merged_s < 0.) result.all_merged_s = sim.time();
       for (const assigner::Decision& d : report.decisions)
-        if (d.type == assigner::Decision::Type::Cancel && d.reason == assigner::DecisionReason::Timeout)
+        if (d.type == assigner::Decision::Type::Cancel &&
+            d.reason == assigner::DecisionReason::Timeout)
           sim.countGoalTimeout(d.robot);
       const auto& c = system.counters();
       if (c.robots_lost != lost_seen || c.robots_recovered != recovered_seen) {
         for (const auto& r : system.robots()) {
           std::ostringstream line;
           line.precision(1);
-          line << std::fixed << "t=" << sim.time() << " s: " << r.name << (r.lost ? " lost" : " ok");
+          line << std::fixed << "t=" << sim.time() << " s: " << r.name
+               << (r.lost ? " lost" : " ok");
           if (c.robots_lost != lost_seen && r.lost) result.log.push_back(line.str());
         }
         if (c.robots_recovered != recovered_seen) {

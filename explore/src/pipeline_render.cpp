@@ -44,13 +44,14 @@ void renderPipelineState(const assigner::ExplorationSystem& system, const std::s
   const int unit = std::max(1, static_cast<int>(std::lround(0.1 / res)));  // 0.1 m [px]
   for (const auto& q : system.invalidFrontiers()) {
     const cv::Point c = px(q);
-    cv::line(img, c - cv::Point(2 * unit, 2 * unit), c + cv::Point(2 * unit, 2 * unit),
-             {255, 0, 0}, unit);
+    cv::line(img, c - cv::Point(2 * unit, 2 * unit), c + cv::Point(2 * unit, 2 * unit), {255, 0, 0},
+             unit);
     cv::line(img, c - cv::Point(2 * unit, -2 * unit), c + cv::Point(2 * unit, -2 * unit),
              {255, 0, 0}, unit);
   }
   for (const auto& f : system.frontiers()) {
-    const int r = unit * (1 + static_cast<int>(std::lround(2. * std::sqrt(std::max(0., f.info_gain)))));
+    const int r =
+        unit * (1 + static_cast<int>(std::lround(2. * std::sqrt(std::max(0., f.info_gain)))));
     cv::circle(img, px(f.position), r, {0, 0, 255}, cv::FILLED);
   }
   const auto robots = system.robots();

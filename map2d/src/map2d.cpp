@@ -102,9 +102,12 @@ Map2D::Map2D() : Map2D(GridInfo{0, 0, 0.05, 0., 0.}) {}
 
 Map2D::Map2D(const GridInfo& info, Cell fill) : info_(info) {
   info_.validate();
-  raster_.assign(static_cast<std::size_t>(info_.width) * info_.height, static_cast<std::int8_t>(fill));
-  key_offset_x_ = static_cast<int>(std::floor(info_.origin_x / info_.resolution + 0.5)) + kKeyCentre;
-  key_offset_y_ = static_cast<int>(std::floor(info_.origin_y / info_.resolution + 0.5)) + kKeyCentre;
+  raster_.assign(static_cast<std::size_t>(info_.width) * info_.height,
+                 static_cast<std::int8_t>(fill));
+  key_offset_x_ =
+      static_cast<int>(std::floor(info_.origin_x / info_.resolution + 0.5)) + kKeyCentre;
+  key_offset_y_ =
+      static_cast<int>(std::floor(info_.origin_y / info_.resolution + 0.5)) + kKeyCentre;
   tree_ = std::make_shared<octomap::OcTree>(info_.resolution);
   tree_rebuild_ = fill != Cell::Unknown;  // an all-unknown map is the empty tree
   writer_ = newWriterId();
@@ -196,7 +199,8 @@ CellIndex Map2D::worldToCellUnchecked(double wx, double wy) const {
 }
 
 Eigen::Vector2d Map2D::cellToWorld(int x, int y) const {
-  return {info_.origin_x + (x + 0.5) * info_.resolution, info_.origin_y + (y + 0.5) * info_.resolution};
+  return {info_.origin_x + (x + 0.5) * info_.resolution,
+          info_.origin_y + (y + 0.5) * info_.resolution};
 }
 
 Cell Map2D::at(int x, int y) const {
@@ -225,7 +229,8 @@ std::size_t Map2D::assign(const std::vector<std::int8_t>& grid, int occupied_thr
                           int free_threshold) {
   if (grid.size() != raster_.size())
     throw std::invalid_argument("Map2D::assign: data has " + std::to_string(grid.size()) +
-                                " values, the map has " + std::to_string(raster_.size()) + " cells");
+                                " values, the map has " + std::to_string(raster_.size()) +
+                                " cells");
   std::size_t changed = 0;
   const std::uint64_t revision = revision_ + 1;  // of this write, if it changes anything
   for (int y = 0; y < info_.height; ++y) {

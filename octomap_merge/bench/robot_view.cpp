@@ -40,7 +40,8 @@ Eigen::Vector2d randomFreePoint(const GroundTruth& gt, double clearance_m, std::
     const Eigen::Vector2d p(ux(rng), uy(rng));
     if (clearanceAt(gt, p) >= clearance_m) return p;
   }
-  throw std::runtime_error(gt.name + ": no free point with clearance " + std::to_string(clearance_m));
+  throw std::runtime_error(gt.name + ": no free point with clearance " +
+                           std::to_string(clearance_m));
 }
 
 std::vector<Eigen::Vector2d> randomWalk(const GroundTruth& gt, Eigen::Vector2d start, int steps,
@@ -71,15 +72,16 @@ std::vector<Eigen::Vector2d> randomWalk(const GroundTruth& gt, Eigen::Vector2d s
 std::vector<Eigen::Vector2d> densify(const std::vector<Eigen::Vector2d>& path, double spacing_m) {
   std::vector<Eigen::Vector2d> out;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const int n = std::max(1, static_cast<int>(std::ceil((path[i + 1] - path[i]).norm() / spacing_m)));
+    const int n =
+        std::max(1, static_cast<int>(std::ceil((path[i + 1] - path[i]).norm() / spacing_m)));
     for (int k = 0; k < n; ++k) out.push_back(path[i] + (path[i + 1] - path[i]) * (double(k) / n));
   }
   if (!path.empty()) out.push_back(path.back());
   return out;
 }
 
-cv::Mat visibleMask(const GroundTruth& gt, const std::vector<Eigen::Vector2d>& poses, double range_m,
-                    int beams) {
+cv::Mat visibleMask(const GroundTruth& gt, const std::vector<Eigen::Vector2d>& poses,
+                    double range_m, int beams) {
   cv::Mat vis(gt.state.size(), CV_8U, cv::Scalar(0));
   const double res = gt.grid.resolution, step = 0.5 * res;
   for (const auto& p : poses) {
@@ -128,7 +130,8 @@ map2d::Map2D robotMap(const GroundTruth& gt, const cv::Mat& visible, const Pose2
   g.origin_y = std::floor(y0 / resolution - 2) * resolution;
   g.width = static_cast<int>(std::ceil((x1 - g.origin_x) / resolution)) + 2;
   g.height = static_cast<int>(std::ceil((y1 - g.origin_y) / resolution)) + 2;
-  const cv::Mat img = warpToGrid(seen, gt.grid, robot_from_gt, g, cv::Rect(0, 0, g.width, g.height));
+  const cv::Mat img =
+      warpToGrid(seen, gt.grid, robot_from_gt, g, cv::Rect(0, 0, g.width, g.height));
   std::vector<std::int8_t> grid;
   stateToOccupancy(img, grid);
   map2d::Map2D m(g);

@@ -17,7 +17,7 @@ namespace tmrrt::octomap_merge::bench {
 /// \brief A ground-truth map as a state image plus the clearance of each free cell.
 struct GroundTruth {
   std::string name;
-  cv::Mat state;      ///< warp.h states
+  cv::Mat state;  ///< warp.h states
   map2d::GridInfo grid;
   cv::Mat clearance;  ///< CV_32F [m] distance of a free cell to the nearest non-free cell
 };
@@ -38,8 +38,8 @@ std::vector<Eigen::Vector2d> densify(const std::vector<Eigen::Vector2d>& path, d
 /// stops at the first occupied or unknown cell, which it sees. As in the simulator (sim/World,
 /// sim/Lidar), unknown ground truth (e.g. the grey outside the walls of a SLAM-built map such as
 /// willow-full) is opaque: the beam returns a hit there.
-cv::Mat visibleMask(const GroundTruth& gt, const std::vector<Eigen::Vector2d>& poses, double range_m,
-                    int beams);
+cv::Mat visibleMask(const GroundTruth& gt, const std::vector<Eigen::Vector2d>& poses,
+                    double range_m, int beams);
 
 /// The robot's map: the seen ground-truth cells resampled into the robot's frame, where
 /// `gt_from_robot` is the pose of the robot map frame in the ground-truth frame. A seen unknown

@@ -7,18 +7,22 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "merger_slot.h"
 #include "tmrrt/octomap_merge/cleanup.h"
 #include "tmrrt/octomap_merge/warp.h"
-#include "merger_slot.h"
 
 namespace tmrrt::octomap_merge {
 
 const char* toString(PoseSource s) {
   switch (s) {
-    case PoseSource::Known: return "known";
-    case PoseSource::Reference: return "reference";
-    case PoseSource::Estimated: return "estimated";
-    case PoseSource::Pending: return "pending";
+    case PoseSource::Known:
+      return "known";
+    case PoseSource::Reference:
+      return "reference";
+    case PoseSource::Estimated:
+      return "estimated";
+    case PoseSource::Pending:
+      return "pending";
   }
   return "?";
 }
@@ -63,7 +67,9 @@ MapMerger::~MapMerger() {
   if (job_ && job_->result.valid()) job_->result.wait();
 }
 
-std::size_t MapMerger::robotCount() const { return slots_.size(); }
+std::size_t MapMerger::robotCount() const {
+  return slots_.size();
+}
 
 void MapMerger::setRobot(std::size_t i, RobotInput input) {
   if (input.init_pose && !input.init_pose->isFinite())
@@ -153,7 +159,8 @@ bool MapMerger::updateGrid() {
   const double res = grid_.resolution;
   const long step = std::max<long>(1, std::lround(params_.grow_step_m / res));
   // Required box in lattice cells (relative to the anchor).
-  long x0 = std::numeric_limits<long>::max(), y0 = x0, x1 = std::numeric_limits<long>::min(), y1 = x1;
+  long x0 = std::numeric_limits<long>::max(), y0 = x0, x1 = std::numeric_limits<long>::min(),
+       y1 = x1;
   for (const Slot& s : slots_) {
     if (!s.pose || !s.input.map || s.input.map->empty()) continue;
     const auto& in = s.input.map->info();
@@ -175,7 +182,9 @@ bool MapMerger::updateGrid() {
   if (grid_.width > 0 && x0 >= gx0 && y0 >= gy0 && x1 <= gx0 + grid_.width &&
       y1 <= gy0 + grid_.height)
     return false;
-  auto floorStep = [step](long v) { return (v >= 0 ? v / step : -((-v + step - 1) / step)) * step; };
+  auto floorStep = [step](long v) {
+    return (v >= 0 ? v / step : -((-v + step - 1) / step)) * step;
+  };
   auto ceilStep = [&](long v) { return -floorStep(-v); };
   long nx0 = floorStep(x0), ny0 = floorStep(y0), nx1 = ceilStep(x1), ny1 = ceilStep(y1);
   if (grid_.width > 0) {
@@ -228,7 +237,8 @@ std::vector<cv::Rect> MapMerger::tilesIn(const cv::Rect& area) const {
 MapMerger::Refresh MapMerger::refreshLayer(Slot& s, bool force) {
   const map2d::Map2D& m = *s.input.map;
   const bool same_frame = s.cached && !force && !s.force && sameInfo(s.cached_info, m.info()) &&
-                          s.cached_lo == s.input.log_odds.get() && samePose(s.cached_pose, *s.pose) &&
+                          s.cached_lo == s.input.log_odds.get() &&
+                          samePose(s.cached_pose, *s.pose) &&
                           s.cached_grid_version == grid_version_;
   if (same_frame && s.cached_map == &m && s.cached_rev == m.revision()) return Refresh::None;
   if (same_frame) {
@@ -461,10 +471,12 @@ void MapMerger::writeTiles() {
       int end = tx;
       while (end + 1 < tiles_x_ && dirty_[static_cast<std::size_t>(ty) * tiles_x_ + end + 1]) ++end;
       const cv::Rect run = tileRect(tx, ty) | tileRect(end, ty);
-      const cv::Rect out = cv::Rect(run.x - reach, run.y - reach, run.width + 2 * reach,
-                                    run.height + 2 * reach) & image;
-      const cv::Rect in = cv::Rect(out.x - reach, out.y - reach, out.width + 2 * reach,
-                                   out.height + 2 * reach) & image;
+      const cv::Rect out =
+          cv::Rect(run.x - reach, run.y - reach, run.width + 2 * reach, run.height + 2 * reach) &
+          image;
+      const cv::Rect in =
+          cv::Rect(out.x - reach, out.y - reach, out.width + 2 * reach, out.height + 2 * reach) &
+          image;
       cv::Mat window = state_(in).clone();
       cleanupStateImage(window, params_.cleanup);
       window(out - in.tl()).copyTo(cleaned_state_(out));
@@ -546,13 +558,15 @@ std::optional<Pose2D> MapMerger::worldFromMap(std::size_t i) const {
   return slots_[i].pose;
 }
 
-std::optional<Eigen::Vector2d> MapMerger::mapToWorld(std::size_t i, const Eigen::Vector2d& p) const {
+std::optional<Eigen::Vector2d> MapMerger::mapToWorld(std::size_t i,
+                                                     const Eigen::Vector2d& p) const {
   const auto t = worldFromMap(i);
   if (!t) return std::nullopt;
   return t->apply(p);
 }
 
-std::optional<Eigen::Vector2d> MapMerger::worldToMap(std::size_t i, const Eigen::Vector2d& p) const {
+std::optional<Eigen::Vector2d> MapMerger::worldToMap(std::size_t i,
+                                                     const Eigen::Vector2d& p) const {
   const auto t = worldFromMap(i);
   if (!t) return std::nullopt;
   return t->inverse().apply(p);

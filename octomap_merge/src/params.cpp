@@ -17,10 +17,12 @@ void requireFinite(const std::string& prefix, const std::string& name, double v)
 }  // namespace
 
 void CleanupParams::validate(const std::string& prefix) const {
-  if (iterations < 1) fail(prefix, "iterations", "must be >= 1 (got " + std::to_string(iterations) + ")");
+  if (iterations < 1)
+    fail(prefix, "iterations", "must be >= 1 (got " + std::to_string(iterations) + ")");
   if (kernel_size < 3 || kernel_size % 2 == 0)
     fail(prefix, "kernel_size", "must be odd and >= 3 (got " + std::to_string(kernel_size) + ")");
-  if (iterations * (kernel_size / 2) > 4096) fail(prefix, "iterations", "* kernel radius exceeds 4096 cells");
+  if (iterations * (kernel_size / 2) > 4096)
+    fail(prefix, "iterations", "* kernel radius exceeds 4096 cells");
 }
 
 void EstimationParams::validate(const std::string& prefix) const {
@@ -33,7 +35,8 @@ void EstimationParams::validate(const std::string& prefix) const {
   if (ransac_max_iters < 1) fail(prefix, "ransac_max_iters", "must be >= 1");
   if (!(ransac_confidence > 0. && ransac_confidence < 1.))
     fail(prefix, "ransac_confidence", "must be in (0, 1)");
-  if (min_inliers < 3) fail(prefix, "min_inliers", "must be >= 3 (a rigid fit needs 2 points, a check 1 more)");
+  if (min_inliers < 3)
+    fail(prefix, "min_inliers", "must be >= 3 (a rigid fit needs 2 points, a check 1 more)");
   requireFinite(prefix, "min_confidence", min_confidence);
   if (min_confidence < 0.) fail(prefix, "min_confidence", "must be >= 0");
   if (!(min_inlier_ratio >= 0. && min_inlier_ratio <= 1.))
@@ -43,14 +46,17 @@ void EstimationParams::validate(const std::string& prefix) const {
   if (min_overlap_cells < 0) fail(prefix, "min_overlap_cells", "must be >= 0");
   if (!(min_overlap_fraction >= 0. && min_overlap_fraction <= 1.))
     fail(prefix, "min_overlap_fraction", "must be in [0, 1]");
-  if (!(min_agreement >= 0. && min_agreement <= 1.)) fail(prefix, "min_agreement", "must be in [0, 1]");
-  if (!(max_ambiguity >= 0. && max_ambiguity <= 1.)) fail(prefix, "max_ambiguity", "must be in [0, 1]");
+  if (!(min_agreement >= 0. && min_agreement <= 1.))
+    fail(prefix, "min_agreement", "must be in [0, 1]");
+  if (!(max_ambiguity >= 0. && max_ambiguity <= 1.))
+    fail(prefix, "max_ambiguity", "must be in [0, 1]");
   if (min_wall_hits < 0) fail(prefix, "min_wall_hits", "must be >= 0");
   if (!(blur_sigma_cells >= 0.) || !std::isfinite(blur_sigma_cells))
     fail(prefix, "blur_sigma_cells", "must be finite and >= 0");
   if (wall_thickness_cells < 0 || wall_thickness_cells > 10)
     fail(prefix, "wall_thickness_cells", "must be in [0, 10]");
-  if (!(period_s >= 0.) || !std::isfinite(period_s)) fail(prefix, "period_s", "must be finite and >= 0");
+  if (!(period_s >= 0.) || !std::isfinite(period_s))
+    fail(prefix, "period_s", "must be finite and >= 0");
   if (!(regrow_fraction >= 0. && regrow_fraction <= 10.))
     fail(prefix, "regrow_fraction", "must be in [0, 10]");
   if (!(sweep_step_deg > 0. && sweep_step_deg <= 90.))
@@ -66,7 +72,8 @@ void EstimationParams::validate(const std::string& prefix) const {
   if (!(min_margin >= 0. && min_margin <= 1.)) fail(prefix, "min_margin", "must be in [0, 1]");
   if (!(distinct_m > 0.) || !std::isfinite(distinct_m))
     fail(prefix, "distinct_m", "must be finite and > 0");
-  if (!(distinct_deg > 0. && distinct_deg <= 180.)) fail(prefix, "distinct_deg", "must be in (0, 180]");
+  if (!(distinct_deg > 0. && distinct_deg <= 180.))
+    fail(prefix, "distinct_deg", "must be in (0, 180]");
   if (!(free_weight >= 0. && free_weight <= 1.)) fail(prefix, "free_weight", "must be in [0, 1]");
   if (!(max_conflict_fraction >= 0. && max_conflict_fraction <= 1.))
     fail(prefix, "max_conflict_fraction", "must be in [0, 1]");
@@ -85,7 +92,8 @@ void MergeParams::validate() const {
     if (world_bounds->width == 0 || world_bounds->height == 0)
       fail(p, "world_bounds", "must have a non-zero width and height");
   } else {
-    if (!(resolution > 0.) || !std::isfinite(resolution)) fail(p, "resolution", "must be finite and > 0");
+    if (!(resolution > 0.) || !std::isfinite(resolution))
+      fail(p, "resolution", "must be finite and > 0");
     requireFinite(p, "anchor_x", anchor_x);
     requireFinite(p, "anchor_y", anchor_y);
     if (!(grow_step_m >= resolution) || !std::isfinite(grow_step_m))
@@ -98,7 +106,8 @@ void MergeParams::validate() const {
   if (fusion == FusionMode::LogOdds) {
     if (!(free_logodds < occupied_logodds)) fail(p, "free_logodds", "must be < occupied_logodds");
     if (!(map_occupied_logodds > occupied_logodds))
-      fail(p, "map_occupied_logodds", "must be > occupied_logodds (else one map cannot mark a wall)");
+      fail(p, "map_occupied_logodds",
+           "must be > occupied_logodds (else one map cannot mark a wall)");
     if (!(map_free_logodds < free_logodds))
       fail(p, "map_free_logodds", "must be < free_logodds (else one map cannot mark free space)");
   }

@@ -43,7 +43,8 @@ Cropped cropKnown(const cv::Mat& state, const map2d::GridInfo& grid) {
                      box.height + 2 * kMargin);
   cv::Mat out(big.size(), CV_8U, cv::Scalar(kStateUnknown));
   const cv::Rect inside = big & cv::Rect(0, 0, state.cols, state.rows);
-  state(inside).copyTo(out(cv::Rect(inside.x - big.x, inside.y - big.y, inside.width, inside.height)));
+  state(inside).copyTo(
+      out(cv::Rect(inside.x - big.x, inside.y - big.y, inside.width, inside.height)));
   map2d::GridInfo g = grid;
   g.width = big.width;
   g.height = big.height;
@@ -60,7 +61,8 @@ cv::Mat render(const cv::Mat& state, const EstimationParams& p) {
   cv::Mat wall = state == kStateOccupied;
   const int t = p.wall_thickness_cells;
   if (t > 0)
-    cv::dilate(wall, wall, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * t + 1, 2 * t + 1)));
+    cv::dilate(wall, wall,
+               cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * t + 1, 2 * t + 1)));
   gray.setTo(cv::Scalar(0), wall);
   const double sigma = p.blur_sigma_cells;
   if (sigma > 0.) cv::GaussianBlur(gray, gray, cv::Size(0, 0), sigma);
@@ -127,9 +129,9 @@ FeatureFit featureFit(const cv::Mat& ref_state, const cv::Mat& mov_state,
     return out;
   }
   std::vector<uchar> inlier_mask;
-  const cv::Mat m = cv::estimateAffinePartial2D(src, dst, inlier_mask, cv::RANSAC,
-                                                params.ransac_reproj_px, params.ransac_max_iters,
-                                                params.ransac_confidence, 10);
+  const cv::Mat m =
+      cv::estimateAffinePartial2D(src, dst, inlier_mask, cv::RANSAC, params.ransac_reproj_px,
+                                  params.ransac_max_iters, params.ransac_confidence, 10);
   if (m.empty()) {
     out.reason = "RANSAC found no transform";
     return out;
@@ -146,9 +148,9 @@ FeatureFit featureFit(const cv::Mat& ref_state, const cv::Mat& mov_state,
       }
     if (s2.size() >= 3) {
       std::vector<uchar> mask2;
-      const cv::Mat m2 = cv::estimateAffinePartial2D(s2, d2, mask2, cv::RANSAC,
-                                                     params.ransac_reproj_px, params.ransac_max_iters,
-                                                     params.ransac_confidence, 10);
+      const cv::Mat m2 =
+          cv::estimateAffinePartial2D(s2, d2, mask2, cv::RANSAC, params.ransac_reproj_px,
+                                      params.ransac_max_iters, params.ransac_confidence, 10);
       if (!m2.empty()) {
         const double s2c = std::hypot(m2.at<double>(0, 0), m2.at<double>(1, 0));
         // Same transform as the first (near-threshold support)? Compare both at the matches'
@@ -157,12 +159,14 @@ FeatureFit featureFit(const cv::Mat& ref_state, const cv::Mat& mov_state,
         for (const auto& p : src) c += p;
         c *= 1.f / static_cast<float>(src.size());
         auto apply = [&c](const cv::Mat& a) {
-          return cv::Point2d(a.at<double>(0, 0) * c.x + a.at<double>(0, 1) * c.y + a.at<double>(0, 2),
-                             a.at<double>(1, 0) * c.x + a.at<double>(1, 1) * c.y + a.at<double>(1, 2));
+          return cv::Point2d(
+              a.at<double>(0, 0) * c.x + a.at<double>(0, 1) * c.y + a.at<double>(0, 2),
+              a.at<double>(1, 0) * c.x + a.at<double>(1, 1) * c.y + a.at<double>(1, 2));
         };
         const double dpos = cv::norm(apply(m) - apply(m2));
-        const double dang = std::abs(Pose2D::wrapAngle(std::atan2(m.at<double>(1, 0), m.at<double>(0, 0)) -
-                                                       std::atan2(m2.at<double>(1, 0), m2.at<double>(0, 0))));
+        const double dang =
+            std::abs(Pose2D::wrapAngle(std::atan2(m.at<double>(1, 0), m.at<double>(0, 0)) -
+                                       std::atan2(m2.at<double>(1, 0), m2.at<double>(0, 0))));
         const bool different = dpos > 5. * params.ransac_reproj_px || dang > 5. * M_PI / 180.;
         if (different && std::abs(s2c - 1.) <= params.max_scale_deviation)
           q.second_inliers = static_cast<int>(std::count(mask2.begin(), mask2.end(), 1));
@@ -228,8 +232,7 @@ void checkAgreement(const cv::Mat& reference, const map2d::GridInfo& reference_g
 
 TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridInfo& reference_grid,
                                     const cv::Mat& moving, const map2d::GridInfo& moving_grid,
-                                    const EstimationParams& params,
-                                    EstimateDiagnostics* diag) {
+                                    const EstimationParams& params, EstimateDiagnostics* diag) {
   params.validate();
   checkImage(reference, reference_grid, "reference");
   checkImage(moving, moving_grid, "moving");
@@ -242,14 +245,16 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
   if (std::abs(moving_grid.resolution - res) > 1e-9 * res) {
     mov_grid.resolution = res;
     mov_grid.width = static_cast<int>(std::ceil(moving_grid.width * moving_grid.resolution / res));
-    mov_grid.height = static_cast<int>(std::ceil(moving_grid.height * moving_grid.resolution / res));
+    mov_grid.height =
+        static_cast<int>(std::ceil(moving_grid.height * moving_grid.resolution / res));
     mov_state = warpToGrid(moving, moving_grid, Pose2D{}, mov_grid,
                            cv::Rect(0, 0, mov_grid.width, mov_grid.height));
   }
   const Cropped ref_c = cropKnown(reference, reference_grid);
   const Cropped mov_c = cropKnown(mov_state, mov_grid);
   if (ref_c.state.empty() || mov_c.state.empty()) {
-    est.reason = ref_c.state.empty() ? "reference map has no known cell" : "moving map has no known cell";
+    est.reason =
+        ref_c.state.empty() ? "reference map has no known cell" : "moving map has no known cell";
     return est;
   }
 
@@ -276,7 +281,8 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
       est.reason = "inliers " + std::to_string(q.inliers) + " < min_inliers " +
                    std::to_string(params.min_inliers);
     else if (q.confidence < params.min_confidence)
-      est.reason = "confidence " + fmt(q.confidence) + " < min_confidence " + fmt(params.min_confidence);
+      est.reason =
+          "confidence " + fmt(q.confidence) + " < min_confidence " + fmt(params.min_confidence);
     else if (q.inlier_ratio < params.min_inlier_ratio)
       est.reason = "inlier ratio " + fmt(q.inlier_ratio) + " < min_inlier_ratio " +
                    fmt(params.min_inlier_ratio);
@@ -291,12 +297,14 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
       est.reason = "wall hits " + std::to_string(q.wall_hits) + " < min_wall_hits " +
                    std::to_string(params.min_wall_hits);
     else if (q.agreement < params.min_agreement)
-      est.reason = "wall agreement " + fmt(q.agreement) + " < min_agreement " + fmt(params.min_agreement);
+      est.reason =
+          "wall agreement " + fmt(q.agreement) + " < min_agreement " + fmt(params.min_agreement);
     est.accepted = est.reason.empty();
     return est;
   }
 
-  // Map search: candidates from the features and the rotation sweep, refined and scored on the maps.
+  // Map search: candidates from the features and the rotation sweep, refined and scored on the
+  // maps.
   const detail::MapScorer scorer(ref_c.state, mov_c.state, params.free_weight,
                                  params.conflict_weight, params.scatter_weight);
   if (scorer.empty()) {
@@ -343,9 +351,9 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
   if (diag) {
     auto scored = [&](const detail::Candidate& c) {
       const detail::MatchTerms& t = c.terms;
-      return EstimateDiagnostics::Scored{poseOf(c), c.score, c.from_features, t.overlap,
-                                         t.free_agree, t.wall_hits, t.wall_conflicts,
-                                         t.structural_conflicts};
+      return EstimateDiagnostics::Scored{
+          poseOf(c),    c.score,     c.from_features,  t.overlap,
+          t.free_agree, t.wall_hits, t.wall_conflicts, t.structural_conflicts};
     };
     diag->candidates.clear();
     for (const auto& c : sr.refined) diag->candidates.push_back(scored(c));
@@ -382,25 +390,25 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
     est.reason = "wall hits " + std::to_string(q.wall_hits) + " < min_wall_hits " +
                  std::to_string(params.min_wall_hits);
   else if (q.agreement < params.min_agreement)
-    est.reason = "wall agreement " + fmt(q.agreement) + " < min_agreement " + fmt(params.min_agreement);
+    est.reason =
+        "wall agreement " + fmt(q.agreement) + " < min_agreement " + fmt(params.min_agreement);
   else if (q.structural_conflicts > params.max_conflict_fraction * 0.5 * best.terms.wall_hits)
     est.reason = "inconsistent: " + std::to_string(q.structural_conflicts) +
                  " wall cells across free space (> max_conflict_fraction " +
-                 fmt(params.max_conflict_fraction) + " x " + std::to_string(best.terms.wall_hits / 2) +
-                 " matched wall cells)";
+                 fmt(params.max_conflict_fraction) + " x " +
+                 std::to_string(best.terms.wall_hits / 2) + " matched wall cells)";
   else if (q.confidence < params.min_margin)
     est.reason = "ambiguous: margin 1 - " + fmt(second) + " / " + fmt(best.score) + " = " +
                  fmt(q.confidence) + " < min_margin " + fmt(params.min_margin);
   else if (q.jackknife_deg > params.max_jackknife_deg)
-    est.reason = "imprecise: jackknife angle sd " + fmt(q.jackknife_deg) + " deg > max_jackknife_deg " +
-                 fmt(params.max_jackknife_deg);
+    est.reason = "imprecise: jackknife angle sd " + fmt(q.jackknife_deg) +
+                 " deg > max_jackknife_deg " + fmt(params.max_jackknife_deg);
   est.accepted = est.reason.empty();
   return est;
 }
 
 TransformEstimate estimateTransform(const map2d::Map2D& reference, const map2d::Map2D& moving,
-                                    const EstimationParams& params,
-                                    EstimateDiagnostics* diag) {
+                                    const EstimationParams& params, EstimateDiagnostics* diag) {
   return estimateTransform(toStateImage(reference), reference.info(), toStateImage(moving),
                            moving.info(), params, diag);
 }

@@ -111,7 +111,8 @@ cv::Mat warpToGrid(const cv::Mat& src_image, const map2d::GridInfo& src, const P
     throw std::invalid_argument("warpToGrid: image is " + std::to_string(src_image.cols) + " x " +
                                 std::to_string(src_image.rows) + ", the grid " +
                                 std::to_string(src.width) + " x " + std::to_string(src.height));
-  if (roi.empty() || src_image.empty()) return cv::Mat(roi.size(), src_image.type(), cv::Scalar(border));
+  if (roi.empty() || src_image.empty())
+    return cv::Mat(roi.size(), src_image.type(), cv::Scalar(border));
   cv::Mat sampled = src_image;
   const double ratio = dst.resolution / src.resolution;
   if (src_image.type() == CV_8U && ratio > 1.01) {

@@ -28,14 +28,15 @@ Costmap::Costmap(const map2d::GridInfo& info, const NavigatorParams& nav, double
   lethal_radius_ = robot_radius + nav.inflation_margin;
   caution_radius_ = std::max(nav.caution_radius, lethal_radius_);
   discOffsets(lethal_radius_ / info_.resolution, lethal_dx_, lethal_dy_);
-  discOffsets(std::max(nav.caution_radius, robot_radius + nav.inflation_margin) / info_.resolution, caution_dx_,
-              caution_dy_);
+  discOffsets(std::max(nav.caution_radius, robot_radius + nav.inflation_margin) / info_.resolution,
+              caution_dx_, caution_dy_);
   pw_ = (info_.width + k_ - 1) / k_;
   ph_ = (info_.height + k_ - 1) / k_;
   const float unknown_cost = 1.f + static_cast<float>(nav.unknown_cost);
   pcost_.assign(static_cast<std::size_t>(pw_) * ph_, unknown_cost);
   pdirty_.assign(pcost_.size(), 0);
-  base_max_cost_ = std::max(unknown_cost, 1.f + static_cast<float>(nav.caution_cost) + static_cast<float>(nav.unknown_cost));
+  base_max_cost_ = std::max(unknown_cost, 1.f + static_cast<float>(nav.caution_cost) +
+                                              static_cast<float>(nav.unknown_cost));
   max_cost_ = base_max_cost_;
 }
 
@@ -51,7 +52,8 @@ void Costmap::stamp(int index, const std::vector<int>& ox, const std::vector<int
                     std::vector<std::uint16_t>& counts, int delta) {
   const int w = info_.width, h = info_.height;
   const int cx = index % w, cy = index / w;
-  const int r = oy.empty() ? 0 : -oy.front();  // the disc's radius [cells]: its first row is y = -r, |x| <= r
+  const int r =
+      oy.empty() ? 0 : -oy.front();  // the disc's radius [cells]: its first row is y = -r, |x| <= r
   if (cx >= r && cy >= r && cx + r < w && cy + r < h) {
     // Interior: every cell of the disc is on the grid.
     std::uint16_t* const c0 = counts.data() + index;
@@ -83,7 +85,8 @@ void Costmap::apply(const std::vector<CellChange>& changes) {
       stamp(ch.index, lethal_dx_, lethal_dy_, lethal_, d);
       stamp(ch.index, caution_dx_, caution_dy_, caution_, d);
     }
-    if ((ch.before == Cell::Unknown) != (ch.after == Cell::Unknown)) markPlanDirty(ch.index % w, ch.index / w);
+    if ((ch.before == Cell::Unknown) != (ch.after == Cell::Unknown))
+      markPlanDirty(ch.index % w, ch.index / w);
   }
 }
 
@@ -125,7 +128,9 @@ bool Costmap::planHasFree(int p) const {
   const int px = p % pw_, py = p / pw_;
   for (int y = py * k_; y < std::min(info_.height, (py + 1) * k_); ++y)
     for (int x = px * k_; x < std::min(info_.width, (px + 1) * k_); ++x)
-      if (state_[static_cast<std::size_t>(y) * info_.width + x] == static_cast<std::int8_t>(Cell::Free)) return true;
+      if (state_[static_cast<std::size_t>(y) * info_.width + x] ==
+          static_cast<std::int8_t>(Cell::Free))
+        return true;
   return false;
 }
 
@@ -165,10 +170,14 @@ void Costmap::pushTemporaryObstacles(const std::vector<Eigen::Vector2d>& centres
   temp_x1_ = temp_y1_ = -1;
   std::vector<int> cells;  // planning cells near any centre
   for (const Eigen::Vector2d& c : centres) {
-    const int x0 = std::max(0, static_cast<int>(std::floor((c.x() - caution_r - info_.origin_x) / pres)));
-    const int y0 = std::max(0, static_cast<int>(std::floor((c.y() - caution_r - info_.origin_y) / pres)));
-    const int x1 = std::min(pw_ - 1, static_cast<int>(std::floor((c.x() + caution_r - info_.origin_x) / pres)));
-    const int y1 = std::min(ph_ - 1, static_cast<int>(std::floor((c.y() + caution_r - info_.origin_y) / pres)));
+    const int x0 =
+        std::max(0, static_cast<int>(std::floor((c.x() - caution_r - info_.origin_x) / pres)));
+    const int y0 =
+        std::max(0, static_cast<int>(std::floor((c.y() - caution_r - info_.origin_y) / pres)));
+    const int x1 = std::min(
+        pw_ - 1, static_cast<int>(std::floor((c.x() + caution_r - info_.origin_x) / pres)));
+    const int y1 = std::min(
+        ph_ - 1, static_cast<int>(std::floor((c.y() + caution_r - info_.origin_y) / pres)));
     for (int py = y0; py <= y1; ++py)
       for (int px = x0; px <= x1; ++px) cells.push_back(py * pw_ + px);
     temp_x0_ = std::min(temp_x0_, x0);
@@ -189,7 +198,8 @@ void Costmap::pushTemporaryObstacles(const std::vector<Eigen::Vector2d>& centres
         if (lethal_[i]) continue;
         bool lethal = false, caution = caution_[i] > 0;
         for (const Eigen::Vector2d& c : centres) {
-          const double dx = info_.origin_x + (x + 0.5) * res - c.x(), dy = info_.origin_y + (y + 0.5) * res - c.y();
+          const double dx = info_.origin_x + (x + 0.5) * res - c.x(),
+                       dy = info_.origin_y + (y + 0.5) * res - c.y();
           const double d2 = dx * dx + dy * dy;
           lethal = lethal || d2 <= lethal2;
           caution = caution || d2 <= caution2;
@@ -233,7 +243,8 @@ void Costmap::openEscape(int start, double radius, float cost) {
                                   [p](const std::pair<int, float>& t) { return t.first == p; });
       for (int y = py * k_; y < std::min(info_.height, (py + 1) * k_) && !occupied; ++y)
         for (int x = px * k_; x < std::min(info_.width, (px + 1) * k_); ++x)
-          if (state_[static_cast<std::size_t>(y) * info_.width + x] == static_cast<std::int8_t>(Cell::Occupied)) {
+          if (state_[static_cast<std::size_t>(y) * info_.width + x] ==
+              static_cast<std::int8_t>(Cell::Occupied)) {
             occupied = true;
             break;
           }
@@ -264,7 +275,8 @@ bool Costmap::occupiedNear(double x, double y, double radius) const {
     for (int xx = cx - r; xx <= cx + r; ++xx) {
       if (xx < 0 || yy < 0 || xx >= info_.width || yy >= info_.height) continue;
       if ((xx - cx) * (xx - cx) + (yy - cy) * (yy - cy) > r * r) continue;
-      if (state_[static_cast<std::size_t>(yy) * info_.width + xx] == static_cast<std::int8_t>(Cell::Occupied))
+      if (state_[static_cast<std::size_t>(yy) * info_.width + xx] ==
+          static_cast<std::int8_t>(Cell::Occupied))
         return true;
     }
   return false;

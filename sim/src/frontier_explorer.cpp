@@ -19,7 +19,8 @@ Pose2D inverseP(const Pose2D& a) {
 }
 }  // namespace
 
-NearestFrontierExplorer::NearestFrontierExplorer(assigner::RobotInterface& robots, FrontierExplorerParams params)
+NearestFrontierExplorer::NearestFrontierExplorer(assigner::RobotInterface& robots,
+                                                 FrontierExplorerParams params)
     : robots_(robots), params_(params), state_(robots.robotCount()) {}
 
 bool NearestFrontierExplorer::isFrontier(const map2d::Map2D& m, int x, int y) const {
@@ -28,11 +29,13 @@ bool NearestFrontierExplorer::isFrontier(const map2d::Map2D& m, int x, int y) co
   // that one-cell gaps in a mapped wall (grazing beams) do not count.
   int unknown = 0;
   for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) unknown += (dx || dy) && m.get(x + dx, y + dy) == Cell::Unknown;
+    for (int dx = -1; dx <= 1; ++dx)
+      unknown += (dx || dy) && m.get(x + dx, y + dy) == Cell::Unknown;
   return unknown >= params_.min_unknown_neighbours;
 }
 
-bool NearestFrontierExplorer::pick(std::size_t i, const map2d::Map2D& m, const Pose2D& pose, Pose2D& goal) {
+bool NearestFrontierExplorer::pick(std::size_t i, const map2d::Map2D& m, const Pose2D& pose,
+                                   Pose2D& goal) {
   const auto start = m.worldToCell(pose.x, pose.y);
   if (!start) return false;
   const int w = m.width(), h = m.height();
@@ -70,7 +73,8 @@ bool NearestFrontierExplorer::pick(std::size_t i, const map2d::Map2D& m, const P
   seen_[static_cast<std::size_t>(s)] = generation_;
   // The BFS reads the raster directly; isFrontier's test, without bounds checks off the border.
   const std::int8_t* const r = m.raster().data();
-  constexpr auto kFree = static_cast<std::int8_t>(Cell::Free), kUnknown = static_cast<std::int8_t>(Cell::Unknown);
+  constexpr auto kFree = static_cast<std::int8_t>(Cell::Free),
+                 kUnknown = static_cast<std::int8_t>(Cell::Unknown);
   auto frontier = [&](int x, int y, int i) {
     if (x < 1 || y < 1 || x >= w - 1 || y >= h - 1) return isFrontier(m, x, y);
     int unknown = (r[i - w - 1] == kUnknown) + (r[i - w] == kUnknown) + (r[i - w + 1] == kUnknown) +
@@ -119,7 +123,8 @@ void NearestFrontierExplorer::update() {
       all_exhausted = false;
       continue;
     }
-    if (st.has_goal && (status == GoalStatus::Aborted || status == GoalStatus::Rejected)) st.blacklist.push_back(st.goal);
+    if (st.has_goal && (status == GoalStatus::Aborted || status == GoalStatus::Rejected))
+      st.blacklist.push_back(st.goal);
     bool need = !assigner::isBusy(status);
     if (!need && st.has_goal) {
       const auto c = snap.map->worldToCell(st.goal.x, st.goal.y);

@@ -51,11 +51,14 @@ std::uint64_t GridPlanner::pop() {
   return top;
 }
 
-bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>& path, double tolerance) {
+bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>& path,
+                       double tolerance) {
   path.clear();
   expanded_ = 0;
   const auto n = static_cast<std::size_t>(cm.planWidth()) * cm.planHeight();
-  if (start < 0 || goal < 0 || static_cast<std::size_t>(start) >= n || static_cast<std::size_t>(goal) >= n) return false;
+  if (start < 0 || goal < 0 || static_cast<std::size_t>(start) >= n ||
+      static_cast<std::size_t>(goal) >= n)
+    return false;
   if (cm.planCost(goal) >= Costmap::kLethal) {
     // A goal in an obstacle's inflation (a frontier next to a wall): first the known-free cell
     // nearest to it within the tolerance - on the robot's side of the wall, and a directed search
@@ -77,11 +80,13 @@ bool GridPlanner::plan(const Costmap& cm, int start, int goal, std::vector<int>&
     if (r == 0) return tolerance > 0. && toNearestReached(cm, start, goal, tolerance, scale, path);
     path.clear();
   }
-  throw std::overflow_error("GridPlanner: path costs do not fit in the 64-bit key even at scale 1 (navigator costs too large)");
+  throw std::overflow_error(
+      "GridPlanner: path costs do not fit in the 64-bit key even at scale 1 (navigator costs too "
+      "large)");
 }
 
-bool GridPlanner::toNearestReached(const Costmap& cm, int start, int goal, double tolerance, std::uint64_t scale,
-                                   std::vector<int>& path) {
+bool GridPlanner::toNearestReached(const Costmap& cm, int start, int goal, double tolerance,
+                                   std::uint64_t scale, std::vector<int>& path) {
   if (proven_) return toNearestReachedProven(cm, start, goal, tolerance, scale, path);
   // The failed search closed every cell reachable from the start (to the goal, or to the goal's
   // nearest known-free cell when that one is cut off: the same component, no second search).
@@ -189,11 +194,13 @@ int GridPlanner::flood(const Costmap& cm, int start, std::size_t steps) {
         const int px = yx + dx, py = yy + dy;
         if ((dx == 0 && dy == 0) || px < 0 || py < 0 || px >= w || py >= h) continue;
         // A move from p into y (y is not lethal); a diagonal one may not cut a lethal corner.
-        if (dx != 0 && dy != 0 && (cost[py * w + yx] >= Costmap::kLethal || cost[yy * w + px] >= Costmap::kLethal))
+        if (dx != 0 && dy != 0 &&
+            (cost[py * w + yx] >= Costmap::kLethal || cost[yy * w + px] >= Costmap::kLethal))
           continue;
         const int p = py * w + px;
         if (p == start) return 2;
-        if (cost[p] >= Costmap::kLethal || flood_mark_[static_cast<std::size_t>(p)] == generation_) continue;
+        if (cost[p] >= Costmap::kLethal || flood_mark_[static_cast<std::size_t>(p)] == generation_)
+          continue;
         flood_mark_[static_cast<std::size_t>(p)] = generation_;
         flood_queue_.push_back(p);
       }
@@ -207,23 +214,28 @@ bool GridPlanner::sumsFit(const Costmap& cm, std::uint64_t scale, std::uint64_t 
   float max_cost = 0.f;
   for (std::size_t i = 0; i < n; ++i)
     if (cost[i] < Costmap::kLethal) max_cost = std::max(max_cost, cost[i]);
-  // A closed cell's g is at most n steps of the largest cost, its h at most 2 (w + h) straight steps.
+  // A closed cell's g is at most n steps of the largest cost, its h at most 2 (w + h) straight
+  // steps.
   const double step = static_cast<double>(max_cost) * 1.41421356 * static_cast<double>(scale) + 1.;
-  const double f_max = static_cast<double>(n) * step + 2. * static_cast<double>(scale) * (cm.planWidth() + cm.planHeight());
+  const double f_max = static_cast<double>(n) * step +
+                       2. * static_cast<double>(scale) * (cm.planWidth() + cm.planHeight());
   return step < 0x1p62 && f_max < 0.5 * static_cast<double>(key_max);
 }
 
-bool GridPlanner::reusable(const Costmap& cm, int start, int goal, std::uint64_t scale, std::uint64_t key_max,
-                           std::vector<int>& path) const {
-  if (goal != reuse_goal_ || scale != reuse_scale_ || cm.planWidth() != reuse_w_ || cm.planHeight() != reuse_h_)
+bool GridPlanner::reusable(const Costmap& cm, int start, int goal, std::uint64_t scale,
+                           std::uint64_t key_max, std::vector<int>& path) const {
+  if (goal != reuse_goal_ || scale != reuse_scale_ || cm.planWidth() != reuse_w_ ||
+      cm.planHeight() != reuse_h_)
     return false;
   const auto at = std::find(reuse_path_.begin(), reuse_path_.end(), start);
   if (at == reuse_path_.end()) return false;
   // The search from `start` pushes keys of at most the path's cost plus one step and one
   // heuristic step: no overflow where the kept search had none.
-  const double step = static_cast<double>(cm.maxPlanCost()) * 1.41421356 * static_cast<double>(scale) + 1.;
+  const double step =
+      static_cast<double>(cm.maxPlanCost()) * 1.41421356 * static_cast<double>(scale) + 1.;
   if (!(step < 0x1p62) ||
-      static_cast<double>(reuse_cost_) + 2. * step + 3. * static_cast<double>(scale) >= 0.5 * static_cast<double>(key_max))
+      static_cast<double>(reuse_cost_) + 2. * step + 3. * static_cast<double>(scale) >=
+          0.5 * static_cast<double>(key_max))
     return false;
   const int w = cm.planWidth(), h = cm.planHeight();
   const float* const costs = cm.planCosts();
@@ -270,7 +282,8 @@ void GridPlanner::keepForReuse(const Costmap& cm, int goal, std::uint64_t scale,
     }
     const int c = ~e, cx = c % w, cy = c / w;
     for (int y = cy - 1; y <= cy + 1; ++y)
-      for (int x = cx - 1; x <= cx + 1; ++x) *out++ = (x < 0 || y < 0 || x >= w || y >= h) ? 0.f : costs[y * w + x];
+      for (int x = cx - 1; x <= cx + 1; ++x)
+        *out++ = (x < 0 || y < 0 || x >= w || y >= h) ? 0.f : costs[y * w + x];
   }
   reuse_path_ = path;
   reuse_goal_ = goal;
@@ -295,7 +308,8 @@ int GridPlanner::nearestReached(const Costmap& cm, int goal, double tolerance) c
   });
 }
 
-int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t scale, std::vector<int>& path) {
+int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t scale,
+                        std::vector<int>& path) {
   expanded_ = 0;
   const int w = cm.planWidth(), h = cm.planHeight();
   const auto n = static_cast<std::size_t>(w) * h;
@@ -325,7 +339,8 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
   const auto diag = static_cast<double>(kSqrt2) * dscale;  // exact for a power-of-two scale
   const auto hdiag = static_cast<std::uint64_t>(std::floor(diag - dscale));
   auto heuristic = [&](int x, int y) {
-    const auto dx = static_cast<std::uint64_t>(std::abs(x - gx)), dy = static_cast<std::uint64_t>(std::abs(y - gy));
+    const auto dx = static_cast<std::uint64_t>(std::abs(x - gx)),
+               dy = static_cast<std::uint64_t>(std::abs(y - gy));
     return scale * std::max(dx, dy) + hdiag * std::min(dx, dy);
   };
   // Keys: f above the index bits.
@@ -336,7 +351,9 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
     ++reused_;
     return 1;
   }
-  std::fill(heap_.begin(), heap_.begin() + static_cast<std::ptrdiff_t>(std::min(heap_.size(), heap_size_)), kSentinel);
+  std::fill(heap_.begin(),
+            heap_.begin() + static_cast<std::ptrdiff_t>(std::min(heap_.size(), heap_size_)),
+            kSentinel);
   heap_size_ = 0;
   nodes[start] = {0u, gen};
   const std::uint64_t h0 = heuristic(start % w, start / w);
@@ -404,17 +421,21 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
     if (interior) {
       // Interior cell: every neighbour is on the grid.
       const float c0 = cost[ci + 1], c1 = cost[ci - 1], c2 = cost[ci + w], c3 = cost[ci - w];
-      const bool l0 = c0 >= Costmap::kLethal, l1 = c1 >= Costmap::kLethal, l2 = c2 >= Costmap::kLethal,
-                 l3 = c3 >= Costmap::kLethal;
+      const bool l0 = c0 >= Costmap::kLethal, l1 = c1 >= Costmap::kLethal,
+                 l2 = c2 >= Costmap::kLethal, l3 = c3 >= Costmap::kLethal;
       if (!l0) relax(ci, cx, cy, gc, 0, c0);
       if (!l1) relax(ci, cx, cy, gc, 1, c1);
       if (!l2) relax(ci, cx, cy, gc, 2, c2);
       if (!l3) relax(ci, cx, cy, gc, 3, c3);
       // Diagonals (no corner cutting): (1,1) needs x+1 and y+1, (1,-1) x+1 and y-1, ...
-      if (!l0 && !l2 && cost[ci + w + 1] < Costmap::kLethal) relax(ci, cx, cy, gc, 4, cost[ci + w + 1]);
-      if (!l0 && !l3 && cost[ci - w + 1] < Costmap::kLethal) relax(ci, cx, cy, gc, 5, cost[ci - w + 1]);
-      if (!l1 && !l2 && cost[ci + w - 1] < Costmap::kLethal) relax(ci, cx, cy, gc, 6, cost[ci + w - 1]);
-      if (!l1 && !l3 && cost[ci - w - 1] < Costmap::kLethal) relax(ci, cx, cy, gc, 7, cost[ci - w - 1]);
+      if (!l0 && !l2 && cost[ci + w + 1] < Costmap::kLethal)
+        relax(ci, cx, cy, gc, 4, cost[ci + w + 1]);
+      if (!l0 && !l3 && cost[ci - w + 1] < Costmap::kLethal)
+        relax(ci, cx, cy, gc, 5, cost[ci - w + 1]);
+      if (!l1 && !l2 && cost[ci + w - 1] < Costmap::kLethal)
+        relax(ci, cx, cy, gc, 6, cost[ci + w - 1]);
+      if (!l1 && !l3 && cost[ci - w - 1] < Costmap::kLethal)
+        relax(ci, cx, cy, gc, 7, cost[ci - w - 1]);
       continue;
     }
     for (int k = 0; k < 8; ++k) {
@@ -422,7 +443,8 @@ int GridPlanner::search(const Costmap& cm, int start, int goal, std::uint64_t sc
       if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
       const float c = cost[ny * w + nx];
       if (c >= Costmap::kLethal) continue;
-      if (k >= 4 && (cost[cy * w + nx] >= Costmap::kLethal || cost[ny * w + cx] >= Costmap::kLethal))
+      if (k >= 4 &&
+          (cost[cy * w + nx] >= Costmap::kLethal || cost[ny * w + cx] >= Costmap::kLethal))
         continue;  // no corner cutting
       relax(ci, cx, cy, gc, k, c);
     }

@@ -5,7 +5,8 @@
 
 namespace tmrrt::sim {
 
-Twist limitTwist(const Twist& cmd, const Twist& current, const RobotParams& limits, double dt, double speed_factor) {
+Twist limitTwist(const Twist& cmd, const Twist& current, const RobotParams& limits, double dt,
+                 double speed_factor) {
   const double vmax = limits.max_linear * speed_factor, wmax = limits.max_angular * speed_factor;
   Twist out;
   out.v = std::clamp(cmd.v, -vmax, vmax);

@@ -13,14 +13,16 @@ double castRay(const World& world, double ox, double oy, double dx, double dy, d
   // kNear cells of a wall the exact traversal takes over for kBurst cells, then jumping resumes.
   // (Any safe jump keeps the result exact; kNear only trades waves for burst steps: 1 cell was
   // faster than 2 or 0.5 on 3_map_b.)
-  constexpr double kNear = 1.;   // [cells] jump only when the safe distance is at least this
-  constexpr int kBurst = 6;      // [cells] exact traversal steps before trying to jump again
+  constexpr double kNear = 1.;  // [cells] jump only when the safe distance is at least this
+  constexpr int kBurst = 6;     // [cells] exact traversal steps before trying to jump again
   const double inv_res = 1. / world.resolution();
   double t = 0.;
   while (t <= max_t) {
     const double px = ox + t * dx, py = oy + t * dy;
-    const double safe = world.clearance(static_cast<int>(std::floor(px)), static_cast<int>(std::floor(py))) * inv_res -
-                        M_SQRT2;
+    const double safe =
+        world.clearance(static_cast<int>(std::floor(px)), static_cast<int>(std::floor(py))) *
+            inv_res -
+        M_SQRT2;
     if (safe >= kNear) {
       t += safe;
       continue;
@@ -52,11 +54,12 @@ namespace {
 /// castRay for many rays at once, in waves: each wave makes one sphere-tracing jump of every ray
 /// in flight (independent iterations without a data-dependent branch, so that the latency of one
 /// ray's clearance read overlaps the others'), then runs the traversal bursts of the rays that came
-/// too close to a wall. Every ray takes the same steps as castRay, so the results agree bit for bit.
+/// too close to a wall. Every ray takes the same steps as castRay, so the results agree bit for
+/// bit.
 class RayCaster {
  public:
-  void cast(const World& world, double ox, double oy, const double* dxs, const double* dys, int n, double max_t,
-            double* out) {
+  void cast(const World& world, double ox, double oy, const double* dxs, const double* dys, int n,
+            double max_t, double* out) {
     constexpr double kNear = 1.;
     constexpr int kBurst = 6;
     constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -76,8 +79,12 @@ class RayCaster {
     // clearance read for all of them. When it is too short, the general loop sends them to bursts.
     {
       const int cx = floorToInt(ox), cy = floorToInt(oy);
-      const bool in = static_cast<unsigned>(cx) < static_cast<unsigned>(w) && static_cast<unsigned>(cy) < static_cast<unsigned>(h);
-      const double c = in ? clear[static_cast<std::size_t>(cy + 1) * static_cast<std::size_t>(w + 2) + static_cast<std::size_t>(cx + 1)] : 0.f;
+      const bool in = static_cast<unsigned>(cx) < static_cast<unsigned>(w) &&
+                      static_cast<unsigned>(cy) < static_cast<unsigned>(h);
+      const double c =
+          in ? clear[static_cast<std::size_t>(cy + 1) * static_cast<std::size_t>(w + 2) +
+                     static_cast<std::size_t>(cx + 1)]
+             : 0.f;
       const double safe = c * inv_res - M_SQRT2;
       if (0. <= max_t && safe >= kNear)
         for (std::size_t k = 0; k < un; ++k) t_[k] = 0. + safe;
@@ -96,8 +103,12 @@ class RayCaster {
         const double px = ox + t * dxs[r], py = oy + t * dys[r];
         // World::clearance(floor(px), floor(py)): 0 outside the map.
         const int cx = floorToInt(px), cy = floorToInt(py);
-        const bool in = static_cast<unsigned>(cx) < static_cast<unsigned>(w) && static_cast<unsigned>(cy) < static_cast<unsigned>(h);
-        const double c = in ? clear[static_cast<std::size_t>(cy + 1) * static_cast<std::size_t>(w + 2) + static_cast<std::size_t>(cx + 1)] : 0.f;
+        const bool in = static_cast<unsigned>(cx) < static_cast<unsigned>(w) &&
+                        static_cast<unsigned>(cy) < static_cast<unsigned>(h);
+        const double c =
+            in ? clear[static_cast<std::size_t>(cy + 1) * static_cast<std::size_t>(w + 2) +
+                       static_cast<std::size_t>(cx + 1)]
+               : 0.f;
         const double safe = c * inv_res - M_SQRT2;
         const bool jump = safe >= kNear;
         t_[ur] = t + (jump ? safe : 0.);  // t + 0 is t
@@ -117,8 +128,10 @@ class RayCaster {
         double t_end = -1.;
         bool blocked = false;
         traverseGrid(px_[ur], py_[ur], dxs[r], dys[r], max_t - t, [&](int ix, int iy, double tl) {
-          if (static_cast<unsigned>(ix) >= static_cast<unsigned>(w) || static_cast<unsigned>(iy) >= static_cast<unsigned>(h) ||
-              blocked_cells[static_cast<std::size_t>(iy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(ix)]) {  // World::blocked
+          if (static_cast<unsigned>(ix) >= static_cast<unsigned>(w) ||
+              static_cast<unsigned>(iy) >= static_cast<unsigned>(h) ||
+              blocked_cells[static_cast<std::size_t>(iy) * static_cast<std::size_t>(w) +
+                            static_cast<std::size_t>(ix)]) {  // World::blocked
             t_end = tl;
             blocked = true;
             return false;
@@ -156,8 +169,8 @@ Lidar::Lidar(const LidarParams& params) : params_(params) {
   }
 }
 
-void Lidar::scan(const World& world, const Pose2D& pose, const std::vector<Disc>& others, std::mt19937_64* rng,
-                 Scan& out) const {
+void Lidar::scan(const World& world, const Pose2D& pose, const std::vector<Disc>& others,
+                 std::mt19937_64* rng, Scan& out) const {
   const int n = params_.beams;
   out.angle_increment = 2. * M_PI / n;
   out.range_max = params_.range_max;

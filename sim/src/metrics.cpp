@@ -28,15 +28,15 @@ std::string EpisodeMetrics::toJson(bool with_curve) const {
     << ", \"goals_aborted\": " << goals_aborted
     << ", \"goals_aborted_no_plan\": " << goals_aborted_no_plan
     << ", \"goals_aborted_no_progress\": " << goals_aborted_no_progress
-    << ", \"goals_rejected\": " << goals_rejected
-    << ", \"goals_preempted\": " << goals_preempted << ", \"goals_timed_out\": " << goals_timed_out
-    << ", \"stuck\": " << (stuck ? "true" : "false") << ", \"observable_cells\": " << observable_cells
-    << ", \"seen_cells\": " << seen_cells
+    << ", \"goals_rejected\": " << goals_rejected << ", \"goals_preempted\": " << goals_preempted
+    << ", \"goals_timed_out\": " << goals_timed_out << ", \"stuck\": " << (stuck ? "true" : "false")
+    << ", \"observable_cells\": " << observable_cells << ", \"seen_cells\": " << seen_cells
     << ", \"lower_bound\": " << num(lower_bound) << ", \"t99_over_bound\": " << num(t99_over_bound);
   if (with_curve) {
     o << ", \"coverage_curve\": [";
     for (std::size_t i = 0; i < coverage_curve.size(); ++i)
-      o << (i ? ", " : "") << "[" << num(coverage_curve[i].first) << ", " << num(coverage_curve[i].second) << "]";
+      o << (i ? ", " : "") << "[" << num(coverage_curve[i].first) << ", "
+        << num(coverage_curve[i].second) << "]";
     o << "]";
   }
   o << "}";

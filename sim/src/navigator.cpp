@@ -18,10 +18,14 @@ Navigator::Navigator(const NavigatorParams& nav, const RobotParams& robot, Costm
 
 const char* toString(AbortCause c) {
   switch (c) {
-    case AbortCause::None: return "none";
-    case AbortCause::NoPlan: return "no_plan";
-    case AbortCause::NoProgress: return "no_progress";
-    case AbortCause::Fault: return "fault";
+    case AbortCause::None:
+      return "none";
+    case AbortCause::NoPlan:
+      return "no_plan";
+    case AbortCause::NoProgress:
+      return "no_progress";
+    case AbortCause::Fault:
+      return "fault";
   }
   return "?";
 }
@@ -232,8 +236,10 @@ Twist Navigator::follow(const Pose2D& pose) {
   cmd.w = std::clamp(nav_.heading_gain * err, -robot_.max_angular, robot_.max_angular);
   if (std::abs(err) < nav_.rotate_in_place) {
     const double to_goal = (target_ - p).norm();
-    const double v_stop = std::sqrt(2. * robot_.accel_linear * std::max(0., to_goal - 0.5 * nav_.goal_tolerance));
-    cmd.v = std::min({robot_.max_linear * (1. - std::abs(err) / nav_.rotate_in_place) + 0.05, robot_.max_linear, v_stop});
+    const double v_stop =
+        std::sqrt(2. * robot_.accel_linear * std::max(0., to_goal - 0.5 * nav_.goal_tolerance));
+    cmd.v = std::min({robot_.max_linear * (1. - std::abs(err) / nav_.rotate_in_place) + 0.05,
+                      robot_.max_linear, v_stop});
   }
   return cmd;
 }

@@ -36,7 +36,8 @@ OccupancyMapper::OccupancyMapper(const map2d::GridInfo& info, const MappingParam
   open_.assign(static_cast<std::size_t>(bw_) * ((info_.height + kB - 1) / kB), 0);
   if (!clamped)
     for (int y = 0; y < info_.height; ++y)
-      for (int x = 0; x < info_.width; ++x) ++open_[static_cast<std::size_t>(y >> kBlockBits) * bw_ + (x >> kBlockBits)];
+      for (int x = 0; x < info_.width; ++x)
+        ++open_[static_cast<std::size_t>(y >> kBlockBits) * bw_ + (x >> kBlockBits)];
 }
 
 void OccupancyMapper::update(int index, float delta, std::vector<CellChange>& changes) {
@@ -52,7 +53,9 @@ void OccupancyMapper::update(int index, float delta, std::vector<CellChange>& ch
                     ((index % info_.width) >> kBlockBits)];
     o = static_cast<std::uint8_t>(is ? o - 1 : o + 1);
   }
-  const Cell s = l > params_.occupied_threshold ? Cell::Occupied : (l < params_.free_threshold ? Cell::Free : Cell::Unknown);
+  const Cell s = l > params_.occupied_threshold
+                     ? Cell::Occupied
+                     : (l < params_.free_threshold ? Cell::Free : Cell::Unknown);
   const auto before = static_cast<Cell>(state_[i]);
   if (s != before) {
     state_[i] = static_cast<std::int8_t>(s);
@@ -60,7 +63,8 @@ void OccupancyMapper::update(int index, float delta, std::vector<CellChange>& ch
   }
 }
 
-void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vector<CellChange>& changes) {
+void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan,
+                                std::vector<CellChange>& changes) {
   ++scan_id_;
   const double res = info_.resolution;
   const double ox = (pose.x - info_.origin_x) / res, oy = (pose.y - info_.origin_y) / res;
@@ -69,7 +73,8 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
   const std::uint32_t free_mark = 2 * scan_id_;
   hits_.clear();
   const std::size_t n = scan.ranges.size();
-  if (cos_.size() != n || (n > 1 && std::abs(std::atan2(sin_[1], cos_[1]) - scan.angle_increment) > 1e-12)) {
+  if (cos_.size() != n ||
+      (n > 1 && std::abs(std::atan2(sin_[1], cos_[1]) - scan.angle_increment) > 1e-12)) {
     cos_.resize(n);
     sin_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -92,7 +97,8 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
     // the robot is free, the robot itself is not a wall of the map.
     if (!scan.hit[i] || (scan.hit[i] == kHitRobot && params_.filter_robots)) continue;
     const double ca = ca_[i], sa = sa_[i];
-    const double r = scan.ranges[i] / res + kHitDepth;  // past the cell boundary: inside the hit cell
+    const double r =
+        scan.ranges[i] / res + kHitDepth;  // past the cell boundary: inside the hit cell
     const int ix = floorToInt(ox + r * ca);
     const int iy = floorToInt(oy + r * sa);
     if (ix < 0 || iy < 0 || ix >= w || iy >= h) {
@@ -118,7 +124,8 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
   constexpr double kInf = std::numeric_limits<double>::infinity();
   auto visit = [&](int idx) {
     const auto u = static_cast<std::uint32_t>(idx);
-    if (!((clamped[u >> 6] >> (u & 63)) & 1) && stamp[idx] < free_mark) {  // neither hit nor updated in this scan
+    if (!((clamped[u >> 6] >> (u & 63)) & 1) &&
+        stamp[idx] < free_mark) {  // neither hit nor updated in this scan
       stamp[idx] = free_mark;
       update(idx, miss, changes);
     }
@@ -152,8 +159,10 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
     // the first block with work, or not at all when the beam ends first.
     const int sbx = ca > 0 ? 1 : -1, sby = sa > 0 ? 1 : -1;
     int bx = ix0 >> kBlockBits, by = iy0 >> kBlockBits;
-    const int stop_block = stop >= 0 ? ((stop / w) >> kBlockBits) * bw + ((stop % w) >> kBlockBits) : -1;
-    const double tdx = ca != 0. ? std::abs(1. / ca) : kInf, tdy = sa != 0. ? std::abs(1. / sa) : kInf;
+    const int stop_block =
+        stop >= 0 ? ((stop / w) >> kBlockBits) * bw + ((stop % w) >> kBlockBits) : -1;
+    const double tdx = ca != 0. ? std::abs(1. / ca) : kInf,
+                 tdy = sa != 0. ? std::abs(1. / sa) : kInf;
     double tbx = ca != 0. ? (ca > 0 ? ((bx + 1) * kB - ox) : (ox - bx * kB)) * tdx : kInf;
     double tby = sa != 0. ? (sa > 0 ? ((by + 1) * kB - oy) : (oy - by * kB)) * tdy : kInf;
     const double dtbx = kB * tdx, dtby = kB * tdy;
@@ -175,14 +184,16 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
       fast_[nfast++] = {ca, sa, tdx, tdy, len, stop, ix0, iy0};
     } else {
       const double t0 = tb - 0.5;
-      fast_[nfast++] = {ca, sa, tdx, tdy, len, stop, floorToInt(ox + t0 * ca), floorToInt(oy + t0 * sa)};
+      fast_[nfast++] = {
+          ca, sa, tdx, tdy, len, stop, floorToInt(ox + t0 * ca), floorToInt(oy + t0 * sa)};
     }
   }
   // Amanatides-Woo state of a beam in flight: the next cell to visit (idx, already known to be
   // before the beam's end) and the ray parameters of the next x and y boundaries.
   // From the origin's cell this is traverseGrid's start; from a later cell the boundary
   // parameters are computed from its coordinates.
-  auto setup = [&](const FastBeam& f, double& tx, double& ty, double& tdx, double& tdy, int& sx, int& sy) {
+  auto setup = [&](const FastBeam& f, double& tx, double& ty, double& tdx, double& tdy, int& sx,
+                   int& sy) {
     sx = f.ca > 0 ? 1 : -1;
     sy = f.sa > 0 ? w : -w;
     tdx = f.tdx;
@@ -191,7 +202,8 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
     ty = f.sa != 0. ? ((f.sa > 0 ? (f.iy + 1 - oy) : (oy - f.iy)) * tdy) : kInf;
   };
   // The rest of a beam, one cell at a time (as traverseGrid: on a tie the y boundary first).
-  auto finish = [&](double tx, double ty, double tdx, double tdy, int sx, int sy, double len, int idx, int stop) {
+  auto finish = [&](double tx, double ty, double tdx, double tdy, int sx, int sy, double len,
+                    int idx, int stop) {
     for (;;) {
       visit(idx);
       double t;
@@ -273,8 +285,9 @@ void OccupancyMapper::integrate(const Pose2D& pose, const Scan& scan, std::vecto
     }
   }
   for (int j = 0; j < 2; ++j)
-    if (on[j]) finish(TX[j], TY[j], TDX[j], TDY[j], static_cast<int>(SX[j]), static_cast<int>(SY[j]), LEN[j],
-                      static_cast<int>(IDX[j]), STOP[j]);
+    if (on[j])
+      finish(TX[j], TY[j], TDX[j], TDY[j], static_cast<int>(SX[j]), static_cast<int>(SY[j]), LEN[j],
+             static_cast<int>(IDX[j]), STOP[j]);
 #endif
   while (const FastBeam* f = fetch()) {
     double tx, ty, tdx, tdy;

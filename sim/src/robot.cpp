@@ -13,7 +13,8 @@ map2d::GridInfo SimRobot::mapGeometry(const World& world, const Pose2D& start, d
   for (double cx : {wi.origin_x, wi.origin_x + wi.width * wi.resolution})
     for (double cy : {wi.origin_y, wi.origin_y + wi.height * wi.resolution}) {
       const Pose2D c = compose(inv, {cx, cy, 0.});
-      x0 = std::min(x0, c.x), x1 = std::max(x1, c.x), y0 = std::min(y0, c.y), y1 = std::max(y1, c.y);
+      x0 = std::min(x0, c.x), x1 = std::max(x1, c.x), y0 = std::min(y0, c.y),
+      y1 = std::max(y1, c.y);
     }
   constexpr double kMargin = 1.0;  // [m] room for localisation drift
   map2d::GridInfo g;
@@ -25,7 +26,8 @@ map2d::GridInfo SimRobot::mapGeometry(const World& world, const Pose2D& start, d
   return g;
 }
 
-SimRobot::SimRobot(std::size_t idx, const Pose2D& s, const World& world, const SimConfig& config, std::uint64_t seed)
+SimRobot::SimRobot(std::size_t idx, const Pose2D& s, const World& world, const SimConfig& config,
+                   std::uint64_t seed)
     : index(idx),
       start(s),
       truth(s),

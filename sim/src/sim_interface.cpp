@@ -4,13 +4,19 @@
 
 namespace tmrrt::sim {
 
-double SimRobotInterface::now() const { return sim_.time(); }
-std::size_t SimRobotInterface::robotCount() const { return sim_.robotCount(); }
+double SimRobotInterface::now() const {
+  return sim_.time();
+}
+std::size_t SimRobotInterface::robotCount() const {
+  return sim_.robotCount();
+}
 std::string SimRobotInterface::robotName(std::size_t i) const {
   (void)sim_.robot(i);
   return "robot_" + std::to_string(i + 1);
 }
-std::optional<assigner::Pose2D> SimRobotInterface::initialPose(std::size_t i) const { return sim_.robot(i).start; }
+std::optional<assigner::Pose2D> SimRobotInterface::initialPose(std::size_t i) const {
+  return sim_.robot(i).start;
+}
 assigner::MapSnapshot SimRobotInterface::map(std::size_t i) const {
   const auto& r = sim_.robot(i);
   return {r.publisher.map(), r.publisher.stamp()};
@@ -33,6 +39,8 @@ void SimRobotInterface::cancelGoal(std::size_t i) {
   if (sim_.robot(i).faults.navigator_down) return;
   sim_.cancelGoal(i);
 }
-bool SimRobotInterface::navigatorAvailable(std::size_t i) const { return !sim_.robot(i).faults.navigator_down; }
+bool SimRobotInterface::navigatorAvailable(std::size_t i) const {
+  return !sim_.robot(i).faults.navigator_down;
+}
 
 }  // namespace tmrrt::sim

@@ -16,7 +16,9 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-int periodSteps(double rate, double step) { return std::max(1, static_cast<int>(std::lround(1. / (rate * step)))); }
+int periodSteps(double rate, double step) {
+  return std::max(1, static_cast<int>(std::lround(1. / (rate * step))));
+}
 
 }  // namespace
 
@@ -28,18 +30,20 @@ Simulation::Simulation(std::shared_ptr<const World> world, SimConfig config, std
   if (!world_) throw std::invalid_argument("simulation: world is null");
   config_.seed = seed;
   config_.validate();
-  if (config_.starts.empty()) throw std::invalid_argument("sim config: parameter 'starts' must list at least one robot");
-  if (config_.starts.size() > 250) throw std::invalid_argument("sim config: parameter 'starts' lists more than 250 robots");
+  if (config_.starts.empty())
+    throw std::invalid_argument("sim config: parameter 'starts' must list at least one robot");
+  if (config_.starts.size() > 250)
+    throw std::invalid_argument("sim config: parameter 'starts' lists more than 250 robots");
   const double r = config_.robot.radius;
   for (std::size_t i = 0; i < config_.starts.size(); ++i) {
     const auto& s = config_.starts[i];
     if (world_->discCollides(s.x, s.y, r))
-      throw std::invalid_argument("sim config: parameter 'starts[" + std::to_string(i) + "]' is in collision with world '" +
-                                  world_->name() + "'");
+      throw std::invalid_argument("sim config: parameter 'starts[" + std::to_string(i) +
+                                  "]' is in collision with world '" + world_->name() + "'");
     for (std::size_t j = 0; j < i; ++j)
       if (std::hypot(s.x - config_.starts[j].x, s.y - config_.starts[j].y) < 2. * r)
-        throw std::invalid_argument("sim config: parameter 'starts[" + std::to_string(i) + "]' overlaps starts[" +
-                                    std::to_string(j) + "]");
+        throw std::invalid_argument("sim config: parameter 'starts[" + std::to_string(i) +
+                                    "]' overlaps starts[" + std::to_string(j) + "]");
   }
   ObservabilityOptions obs_options;
   obs_options.robot_radius = r;
@@ -50,7 +54,8 @@ Simulation::Simulation(std::shared_ptr<const World> world, SimConfig config, std
   obs_options.cache_dir = config_.cache_dir;
   obs_ = computeObservability(*world_, config_.starts, config_.lidar, obs_options);
   for (std::size_t i = 0; i < config_.starts.size(); ++i)
-    robots_.push_back(std::make_unique<SimRobot>(i, config_.starts[i], *world_, config_, splitmix64(seed + i)));
+    robots_.push_back(
+        std::make_unique<SimRobot>(i, config_.starts[i], *world_, config_, splitmix64(seed + i)));
   coverage_ = std::make_unique<CoverageTracker>(*world_, obs_, robots_.size(), config_.lidar);
   interface_ = std::make_unique<SimRobotInterface>(*this);
   lidar_period_ = periodSteps(config_.lidar.rate, config_.step);
@@ -65,13 +70,16 @@ Simulation::Simulation(std::shared_ptr<const World> world, SimConfig config, std
 
 Simulation::~Simulation() = default;
 
-assigner::RobotInterface& Simulation::interface() { return *interface_; }
+assigner::RobotInterface& Simulation::interface() {
+  return *interface_;
+}
 
 bool Simulation::yieldsTo(const SimRobot& r) const {
   const double d2 = config_.navigator.yield_distance + 2. * config_.robot.radius;
   for (std::size_t j = 0; j < r.index; ++j) {
     const auto& o = robots_[j]->truth;
-    if ((r.truth.x - o.x) * (r.truth.x - o.x) + (r.truth.y - o.y) * (r.truth.y - o.y) < d2 * d2) return true;
+    if ((r.truth.x - o.x) * (r.truth.x - o.x) + (r.truth.y - o.y) * (r.truth.y - o.y) < d2 * d2)
+      return true;
   }
   return false;
 }
@@ -107,7 +115,8 @@ std::vector<Eigen::Vector2d> Simulation::visibleRobots(const SimRobot& r) const 
     if (o.get() == &r) continue;
     const double dx = o->truth.x - r.truth.x, dy = o->truth.y - r.truth.y;
     if (std::hypot(dx, dy) < 1e-9 || !seesOffset(r, dx, dy)) continue;
-    // Where this robot believes it is: the offset seen from its true pose, turned into its map frame.
+    // Where this robot believes it is: the offset seen from its true pose, turned into its map
+    // frame.
     out.emplace_back(me.x + c * dx - s * dy, me.y + s * dx + c * dy);
   }
   return out;
@@ -128,8 +137,9 @@ bool Simulation::seesOffset(const SimRobot& r, double dx, double dy) const {
   // In sight when the wall along the line of centres is farther than the other robot's near side.
   const auto& info = world_->info();
   const double res = info.resolution;
-  return !std::isfinite(castRay(*world_, (r.truth.x - info.origin_x) / res, (r.truth.y - info.origin_y) / res,
-                                dx / d, dy / d, std::max(0., d - config_.robot.radius) / res));
+  return !std::isfinite(castRay(*world_, (r.truth.x - info.origin_x) / res,
+                                (r.truth.y - info.origin_y) / res, dx / d, dy / d,
+                                std::max(0., d - config_.robot.radius) / res));
 }
 
 bool Simulation::poseCollides(std::size_t i, double px, double py) const {
@@ -147,9 +157,11 @@ void Simulation::sense(SimRobot& r) {
   discs_.clear();
   for (const auto& o : robots_)
     if (o.get() != &r) discs_.push_back({o->truth.x, o->truth.y, config_.robot.radius});
-  lidar_.scan(*world_, r.truth, discs_, config_.lidar.range_noise_std > 0. ? &r.rng : nullptr, r.scan);
+  lidar_.scan(*world_, r.truth, discs_, config_.lidar.range_noise_std > 0. ? &r.rng : nullptr,
+              r.scan);
   if (config_.mapping.filter_robots)
-    r.navigator.observeRobots(visibleRobots(r), [this, &r](const Eigen::Vector2d& q) { return inSight(r, q); });
+    r.navigator.observeRobots(visibleRobots(r),
+                              [this, &r](const Eigen::Vector2d& q) { return inSight(r, q); });
   r.changes.clear();
   r.mapper.integrate(r.believed(), r.scan, r.changes);
   r.costmap.apply(r.changes);
@@ -187,7 +199,8 @@ void Simulation::step() {
     if (r.faults.abort_goals) r.navigator.abort(now);
     Twist cmd = r.navigator.update(r.believed(), now);
     noteStatus(r, before);
-    if (now < r.yield_until && isBusy(r.navigator.status())) cmd = {-config_.navigator.yield_speed, 0.};
+    if (now < r.yield_until && isBusy(r.navigator.status()))
+      cmd = {-config_.navigator.yield_speed, 0.};
     Twist lim = limitTwist(cmd, r.twist, config_.robot, dt, r.faults.speed_factor);
     if (r.faults.stopped) lim = {};
     Pose2D next = integrateUnicycle(r.truth, lim, dt);
@@ -211,7 +224,8 @@ void Simulation::step() {
     r.twist = lim;
     r.distance += ds;
     r.drift(ds, dyaw);
-    if ((r.trace.back() - Eigen::Vector2d(next.x, next.y)).norm() >= 0.05) r.trace.emplace_back(next.x, next.y);
+    if ((r.trace.back() - Eigen::Vector2d(next.x, next.y)).norm() >= 0.05)
+      r.trace.emplace_back(next.x, next.y);
   }
   ++steps_;
   for (auto& r : robots_)
@@ -226,7 +240,8 @@ void Simulation::step() {
   if (steps_ % static_cast<std::uint64_t>(publish_period_) == 0)
     for (auto& r : robots_)
       if (!r->faults.map_muted) r->publisher.publish(r->mapper.states(), time());
-  if (steps_ % static_cast<std::uint64_t>(metrics_period_) == 0) curve_.emplace_back(time(), coverage_->coverage());
+  if (steps_ % static_cast<std::uint64_t>(metrics_period_) == 0)
+    curve_.emplace_back(time(), coverage_->coverage());
   if (video_ && time() >= next_frame_ - 1e-9) {
     video_->addFrame(*this);
     next_frame_ += video_period_;
@@ -321,7 +336,8 @@ bool Simulation::kidnap(std::size_t i) {
   }
   if (candidates.empty()) return false;
   std::mt19937_64 gen(splitmix64(config_.seed ^ (0x6b69646e6170ull + 0x10000ull * r.kidnaps + i)));
-  const int c = candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(gen)];
+  const int c =
+      candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(gen)];
   const auto p = w.truth().cellToWorld(c % W, c / W);
   const Pose2D believed = r.believed();
   r.truth = {p.x(), p.y(), r.truth.yaw};

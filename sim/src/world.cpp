@@ -7,14 +7,15 @@
 #include <limits>
 #include <stdexcept>
 
-#include <opencv2/imgproc.hpp>
 #include <yaml-cpp/yaml.h>
+#include <opencv2/imgproc.hpp>
 
 #include "tmrrt/map2d/map_io.h"
 
 namespace tmrrt::sim {
 
-World::World(map2d::Map2D truth, std::string name) : name_(std::move(name)), truth_(std::move(truth)) {
+World::World(map2d::Map2D truth, std::string name)
+    : name_(std::move(name)), truth_(std::move(truth)) {
   if (truth_.empty()) throw std::invalid_argument("world '" + name_ + "': the map is empty");
   const int w = width(), h = height();
   blocked_.resize(static_cast<std::size_t>(w) * h);
@@ -39,8 +40,8 @@ bool World::discCollides(double x, double y, double radius) const {
   const double res = resolution();
   const auto c = truth_.worldToCellUnchecked(x, y);
   const double d = clearance(c.x, c.y);
-  if (d - res * std::sqrt(2.) >= radius) return false;      // certainly free
-  if (d + res * std::sqrt(0.5) < radius) return true;       // certainly hits
+  if (d - res * std::sqrt(2.) >= radius) return false;  // certainly free
+  if (d + res * std::sqrt(0.5) < radius) return true;   // certainly hits
   const double ox = info().origin_x, oy = info().origin_y;
   const int r = static_cast<int>(std::ceil(radius / res)) + 1;
   const double r2 = radius * radius;
@@ -56,7 +57,8 @@ bool World::discCollides(double x, double y, double radius) const {
   return false;
 }
 
-std::optional<Eigen::Vector2d> World::nearestObstacle(double x, double y, double max_distance) const {
+std::optional<Eigen::Vector2d> World::nearestObstacle(double x, double y,
+                                                      double max_distance) const {
   const double res = resolution();
   const auto c = truth_.worldToCellUnchecked(x, y);
   if (clearance(c.x, c.y) - res * std::sqrt(2.) >= max_distance) return std::nullopt;
@@ -91,7 +93,8 @@ std::map<std::string, std::vector<Pose2D>> loadStartSets(const std::string& path
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument("start file " + path + ": cannot read: " + e.what());
   }
-  if (!root.IsMap()) throw std::invalid_argument("start file " + path + ": must map set names to pose lists");
+  if (!root.IsMap())
+    throw std::invalid_argument("start file " + path + ": must map set names to pose lists");
   std::map<std::string, std::vector<Pose2D>> sets;
   for (const auto& kv : root) {
     const auto set = kv.first.as<std::string>();
@@ -121,7 +124,8 @@ std::vector<int> largestFreeComponent(const World& world, double radius) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const auto c = world.truth().cellToWorld(x, y);
-      ok[static_cast<std::size_t>(y) * w + x] = !world.blocked(x, y) && !world.discCollides(c.x(), c.y(), radius);
+      ok[static_cast<std::size_t>(y) * w + x] =
+          !world.blocked(x, y) && !world.discCollides(c.x(), c.y(), radius);
     }
   std::vector<int> label(ok.size(), -1), best;
   int next = 0;
@@ -151,9 +155,11 @@ std::vector<int> largestFreeComponent(const World& world, double radius) {
 
 }  // namespace
 
-std::vector<Pose2D> defaultStarts(const World& world, const std::string& map_yaml, std::size_t count,
-                                  const std::string& set, double radius, double spacing) {
-  if (set != "close" && set != "far") throw std::invalid_argument("start set '" + set + "' is unknown (close, far)");
+std::vector<Pose2D> defaultStarts(const World& world, const std::string& map_yaml,
+                                  std::size_t count, const std::string& set, double radius,
+                                  double spacing) {
+  if (set != "close" && set != "far")
+    throw std::invalid_argument("start set '" + set + "' is unknown (close, far)");
   std::filesystem::path starts_file(map_yaml);
   starts_file.replace_extension(".starts.yaml");
   if (!map_yaml.empty() && std::filesystem::exists(starts_file)) {
@@ -169,7 +175,8 @@ std::vector<Pose2D> defaultStarts(const World& world, const std::string& map_yam
   constexpr double kStartMargin = 0.15;  // [m]
   auto comp = largestFreeComponent(world, radius + kStartMargin);
   if (comp.empty()) comp = largestFreeComponent(world, radius);
-  if (comp.empty()) throw std::invalid_argument("world '" + world.name() + "': no collision-free cell for a start");
+  if (comp.empty())
+    throw std::invalid_argument("world '" + world.name() + "': no collision-free cell for a start");
   const int w = world.width();
   auto pos = [&](int idx) { return world.truth().cellToWorld(idx % w, idx / w); };
   std::vector<int> chosen;
@@ -201,8 +208,8 @@ std::vector<Pose2D> defaultStarts(const World& world, const std::string& map_yam
     }
   }
   if (chosen.size() < count)
-    throw std::invalid_argument("world '" + world.name() + "': room for only " + std::to_string(chosen.size()) +
-                                " robots in set '" + set + "'");
+    throw std::invalid_argument("world '" + world.name() + "': room for only " +
+                                std::to_string(chosen.size()) + " robots in set '" + set + "'");
   std::vector<Pose2D> out;
   for (int c : chosen) out.push_back({pos(c).x(), pos(c).y(), 0.});
   return out;

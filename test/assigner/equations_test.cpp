@@ -63,9 +63,9 @@ TEST(Interruption, NearAndFarOnly) {
 
 TEST(Interruption, PublicCodeRuleKeepsNearGoalsAfterTheNonInterruptTime) {
   TmrrtParams p;  // h_rad 3, rp_dist 18 (far bound 27 m), non_interrupt_time 1.2 s
-  EXPECT_TRUE(interruptibleAsCode(1.0, 0.5, p));    // near, just assigned
-  EXPECT_FALSE(interruptibleAsCode(1.0, 1.3, p));   // near, after 1.2 s: keeps its goal
-  EXPECT_FALSE(interruptibleAsCode(3.0, 0.5, p));   // h_rad <= d <= 27: keeps its goal
+  EXPECT_TRUE(interruptibleAsCode(1.0, 0.5, p));   // near, just assigned
+  EXPECT_FALSE(interruptibleAsCode(1.0, 1.3, p));  // near, after 1.2 s: keeps its goal
+  EXPECT_FALSE(interruptibleAsCode(3.0, 0.5, p));  // h_rad <= d <= 27: keeps its goal
   EXPECT_FALSE(interruptibleAsCode(27.0, 5.0, p));
   EXPECT_TRUE(interruptibleAsCode(27.01, 5.0, p));  // very far
 }

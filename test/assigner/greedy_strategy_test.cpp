@@ -151,7 +151,8 @@ std::shared_ptr<map2d::Map2D> openHallScan() {
   auto m = test::makeMap(200, 200, 0.1, Cell::Unknown);
   for (int y = 0; y < 200; ++y)
     for (int x = 0; x < 200; ++x)
-      if ((m->cellToWorld(x, y) - Eigen::Vector2d(10., 10.)).norm() <= 3.5) m->set(x, y, Cell::Free);
+      if ((m->cellToWorld(x, y) - Eigen::Vector2d(10., 10.)).norm() <= 3.5)
+        m->set(x, y, Cell::Free);
   return m;
 }
 

@@ -38,7 +38,7 @@ TEST(Faults, DroppedRobotIsNoticedAndTheOthersFinish) {
   const EpisodeResult& r = run("drop:2@40");
   const double lost = eventTime(r, "robot_2 lost");
   ASSERT_GE(lost, 40.) << "robot_2's drop was not noticed";
-  EXPECT_LE(lost, 40. + 5.5);  // pipeline.robot_timeout 5 s (navigator down: at once)
+  EXPECT_LE(lost, 40. + 5.5);           // pipeline.robot_timeout 5 s (navigator down: at once)
   EXPECT_LT(eventTime(r, "back"), 0.);  // a dropped robot never returns
   expectFinished(r);
   // Robot 2 stopped at 40 s: the others covered the rest.
@@ -115,12 +115,16 @@ void expectPipelineKeyRefuses(const std::string& key, std::initializer_list<cons
 
 TEST(Faults, InvalidRetriesAreValidatedWithTheirKey) {
   expectPipelineKeyRefuses("invalid_retries", {"-1", "31", "1.5"});
-  EXPECT_EQ(assigner::pipelineConfigFromYamlString("pipeline:\n  invalid_retries: 4\n").pipeline.invalid_retries, 4);
+  EXPECT_EQ(assigner::pipelineConfigFromYamlString("pipeline:\n  invalid_retries: 4\n")
+                .pipeline.invalid_retries,
+            4);
 }
 
 TEST(Faults, InvalidTtlIsValidatedWithItsKey) {
   expectPipelineKeyRefuses("invalid_ttl", {"-1", ".nan", ".inf"});
-  EXPECT_EQ(assigner::pipelineConfigFromYamlString("pipeline:\n  invalid_ttl: 60\n").pipeline.invalid_ttl, 60.);
+  EXPECT_EQ(
+      assigner::pipelineConfigFromYamlString("pipeline:\n  invalid_ttl: 60\n").pipeline.invalid_ttl,
+      60.);
 }
 
 TEST(Faults, SlowRobotStillFinishes) {

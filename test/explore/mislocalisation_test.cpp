@@ -320,9 +320,9 @@ TEST(SoloExploration, ParametersAreValidatedWithTheirKey) {
   expectRefused("solo_goal_timeout", {"0", "-1", ".nan", ".inf"});
   expectRefused("solo_blacklist_radius", {"-0.1", "6", ".nan"});
   expectRefused("solo_min_goal_distance", {"-0.1", "5.5", ".inf"});
-  const PipelineParams p =
-      pipelineConfigFromYamlString("pipeline:\n  solo_exploration: false\n  solo_goal_timeout: 12\n")
-          .pipeline;
+  const PipelineParams p = pipelineConfigFromYamlString(
+                               "pipeline:\n  solo_exploration: false\n  solo_goal_timeout: 12\n")
+                               .pipeline;
   EXPECT_FALSE(p.solo.enabled);
   EXPECT_DOUBLE_EQ(p.solo.goal_timeout, 12.);
   EXPECT_TRUE(PipelineParams{}.solo.enabled);

@@ -65,11 +65,13 @@ TEST(Termination, TreeBranchesThePapersMemoryClosesAreExploredByDefault) {
   spec.sim.starts.assign(tree.close.begin(), tree.close.begin() + 3);
   spec.sim.time_cap = 1800.;
   const EpisodeResult full = runEpisode(spec, /*stop_at_99=*/true);
-  EXPECT_TRUE(full.completed) << "coverage " << full.metrics.coverage << ", done at " << full.done_s;
+  EXPECT_TRUE(full.completed) << "coverage " << full.metrics.coverage << ", done at "
+                              << full.done_s;
   EXPECT_FALSE(full.endedEarly());
   spec.config.exploration.tmrrt.memory = assigner::TmrrtMemory::Paper;
   const EpisodeResult paper = runEpisode(spec);
-  EXPECT_TRUE(paper.endedEarly()) << "the paper's memory explored it all: " << paper.metrics.coverage;
+  EXPECT_TRUE(paper.endedEarly()) << "the paper's memory explored it all: "
+                                  << paper.metrics.coverage;
   EXPECT_LT(paper.metrics.coverage, 0.9);
 }
 

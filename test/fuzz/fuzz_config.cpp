@@ -9,7 +9,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const tmrrt::assigner::PipelineConfig c = tmrrt::assigner::pipelineConfigFromYamlString(text, "fuzz.yaml");
+    const tmrrt::assigner::PipelineConfig c =
+        tmrrt::assigner::pipelineConfigFromYamlString(text, "fuzz.yaml");
     // An accepted configuration must be valid and print back to YAML that loads again.
     c.exploration.validate();
     c.pipeline.validate();

@@ -9,7 +9,9 @@
 namespace tmrrt::map2d {
 namespace {
 
-GridInfo smallInfo() { return GridInfo{10, 8, 0.05, -0.25, 1.0}; }
+GridInfo smallInfo() {
+  return GridInfo{10, 8, 0.05, -0.25, 1.0};
+}
 
 TEST(Map2D, NewMapIsUnknownAndTreeAgrees) {
   Map2D map(smallInfo());
@@ -125,7 +127,7 @@ TEST(Map2D, TileStampsTellWhichTilesChangedSinceACopy) {
   ASSERT_EQ(a.tilesX(), 3);
   ASSERT_EQ(a.tilesY(), 2);
   EXPECT_NE(Map2D(info).tileStamps()[0], a.tileStamps()[0]);  // two fresh maps never match
-  const Map2D seen = a;                                        // what a reader kept
+  const Map2D seen = a;                                       // what a reader kept
   EXPECT_EQ(seen.tileStamps(), a.tileStamps());
   a.set(130, 65, Cell::Occupied);  // tile (2, 1)
   a.set(130, 65, Cell::Occupied);  // no change, no stamp

@@ -20,13 +20,13 @@ const cv::Scalar kFree(kStateFree), kWall(kStateOccupied);
 // one-cell-wide free leak through the outer wall into unknown space; an isolated 3 x 3 free speck.
 TEST(Cleanup, RemovesLeakAndSpeckKeepsCorridorAndDoor) {
   cv::Mat s(300, 400, CV_8U, cv::Scalar(kStateUnknown));
-  cv::rectangle(s, {10, 10}, {150, 200}, kFree, cv::FILLED);    // room A
+  cv::rectangle(s, {10, 10}, {150, 200}, kFree, cv::FILLED);  // room A
   cv::rectangle(s, {10, 10}, {150, 200}, kWall, 1);
-  cv::rectangle(s, {152, 10}, {300, 200}, kFree, cv::FILLED);   // room B
+  cv::rectangle(s, {152, 10}, {300, 200}, kFree, cv::FILLED);  // room B
   cv::rectangle(s, {152, 10}, {300, 200}, kWall, 1);
   cv::rectangle(s, {150, 150}, {152, 165}, kFree, cv::FILLED);  // door: rows 150..165 = 16 cells
   cv::rectangle(s, {10, 200}, {150, 200}, kWall, 1);
-  cv::rectangle(s, {60, 201}, {79, 260}, kFree, cv::FILLED);    // corridor: cols 60..79 = 20 cells
+  cv::rectangle(s, {60, 201}, {79, 260}, kFree, cv::FILLED);  // corridor: cols 60..79 = 20 cells
   cv::line(s, {59, 200}, {59, 260}, kWall);
   cv::line(s, {80, 200}, {80, 260}, kWall);
   cv::rectangle(s, {60, 200}, {79, 200}, kFree, cv::FILLED);    // corridor opening in the wall
@@ -42,9 +42,11 @@ TEST(Cleanup, RemovesLeakAndSpeckKeepsCorridorAndDoor) {
   for (int y = 250; y <= 252; ++y)
     for (int x = 350; x <= 352; ++x) EXPECT_EQ(after.at(x, y), Cell::Unknown) << "speck";
   for (int y = 150; y <= 165; ++y)
-    for (int x = 140; x <= 162; ++x) EXPECT_EQ(after.at(x, y), Cell::Free) << "door " << x << "," << y;
+    for (int x = 140; x <= 162; ++x)
+      EXPECT_EQ(after.at(x, y), Cell::Free) << "door " << x << "," << y;
   for (int y = 205; y <= 255; ++y)
-    for (int x = 60; x <= 79; ++x) EXPECT_EQ(after.at(x, y), Cell::Free) << "corridor " << x << "," << y;
+    for (int x = 60; x <= 79; ++x)
+      EXPECT_EQ(after.at(x, y), Cell::Free) << "corridor " << x << "," << y;
   // Walls and unknown cells never change; only free cells may become unknown.
   std::size_t removed = 0;
   for (int y = 0; y < 300; ++y)

@@ -37,9 +37,9 @@ struct Case {
 // merged resolution on the merged lattice, 1 merged cell when rotated or resampled), and every
 // merged wall comes from a robot wall within the same tolerance.
 TEST(MapMerger, KnownPoseWallsLandWhereTheyBelong) {
-  const std::vector<Case> cases = {{0, 0.05, 0.0, 0.0, 0},  {90, 0.05, -1.0, 2.0, 0},
-                                   {37, 0.05, 0.3, -0.7, 1}, {0, 0.1, -2.0, 1.0, 1},
-                                   {37, 0.1, 0.35, 0.15, 1}, {90, 0.025, 1.0, -1.0, 1},
+  const std::vector<Case> cases = {{0, 0.05, 0.0, 0.0, 0},     {90, 0.05, -1.0, 2.0, 0},
+                                   {37, 0.05, 0.3, -0.7, 1},   {0, 0.1, -2.0, 1.0, 1},
+                                   {37, 0.1, 0.35, 0.15, 1},   {90, 0.025, 1.0, -1.0, 1},
                                    {-123, 0.03, 0.01, 0.02, 1}};
   for (const Case& c : cases) {
     SCOPED_TRACE("yaw " + std::to_string(c.yaw_deg) + " res " + std::to_string(c.robot_res));
@@ -104,7 +104,7 @@ TEST(MapMerger, LogOddsFusion) {
   la->at<float>(2, 2) = 0.4f;   // alone: unknown
   la->at<float>(3, 3) = -1.0f;  // free evidence in both: free
   lb->at<float>(3, 3) = -1.0f;
-  la->at<float>(4, 4) = 3.0f;   // strong occupied beats weak free
+  la->at<float>(4, 4) = 3.0f;  // strong occupied beats weak free
   lb->at<float>(4, 4) = -1.0f;
   MergeParams p;
   p.world_bounds = info;
@@ -237,8 +237,9 @@ TEST(MapMerger, MergedOriginIsStableAsMapsGrow) {
   const map2d::CellIndex c1 = *merger.map().worldToCell(wall.x(), wall.y());
   EXPECT_EQ(merger.map().get(c1), Cell::Occupied);
   EXPECT_EQ(merger.map().cellToWorld(c1), merger.map().cellToWorld(c1));
-  EXPECT_NEAR((merger.map().cellToWorld(c1) - Eigen::Vector2d(o0.x() + (c0.x + 0.5) * 0.05,
-                                                             o0.y() + (c0.y + 0.5) * 0.05)).norm(),
+  EXPECT_NEAR((merger.map().cellToWorld(c1) -
+               Eigen::Vector2d(o0.x() + (c0.x + 0.5) * 0.05, o0.y() + (c0.y + 0.5) * 0.05))
+                  .norm(),
               0., 1e-9);
   // A fixed world box never moves.
   MergeParams f;
@@ -358,8 +359,8 @@ TEST(MapMerger, BadInputsGetClearErrors) {
 }
 
 TEST(MapMerger, MergedMapWritesBinaryTree) {
-  auto a = std::make_shared<Map2D>(testing::fromState(testing::roomsState(40, 40),
-                                                      GridInfo{40, 40, 0.05, 0., 0.}));
+  auto a = std::make_shared<Map2D>(
+      testing::fromState(testing::roomsState(40, 40), GridInfo{40, 40, 0.05, 0., 0.}));
   MapMerger merger;
   merger.setRobot(0, a, Pose2D{1., 1., 0.5});
   merger.merge(0.);

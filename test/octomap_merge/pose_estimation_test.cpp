@@ -53,24 +53,25 @@ TEST(PoseEstimation, RecoversKnownTransformOnOverlappingMaps) {
   const Map2D a = window(5., 5., 30., 30., gt_from_a);
   const Map2D b = window(15., 12., 40., 37., gt_from_b);  // ~40 % of each window shared
   for (const bool search : {true, false})
-  for (FeatureType f : {FeatureType::Orb, FeatureType::Akaze}) {
-    SCOPED_TRACE(std::string("map_search ") + (search ? "on" : "off"));
-    EstimationParams p = fastParams();
-    p.feature = f;
-    p.map_search = search;
-    const TransformEstimate e = estimateTransform(a, b, p);
-    const Pose2D truth = gt_from_a.inverse() * gt_from_b;
-    ASSERT_TRUE(e.accepted) << e.reason;
-    const Eigen::Vector2d c = b.cellToWorld(b.width() / 2, b.height() / 2);
-    EXPECT_LT((e.reference_from_moving.apply(c) - truth.apply(c)).norm(), 0.2);
-    EXPECT_LT(std::abs(Pose2D::wrapAngle(e.reference_from_moving.yaw - truth.yaw)), 2. * M_PI / 180.);
-    if (!search) {
-      EXPECT_GT(e.quality.inliers, p.min_inliers);
-    } else {
-      EXPECT_GE(e.quality.confidence, p.min_margin);
+    for (FeatureType f : {FeatureType::Orb, FeatureType::Akaze}) {
+      SCOPED_TRACE(std::string("map_search ") + (search ? "on" : "off"));
+      EstimationParams p = fastParams();
+      p.feature = f;
+      p.map_search = search;
+      const TransformEstimate e = estimateTransform(a, b, p);
+      const Pose2D truth = gt_from_a.inverse() * gt_from_b;
+      ASSERT_TRUE(e.accepted) << e.reason;
+      const Eigen::Vector2d c = b.cellToWorld(b.width() / 2, b.height() / 2);
+      EXPECT_LT((e.reference_from_moving.apply(c) - truth.apply(c)).norm(), 0.2);
+      EXPECT_LT(std::abs(Pose2D::wrapAngle(e.reference_from_moving.yaw - truth.yaw)),
+                2. * M_PI / 180.);
+      if (!search) {
+        EXPECT_GT(e.quality.inliers, p.min_inliers);
+      } else {
+        EXPECT_GE(e.quality.confidence, p.min_margin);
+      }
+      EXPECT_GE(e.quality.agreement, p.min_agreement);
     }
-    EXPECT_GE(e.quality.agreement, p.min_agreement);
-  }
 }
 
 TEST(PoseEstimation, RefusesMapsWithoutOverlap) {
@@ -112,11 +113,11 @@ bench::GroundTruth symmetricRoom(Asymmetry asym) {
   const cv::Scalar free(kStateFree), wall(kStateOccupied);
   cv::rectangle(s, {10, 10}, {w - 11, h - 11}, free, cv::FILLED);
   cv::rectangle(s, {10, 10}, {w - 11, h - 11}, wall, 1);
-  cv::line(s, {60, 10}, {80, 10}, free, 1);                   // door, bottom left
-  cv::line(s, {w - 61, h - 11}, {w - 81, h - 11}, free, 1);   // its mirror, top right
-  cv::rectangle(s, {50, 40}, {70, 55}, wall, cv::FILLED);     // pillar
+  cv::line(s, {60, 10}, {80, 10}, free, 1);                                // door, bottom left
+  cv::line(s, {w - 61, h - 11}, {w - 81, h - 11}, free, 1);                // its mirror, top right
+  cv::rectangle(s, {50, 40}, {70, 55}, wall, cv::FILLED);                  // pillar
   cv::rectangle(s, {w - 51, h - 41}, {w - 71, h - 56}, wall, cv::FILLED);  // its mirror
-  cv::rectangle(s, {110, 60}, {130, 80}, wall, cv::FILLED);   // centre block
+  cv::rectangle(s, {110, 60}, {130, 80}, wall, cv::FILLED);                // centre block
   if (asym == Asymmetry::Box) cv::rectangle(s, {170, 25}, {180, 45}, wall, cv::FILLED);
   if (asym == Asymmetry::Bar) cv::line(s, {170, 25}, {170, 36}, wall, 1);
   return bench::makeGroundTruth("room", testing::fromState(s, map2d::GridInfo{w, h, 0.05, 0., 0.}));
@@ -146,7 +147,8 @@ TEST(PoseEstimation, RefusesASymmetricRoomAcceptsOnceTheSymmetryIsBroken) {
     ASSERT_TRUE(e.accepted) << e.reason;
     const Eigen::Vector2d c = b.cellToWorld(b.width() / 2, b.height() / 2);
     EXPECT_LT((e.reference_from_moving.apply(c) - truth.apply(c)).norm(), 0.05);
-    EXPECT_LT(std::abs(Pose2D::wrapAngle(e.reference_from_moving.yaw - truth.yaw)), 0.5 * M_PI / 180.);
+    EXPECT_LT(std::abs(Pose2D::wrapAngle(e.reference_from_moving.yaw - truth.yaw)),
+              0.5 * M_PI / 180.);
   }
 }
 
@@ -207,13 +209,16 @@ TEST(PoseEstimation, SimulatedRobotMapsAreRightOrRefused) {
   std::uniform_real_distribution<double> uyaw(-M_PI, M_PI), ut(-20., 20.);
   int pairs = 0, accepted = 0;
   for (int attempt = 0; attempt < 200 && pairs < 6; ++attempt) {
-    const auto wa = bench::randomWalk(gt, bench::randomFreePoint(gt, 0.35, rng), 40, 0.5, 0.35, rng);
-    const auto wb = bench::randomWalk(gt, wa[std::uniform_int_distribution<std::size_t>(0, wa.size() - 1)(rng)],
-                                      40, 0.5, 0.35, rng);
+    const auto wa =
+        bench::randomWalk(gt, bench::randomFreePoint(gt, 0.35, rng), 40, 0.5, 0.35, rng);
+    const auto wb =
+        bench::randomWalk(gt, wa[std::uniform_int_distribution<std::size_t>(0, wa.size() - 1)(rng)],
+                          40, 0.5, 0.35, rng);
     const cv::Mat va = bench::visibleMask(gt, bench::densify(wa, 0.1), 4.0, 360);
     const cv::Mat vb = bench::visibleMask(gt, bench::densify(wb, 0.1), 4.0, 360);
-    const double overlap = cv::countNonZero(va & vb) /
-                           static_cast<double>(std::min(cv::countNonZero(va), cv::countNonZero(vb)));
+    const double overlap =
+        cv::countNonZero(va & vb) /
+        static_cast<double>(std::min(cv::countNonZero(va), cv::countNonZero(vb)));
     if (overlap < 0.3) continue;
     ++pairs;
     const Pose2D gt_from_a{ut(rng), ut(rng), uyaw(rng)}, gt_from_b{ut(rng), ut(rng), uyaw(rng)};
@@ -225,7 +230,8 @@ TEST(PoseEstimation, SimulatedRobotMapsAreRightOrRefused) {
     const Pose2D truth = gt_from_a.inverse() * gt_from_b;
     const Eigen::Vector2d c = b.cellToWorld(b.width() / 2, b.height() / 2);
     EXPECT_LT((e.reference_from_moving.apply(c) - truth.apply(c)).norm(), 0.2) << "pair " << pairs;
-    EXPECT_LT(std::abs(Pose2D::wrapAngle(e.reference_from_moving.yaw - truth.yaw)), 2. * M_PI / 180.)
+    EXPECT_LT(std::abs(Pose2D::wrapAngle(e.reference_from_moving.yaw - truth.yaw)),
+              2. * M_PI / 180.)
         << "pair " << pairs;
   }
   EXPECT_EQ(pairs, 6);
@@ -242,7 +248,9 @@ void growMap(Map2D& m, std::size_t n) {
       }
 }
 
-std::size_t knownCells(const Map2D& m) { return m.raster().size() - m.count(map2d::Cell::Unknown); }
+std::size_t knownCells(const Map2D& m) {
+  return m.raster().size() - m.count(map2d::Cell::Unknown);
+}
 
 // A robot that cannot be placed yet is matched again only once its map (or the maps it is matched
 // against) has grown by regrow_fraction since its last attempt, not on every change: an attempt

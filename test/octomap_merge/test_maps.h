@@ -27,7 +27,8 @@ inline cv::Mat roomsState(int w, int h) {
   cv::line(s, {w / 3, 2}, {w / 3, h / 2}, cv::Scalar(kStateOccupied));
   cv::line(s, {w / 3, h / 2}, {w / 2, h / 2}, cv::Scalar(kStateOccupied));
   cv::line(s, {2 * w / 3, h - 3}, {2 * w / 3, h / 3}, cv::Scalar(kStateOccupied));
-  cv::rectangle(s, {w / 5, 3 * h / 4}, {w / 5 + 4, 3 * h / 4 + 6}, cv::Scalar(kStateOccupied), cv::FILLED);
+  cv::rectangle(s, {w / 5, 3 * h / 4}, {w / 5 + 4, 3 * h / 4 + 6}, cv::Scalar(kStateOccupied),
+                cv::FILLED);
   return s;
 }
 

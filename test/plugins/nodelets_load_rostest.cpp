@@ -11,9 +11,9 @@
 #include <gtest/gtest.h>
 #include <nodelet/NodeletList.h>
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
+#include <pluginlib/class_loader.hpp>
 
 #include "tmrrt/plugins/strategy_loader.h"
 
@@ -37,10 +37,11 @@ TEST(Nodelets, AllLoadIntoOneManagerWithoutFatalErrors) {
   ros::NodeHandle nh;
   std::mutex m;
   std::vector<std::string> fatal;
-  auto sub = nh.subscribe<rosgraph_msgs::Log>("/rosout", 100, [&](const rosgraph_msgs::Log::ConstPtr& l) {
-    std::lock_guard<std::mutex> lock(m);
-    if (l->level >= rosgraph_msgs::Log::FATAL) fatal.push_back(l->name + ": " + l->msg);
-  });
+  auto sub =
+      nh.subscribe<rosgraph_msgs::Log>("/rosout", 100, [&](const rosgraph_msgs::Log::ConstPtr& l) {
+        std::lock_guard<std::mutex> lock(m);
+        if (l->level >= rosgraph_msgs::Log::FATAL) fatal.push_back(l->name + ": " + l->msg);
+      });
   ASSERT_TRUE(ros::service::waitForService("/manager/list", ros::Duration(20.)));
   const std::vector<std::string> expected{"/assigner", "/map_merge", "/global_detector",
                                           "/local_detector_1", "/frontier_filter"};

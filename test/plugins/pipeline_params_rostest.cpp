@@ -1,10 +1,10 @@
 // The pipeline's parameters as a standalone node sees them (pipeline_params.test): an
 // out-of-range value is refused with its ROS name and a non-zero exit; an unknown parameter is
 // warned about by name and the node keeps running; the same through readPipelineConfig directly.
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>

@@ -21,7 +21,8 @@ std::string errorOf(const std::string& yaml) {
 }  // namespace
 
 TEST(SimConfig, DefaultsAreValidAndParsed) {
-  const SimConfig c = parseConfig(YAML::Load("starts: [[1, 2, 0.5]]\nlidar: {range_max: 3.0}\nseed: 7\n"));
+  const SimConfig c =
+      parseConfig(YAML::Load("starts: [[1, 2, 0.5]]\nlidar: {range_max: 3.0}\nseed: 7\n"));
   ASSERT_EQ(c.starts.size(), 1u);
   EXPECT_DOUBLE_EQ(c.starts[0].y, 2.);
   EXPECT_DOUBLE_EQ(c.lidar.range_max, 3.);
@@ -33,14 +34,19 @@ TEST(SimConfig, DefaultsAreValidAndParsed) {
 TEST(SimConfig, BadValuesNameTheParameter) {
   EXPECT_NE(errorOf("lidar: {range_max: -1}").find("lidar.range_max"), std::string::npos);
   EXPECT_NE(errorOf("robot: {radius: abc}").find("robot.radius"), std::string::npos);
-  EXPECT_NE(errorOf("navigator: {plan_downsample: 0}").find("navigator.plan_downsample"), std::string::npos);
+  EXPECT_NE(errorOf("navigator: {plan_downsample: 0}").find("navigator.plan_downsample"),
+            std::string::npos);
   EXPECT_NE(errorOf("step: 0").find("'step'"), std::string::npos);
   EXPECT_NE(errorOf("starts: [[1, 2]]").find("starts[0]"), std::string::npos);
-  EXPECT_NE(errorOf("mapping: {free_threshold: 0.5}").find("mapping.free_threshold"), std::string::npos);
-  EXPECT_NE(errorOf("navigator: {recovery_behaviors: 3}").find("navigator.recovery_behaviors"), std::string::npos);
-  EXPECT_NE(errorOf("navigator: {recovery_behaviors: -1}").find("navigator.recovery_behaviors"), std::string::npos);
+  EXPECT_NE(errorOf("mapping: {free_threshold: 0.5}").find("mapping.free_threshold"),
+            std::string::npos);
+  EXPECT_NE(errorOf("navigator: {recovery_behaviors: 3}").find("navigator.recovery_behaviors"),
+            std::string::npos);
+  EXPECT_NE(errorOf("navigator: {recovery_behaviors: -1}").find("navigator.recovery_behaviors"),
+            std::string::npos);
   EXPECT_NE(errorOf("observable_opening: -0.1").find("observable_opening"), std::string::npos);
-  EXPECT_NE(errorOf("observable_robust_views: 2").find("observable_robust_views"), std::string::npos);
+  EXPECT_NE(errorOf("observable_robust_views: 2").find("observable_robust_views"),
+            std::string::npos);
 }
 
 TEST(SimConfig, UnknownKeysAreRefused) {

@@ -12,7 +12,9 @@ using tmrrt::assigner::GoalStatus;
 
 namespace {
 // 6 x 3 m room (free x in [0.5, 6.5), y in [0.5, 3.5)).
-std::shared_ptr<const World> room() { return test::Builder(140, 80).room(10, 10, 130, 70).world(); }
+std::shared_ptr<const World> room() {
+  return test::Builder(140, 80).room(10, 10, 130, 70).world();
+}
 SimConfig config() {
   SimConfig c;
   c.starts = {{1.5, 1.5, 0.}};
@@ -32,7 +34,9 @@ TEST(Faults, PoseMutedKeepsTheOldPoseAndStamp) {
   const auto muted = *io.pose(0);
   EXPECT_DOUBLE_EQ(muted.stamp, before.stamp);
   EXPECT_EQ(std::memcmp(&muted.pose, &before.pose, sizeof(Pose2D)), 0);
-  EXPECT_GT(std::hypot(sim.robot(0).believed().x - before.pose.x, sim.robot(0).believed().y - before.pose.y), 0.2)
+  EXPECT_GT(std::hypot(sim.robot(0).believed().x - before.pose.x,
+                       sim.robot(0).believed().y - before.pose.y),
+            0.2)
       << "the robot keeps moving";
   sim.faults(0).pose_muted = false;
   sim.step();
@@ -99,7 +103,8 @@ TEST(Faults, KidnapMovesTheTruthButNotTheBelievedPose) {
   // Odometry goes on from the old belief: believed and true motion agree after the jump.
   sim->runFor(2.);
   const Pose2D t2 = sim->robot(0).truth, b2 = sim->robot(0).believed();
-  EXPECT_NEAR(std::hypot(b2.x - believed.x, b2.y - believed.y), std::hypot(t2.x - moved.x, t2.y - moved.y), 1e-9);
+  EXPECT_NEAR(std::hypot(b2.x - believed.x, b2.y - believed.y),
+              std::hypot(t2.x - moved.x, t2.y - moved.y), 1e-9);
   // Deterministic for a seed.
   auto again = run(3);
   ASSERT_TRUE(again->kidnap(0));

@@ -33,7 +33,8 @@ struct Grid {
     nav.caution_radius = 0.25;
     Costmap cm(info, nav, 0.04);
     std::vector<CellChange> changes;
-    for (std::size_t i = 0; i < cells.size(); ++i) changes.push_back({static_cast<int>(i), Cell::Unknown, cells[i]});
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      changes.push_back({static_cast<int>(i), Cell::Unknown, cells[i]});
     cm.apply(changes);
     cm.refresh();
     return cm;
@@ -97,7 +98,8 @@ TEST(GridPlanner, SameAnswersAsThePlainSearchOnRandomMaps) {
       const int x = ux(rng), y = uy(rng);
       for (int yy = y; yy < std::min(g.h, y + 6); ++yy)
         for (int xx = x; xx < std::min(g.w, x + 6); ++xx)
-          if (g.cells[static_cast<std::size_t>(yy) * g.w + xx] == Cell::Free) g.set(xx, yy, Cell::Unknown);
+          if (g.cells[static_cast<std::size_t>(yy) * g.w + xx] == Cell::Free)
+            g.set(xx, yy, Cell::Unknown);
     }
     for (int k = 0; k < 300; ++k) g.set(ux(rng), uy(rng), Cell::Occupied);
     const Costmap cm = g.costmap();
@@ -140,7 +142,8 @@ TEST(GridPlanner, ReusesItsPathFromAPathCellWhileTheCostsItReadAreUnchanged) {
   EXPECT_EQ(planner.expanded(), 0u);
   ASSERT_TRUE(plain.plan(cm, along, goal, ref));
   EXPECT_EQ(rest, ref);
-  EXPECT_EQ(rest, std::vector<int>(path.begin() + static_cast<std::ptrdiff_t>(path.size() / 3), path.end()));
+  EXPECT_EQ(rest, std::vector<int>(path.begin() + static_cast<std::ptrdiff_t>(path.size() / 3),
+                                   path.end()));
   // A cell off the path, or another goal: searched.
   ASSERT_TRUE(planner.plan(cm, 70 * 120 + 10, goal, rest));
   EXPECT_EQ(planner.reused(), 1u);
@@ -205,11 +208,13 @@ TEST(GridPlanner, RobotsFollowingTheirPathsGetThePlainSearchsPaths) {
         } else if (coin < 9) {
           std::uniform_int_distribution<int> uoff(-2, 2);
           const int p = path[path.size() / 2];
-          const int x = std::clamp(p % g.w + uoff(rng), 0, g.w - 1), y = std::clamp(p / g.w + uoff(rng), 0, g.h - 1);
+          const int x = std::clamp(p % g.w + uoff(rng), 0, g.w - 1),
+                    y = std::clamp(p / g.w + uoff(rng), 0, g.h - 1);
           c = y * g.w + x;
         }
         const Cell before = state[static_cast<std::size_t>(c)];
-        const Cell after = before != Cell::Free ? Cell::Free : (coin % 2 ? Cell::Unknown : Cell::Occupied);
+        const Cell after =
+            before != Cell::Free ? Cell::Free : (coin % 2 ? Cell::Unknown : Cell::Occupied);
         state[static_cast<std::size_t>(c)] = after;
         cm.apply({{c, before, after}});
         cm.refresh();

@@ -17,7 +17,7 @@ TEST(Kinematics, VelocityAndAccelerationLimits) {
   EXPECT_DOUBLE_EQ(t.v, 0.26);
   EXPECT_DOUBLE_EQ(t.w, 1.82);
   t = limitTwist({1.0, -5.0}, t, p, 0.05, 0.5);  // speed factor halves the limits:
-  EXPECT_NEAR(t.v, 0.26 - 0.125, 1e-12);          // decelerate at the acceleration limit
+  EXPECT_NEAR(t.v, 0.26 - 0.125, 1e-12);         // decelerate at the acceleration limit
   EXPECT_NEAR(t.w, 1.82 - 0.16, 1e-12);
   t = limitTwist({1.0, -5.0}, t, p, 0.05, 0.5);
   EXPECT_DOUBLE_EQ(t.v, 0.13);

@@ -12,7 +12,9 @@ using tmrrt::map2d::Cell;
 
 namespace {
 // 4 x 4 m: free cells 1..78, walls in rows/columns 0 and 79 (0.05 m cells).
-std::shared_ptr<const World> room4() { return test::Builder(80, 80).room(1, 1, 79, 79).world(); }
+std::shared_ptr<const World> room4() {
+  return test::Builder(80, 80).room(1, 1, 79, 79).world();
+}
 }  // namespace
 
 TEST(Lidar, HandComputedRanges) {
@@ -21,9 +23,9 @@ TEST(Lidar, HandComputedRanges) {
   Scan s;
   lidar.scan(*world, {2.0, 2.0, 0.}, {}, nullptr, s);
   ASSERT_EQ(s.ranges.size(), 360u);
-  EXPECT_NEAR(s.ranges[0], 1.95, 1e-5);    // +x: wall cell 79 begins at x = 3.95 m
-  EXPECT_NEAR(s.ranges[90], 1.95, 1e-5);   // +y
-  EXPECT_NEAR(s.ranges[180], 1.95, 1e-5);  // -x: wall cell 0 ends at x = 0.05 m
+  EXPECT_NEAR(s.ranges[0], 1.95, 1e-5);                   // +x: wall cell 79 begins at x = 3.95 m
+  EXPECT_NEAR(s.ranges[90], 1.95, 1e-5);                  // +y
+  EXPECT_NEAR(s.ranges[180], 1.95, 1e-5);                 // -x: wall cell 0 ends at x = 0.05 m
   EXPECT_NEAR(s.ranges[45], 1.95 * std::sqrt(2.), 1e-5);  // into the corner
   EXPECT_TRUE(s.hit[0] && s.hit[45]);
   // Rotated robot: beam 0 now points along +y.
@@ -77,7 +79,8 @@ TEST(OccupancyMapper, OneScanMapsTheRoom) {
   // Free cells of the room: almost all known after one scan (a few grazing cells may be missed).
   int free = 0;
   for (int y = 1; y < 79; ++y)
-    for (int x = 1; x < 79; ++x) free += at(x * 0.05 + 0.025 - 2.0, y * 0.05 + 0.025 - 2.0) == Cell::Free;
+    for (int x = 1; x < 79; ++x)
+      free += at(x * 0.05 + 0.025 - 2.0, y * 0.05 + 0.025 - 2.0) == Cell::Free;
   EXPECT_GT(free, 78 * 78 * 95 / 100);
   // A hit is never cleared by another beam of the same scan; a repeated scan changes nothing.
   changes.clear();
@@ -87,8 +90,8 @@ TEST(OccupancyMapper, OneScanMapsTheRoom) {
 
 TEST(OccupancyMapper, NearlyRightAngleFrameKeepsWallNeighboursFree) {
   // A start yaw of 1.5708 (pi/2 + 4e-6 rad, as start files print it) leaves the robot's grid
-  // aligned with the world's to 3e-4 cells at 3.5 m: hits must still land in the wall cells, never in
-  // the free cells in front of them.
+  // aligned with the world's to 3e-4 cells at 3.5 m: hits must still land in the wall cells, never
+  // in the free cells in front of them.
   auto world = room4();
   for (const double yaw : {1.5708, 3.1416, -1.5708, 0.}) {
     const Pose2D start{2.0, 2.0, yaw};

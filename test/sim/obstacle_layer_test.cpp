@@ -65,15 +65,18 @@ TEST(Costmap, TemporaryObstaclesRaiseThePlanningCostsUntilPopped) {
   NavigatorParams nav;
   RobotParams robot;
   Costmap cm = thinWallCostmap(nav, robot.radius);
-  const std::vector<float> before(cm.planCosts(), cm.planCosts() + cm.planWidth() * cm.planHeight());
+  const std::vector<float> before(cm.planCosts(),
+                                  cm.planCosts() + cm.planWidth() * cm.planHeight());
   const Eigen::Vector2d c(1.0, 1.0);  // 1 m from the wall
   cm.pushTemporaryObstacles({c}, robot.radius);
   const double lethal = 2. * robot.radius + nav.inflation_margin;
-  for (double d : {0., 0.5 * lethal, lethal - 0.08}) EXPECT_GE(cm.planCost(cm.planCellOf(c.x() - d, c.y())), Costmap::kLethal) << d;
+  for (double d : {0., 0.5 * lethal, lethal - 0.08})
+    EXPECT_GE(cm.planCost(cm.planCellOf(c.x() - d, c.y())), Costmap::kLethal) << d;
   const float caution = cm.planCost(cm.planCellOf(c.x() - lethal - 0.1, c.y()));
   EXPECT_LT(caution, Costmap::kLethal);
   EXPECT_FLOAT_EQ(caution, 1.f + static_cast<float>(nav.caution_cost));
-  EXPECT_FLOAT_EQ(cm.planCost(cm.planCellOf(c.x() - robot.radius - nav.caution_radius - 0.15, c.y())), 1.f);
+  EXPECT_FLOAT_EQ(
+      cm.planCost(cm.planCellOf(c.x() - robot.radius - nav.caution_radius - 0.15, c.y())), 1.f);
   cm.popTemporaryObstacles();
   for (std::size_t i = 0; i < before.size(); ++i) ASSERT_EQ(cm.planCosts()[i], before[i]) << i;
 }
@@ -84,11 +87,11 @@ TEST(Costmap, TemporaryObstaclesRaiseThePlanningCostsUntilPopped) {
 // into every plan out of sight and went again in sight: robot 0 turned back and forth for good.
 TEST(Navigator, TakesTheWayRoundARobotParkedInACorridorOnceOutOfSight) {
   test::Builder b(200, 130);
-  b.room(10, 10, 70, 70)      // room A: x in [0.5, 3.5), y in [0.5, 3.5)
-      .room(130, 10, 190, 70)  // room B: x in [6.5, 9.5)
-      .room(70, 30, 130, 50)   // the short corridor, 1 m wide
-      .room(20, 70, 40, 100)   // up from room A
-      .room(10, 100, 190, 120)  // the way round, y in [5, 6)
+  b.room(10, 10, 70, 70)         // room A: x in [0.5, 3.5), y in [0.5, 3.5)
+      .room(130, 10, 190, 70)    // room B: x in [6.5, 9.5)
+      .room(70, 30, 130, 50)     // the short corridor, 1 m wide
+      .room(20, 70, 40, 100)     // up from room A
+      .room(10, 100, 190, 120)   // the way round, y in [5, 6)
       .room(160, 70, 180, 100);  // down into room B
   SimConfig c;
   c.starts = {{2.0, 2.0, 0.}, {5.0, 2.0, M_PI}};
@@ -114,7 +117,7 @@ TEST(Navigator, WaitsThroughItsRecoveriesForARobotInTheOnlyCorridor) {
   for (int recoveries : {2, 0}) {
     SCOPED_TRACE("recovery_behaviors " + std::to_string(recoveries));
     test::Builder b(200, 80);
-    b.room(10, 10, 70, 70)      // room A: x in [0.5, 3.5), y in [0.5, 3.5)
+    b.room(10, 10, 70, 70)       // room A: x in [0.5, 3.5), y in [0.5, 3.5)
         .room(130, 10, 190, 70)  // room B: x in [6.5, 9.5)
         .room(70, 30, 130, 50);  // the only corridor, 1 m wide, y in [1.5, 2.5)
     SimConfig c;
@@ -144,7 +147,8 @@ TEST(Navigator, WaitsThroughItsRecoveriesForARobotInTheOnlyCorridor) {
 
 // The no-progress clock runs only while a path is followed: a robot that waited longer than
 // progress_timeout for a plan (planner_patience 30 s, no recovery) is not aborted as "no progress"
-// the moment a path appears. Before, the clock ran from the goal's start and the abort came at once.
+// the moment a path appears. Before, the clock ran from the goal's start and the abort came at
+// once.
 TEST(Navigator, WaitingForAPlanDoesNotCountAsNoProgress) {
   test::Builder b(200, 80);
   b.room(10, 10, 70, 70).room(130, 10, 190, 70).room(70, 30, 130, 50);  // as above

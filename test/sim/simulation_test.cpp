@@ -20,10 +20,12 @@ void expectNoOverlap(const Simulation& sim) {
   const double r = sim.config().robot.radius;
   for (std::size_t i = 0; i < sim.robotCount(); ++i) {
     const auto& a = sim.robot(i).truth;
-    ASSERT_FALSE(sim.world().discCollides(a.x, a.y, r)) << "robot " << i << " in a wall at t = " << sim.time();
+    ASSERT_FALSE(sim.world().discCollides(a.x, a.y, r))
+        << "robot " << i << " in a wall at t = " << sim.time();
     for (std::size_t j = i + 1; j < sim.robotCount(); ++j) {
       const auto& b = sim.robot(j).truth;
-      ASSERT_GE(std::hypot(a.x - b.x, a.y - b.y), 2 * r) << "robots " << i << ", " << j << " at t = " << sim.time();
+      ASSERT_GE(std::hypot(a.x - b.x, a.y - b.y), 2 * r)
+          << "robots " << i << ", " << j << " at t = " << sim.time();
     }
   }
 }
@@ -71,7 +73,8 @@ TEST(Simulation, ThoroughScanOfARoomReachesFullCoverage) {
   }
   auto& io = sim.interface();
   const Pose2D to_map = inverse(c.starts[0]);
-  for (const auto& [x, y] : {std::pair{1.75, 2.25}, {2.75, 3.25}, {3.75, 2.25}, {2.75, 1.25}}) {  // world [m]
+  for (const auto& [x, y] :
+       {std::pair{1.75, 2.25}, {2.75, 3.25}, {3.75, 2.25}, {2.75, 1.25}}) {  // world [m]
     ASSERT_TRUE(io.sendGoal(0, compose(to_map, {x, y, 0.})));
     do sim.step();
     while (tmrrt::assigner::isBusy(io.goalStatus(0).status) && !sim.capReached());
@@ -102,7 +105,8 @@ TEST(Simulation, CoverageCountsWhatTheBeamsSweptWhereverTheMapPutsIt) {
   // its map puts walls and free cells a few cells off, yet coverage counts what its beams swept.
   test::Builder b(104, 84);
   b.room(2, 2, 102, 82);
-  for (int x = 30; x < 90; ++x) b.fill(x, 50 + (x - 30) / 3, x + 1, 52 + (x - 30) / 3, tmrrt::map2d::Cell::Occupied);
+  for (int x = 30; x < 90; ++x)
+    b.fill(x, 50 + (x - 30) / 3, x + 1, 52 + (x - 30) / 3, tmrrt::map2d::Cell::Occupied);
   SimConfig c;
   c.starts = {{1.025, 1.025, 0.}};
   c.time_cap = 120.;
@@ -112,7 +116,8 @@ TEST(Simulation, CoverageCountsWhatTheBeamsSweptWhereverTheMapPutsIt) {
   Simulation sim(b.world(), c, 3);
   auto& io = sim.interface();
   const Pose2D to_map = inverse(c.starts[0]);
-  for (const auto& [x, y] : {std::pair{1.0, 3.5}, {4.5, 3.5}, {4.5, 1.0}, {1.0, 1.0}}) {  // world [m]
+  for (const auto& [x, y] :
+       {std::pair{1.0, 3.5}, {4.5, 3.5}, {4.5, 1.0}, {1.0, 1.0}}) {  // world [m]
     ASSERT_TRUE(io.sendGoal(0, compose(to_map, {x, y, 0.})));
     do sim.step();
     while (tmrrt::assigner::isBusy(io.goalStatus(0).status) && !sim.capReached());

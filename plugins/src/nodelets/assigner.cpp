@@ -59,9 +59,8 @@ class AssignerNodelet : public nodelet::Nodelet {
       ParamReader reader(readNamespace(pnh), pnh.getNamespace());
       robot_params_ = RosRobotInterfaceParams::read(reader);
       reader.get("autostart", autostart_);
-      reader.get("seed", seed_, [](const int& v) {
-        return v >= 0 ? std::string() : std::string("must be >= 0");
-      });
+      reader.get("seed", seed_,
+                 [](const int& v) { return v >= 0 ? std::string() : std::string("must be >= 0"); });
       reader.get("world_frame", world_frame_, [](const std::string& v) {
         return v.empty() ? std::string("must not be empty") : std::string();
       });
@@ -249,8 +248,8 @@ class AssignerNodelet : public nodelet::Nodelet {
     for (const auto& r : system_->mergeResult().robots) {
       if (!r.world_from_map || r.robot >= robots_->robotCount()) continue;
       const auto& w = *r.world_from_map;
-      out.push_back(detail::transform({w.x, w.y, w.yaw}, world_frame_, robots_->mapFrame(r.robot),
-                                      stamp));
+      out.push_back(
+          detail::transform({w.x, w.y, w.yaw}, world_frame_, robots_->mapFrame(r.robot), stamp));
     }
     if (!out.empty()) tf_broadcaster_.sendTransform(out);
   }
@@ -315,14 +314,15 @@ class AssignerNodelet : public nodelet::Nodelet {
   void publishStatus() {
     std::ostringstream s;
     s.precision(10);
-    s << "{started: " << (system_ ? "true" : "false") << ", running: " << (running_ ? "true" : "false")
-      << ", strategy: '" << strategy_name_ << "'";
+    s << "{started: " << (system_ ? "true" : "false")
+      << ", running: " << (running_ ? "true" : "false") << ", strategy: '" << strategy_name_ << "'";
     if (system_) {
       const auto& c = system_->counters();
-      s << ", done: " << (system_->done() ? "true" : "false") << ", done_time: " << system_->doneTime()
-        << ", time: " << robots_->now() << ", cycles: " << c.cycles << ", merges: " << c.merges
-        << ", goals_sent: " << c.goals_sent << ", reassignments: " << c.reassignments
-        << ", timeouts: " << c.timeouts << ", navigator_failures: " << c.navigator_failures
+      s << ", done: " << (system_->done() ? "true" : "false")
+        << ", done_time: " << system_->doneTime() << ", time: " << robots_->now()
+        << ", cycles: " << c.cycles << ", merges: " << c.merges << ", goals_sent: " << c.goals_sent
+        << ", reassignments: " << c.reassignments << ", timeouts: " << c.timeouts
+        << ", navigator_failures: " << c.navigator_failures
         << ", send_failures: " << c.send_failures << ", robots_lost: " << c.robots_lost
         << ", robots_recovered: " << c.robots_recovered
         << ", frontiers: " << system_->frontiers().size() << ", lost: [";

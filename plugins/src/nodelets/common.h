@@ -33,9 +33,9 @@ std::string nonNegative(const double& v);
 }  // namespace tmrrt::plugins::detail
 
 /// Log, record for the standalone node (nodelet_status.h) and leave the nodelet idle.
-#define TMRRT_NODELET_FAIL(why)                                   \
-  do {                                                            \
-    const std::string tmrrt_why_ = (why);                         \
+#define TMRRT_NODELET_FAIL(why)                                       \
+  do {                                                                \
+    const std::string tmrrt_why_ = (why);                             \
     NODELET_FATAL("%s; this nodelet stays idle", tmrrt_why_.c_str()); \
-    ::tmrrt::plugins::reportFatal(getName(), tmrrt_why_);         \
+    ::tmrrt::plugins::reportFatal(getName(), tmrrt_why_);             \
   } while (false)

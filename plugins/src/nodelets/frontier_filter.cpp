@@ -38,7 +38,8 @@ class FrontierFilterNodelet : public nodelet::Nodelet {
       reader.get("map_topic", map_topic);
       reader.get("world_frame", world_frame_);
       const RosPipelineConfig rc = readPipelineConfig(reader.remaining(), pnh.getNamespace());
-      for (const auto& name : rc.unknown) NODELET_WARN("unknown parameter '%s' ignored", name.c_str());
+      for (const auto& name : rc.unknown)
+        NODELET_WARN("unknown parameter '%s' ignored", name.c_str());
       filter_.configure(rc.config.exploration);
       rate = rc.config.exploration.cycle_rate;
     } catch (const std::exception& e) {

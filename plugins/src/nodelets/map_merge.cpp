@@ -35,7 +35,8 @@ class MapMergeNodelet : public nodelet::Nodelet {
       reader.get("world_frame", world_frame_);
       reader.get("start_delay", start_delay_, detail::nonNegative);
       const RosPipelineConfig rc = readPipelineConfig(reader.remaining(), pnh.getNamespace());
-      for (const auto& name : rc.unknown) NODELET_WARN("unknown parameter '%s' ignored", name.c_str());
+      for (const auto& name : rc.unknown)
+        NODELET_WARN("unknown parameter '%s' ignored", name.c_str());
       config_ = rc.config;
       merger_ = std::make_unique<octomap_merge::MapMerger>(config_.merge);
     } catch (const std::exception& e) {
@@ -45,8 +46,9 @@ class MapMergeNodelet : public nodelet::Nodelet {
     map_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
     cleaned_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("map_cleaned", 1, true);
     // The start poses are read when the robot interface is built: give drivers start_delay.
-    start_timer_ = nh.createWallTimer(ros::WallDuration(std::max(1e-3, start_delay_)),
-                                      [this](const ros::WallTimerEvent&) { start(); }, true);
+    start_timer_ = nh.createWallTimer(
+        ros::WallDuration(std::max(1e-3, start_delay_)),
+        [this](const ros::WallTimerEvent&) { start(); }, true);
   }
 
   void start() {
@@ -67,7 +69,8 @@ class MapMergeNodelet : public nodelet::Nodelet {
       if (snap.map && snap.map.get() == fed_[i]) continue;
       std::optional<octomap_merge::Pose2D> init;
       if (config_.pipeline.poses == assigner::PoseMode::Known)
-        if (const auto p = robots_->initialPose(i)) init = octomap_merge::Pose2D{p->x, p->y, p->yaw};
+        if (const auto p = robots_->initialPose(i))
+          init = octomap_merge::Pose2D{p->x, p->y, p->yaw};
       merger_->setRobot(i, snap.map, init);
       fed_[i] = snap.map.get();
     }
@@ -81,9 +84,9 @@ class MapMergeNodelet : public nodelet::Nodelet {
     std::vector<geometry_msgs::TransformStamped> tfs;
     for (const auto& r : result.robots)
       if (r.world_from_map)
-        tfs.push_back(detail::transform({r.world_from_map->x, r.world_from_map->y,
-                                         r.world_from_map->yaw},
-                                        world_frame_, robots_->mapFrame(r.robot), now));
+        tfs.push_back(
+            detail::transform({r.world_from_map->x, r.world_from_map->y, r.world_from_map->yaw},
+                              world_frame_, robots_->mapFrame(r.robot), now));
     if (!tfs.empty()) tf_.sendTransform(tfs);
   }
 

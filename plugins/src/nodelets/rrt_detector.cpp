@@ -47,15 +47,18 @@ class RrtDetectorNodelet : public nodelet::Nodelet {
       if (local_) {
         std::string robot;
         reader.get("robot", robot);
-        if (robot.empty()) throw ParamError(reader.qualified("robot"), "is required (the robot's name)");
+        if (robot.empty())
+          throw ParamError(reader.qualified("robot"), "is required (the robot's name)");
         root_frame_ = robot + "/base_link";
       } else {
         root_frame_ = "robot_1/base_link";
         reader.get("root_frame", root_frame_);
       }
       const RosPipelineConfig rc = readPipelineConfig(reader.remaining(), pnh.getNamespace());
-      for (const auto& name : rc.unknown) NODELET_WARN("unknown parameter '%s' ignored", name.c_str());
-      eta_ = local_ ? rc.config.exploration.detector.local_eta : rc.config.exploration.detector.global_eta;
+      for (const auto& name : rc.unknown)
+        NODELET_WARN("unknown parameter '%s' ignored", name.c_str());
+      eta_ = local_ ? rc.config.exploration.detector.local_eta
+                    : rc.config.exploration.detector.global_eta;
       rate_ = local_ ? rc.config.pipeline.local_iterations_per_s
                      : rc.config.pipeline.global_iterations_per_s;
     } catch (const std::exception& e) {
@@ -76,7 +79,8 @@ class RrtDetectorNodelet : public nodelet::Nodelet {
         });
     timer_ = nh.createTimer(ros::Duration(1. / detect_rate_),
                             [this](const ros::TimerEvent&) { detect(); });
-    tree_timer_ = nh.createTimer(ros::Duration(1.), [this](const ros::TimerEvent&) { publishTree(); });
+    tree_timer_ =
+        nh.createTimer(ros::Duration(1.), [this](const ros::TimerEvent&) { publishTree(); });
   }
 
   std::optional<Eigen::Vector2d> root() {
@@ -94,9 +98,9 @@ class RrtDetectorNodelet : public nodelet::Nodelet {
     if (!map_) return;
     const auto r = root();
     const auto& g = map_->info();
-    const bool geometry_changed = !detector_ || g.width != info_.width || g.height != info_.height ||
-                                  g.origin_x != info_.origin_x || g.origin_y != info_.origin_y ||
-                                  g.resolution != info_.resolution;
+    const bool geometry_changed = !detector_ || g.width != info_.width ||
+                                  g.height != info_.height || g.origin_x != info_.origin_x ||
+                                  g.origin_y != info_.origin_y || g.resolution != info_.resolution;
     if (geometry_changed && !r) return;  // a new tree needs a root
     if (geometry_changed) {
       detector_ = std::make_unique<ompl_frontier::RRTFrontier>(map_);

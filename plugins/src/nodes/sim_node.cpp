@@ -3,7 +3,7 @@
 //
 // Publishes /clock (the simulated time; run everything else with /use_sim_time true) and per robot
 // <r> = robot_1 .. robot_N:
-//   /<r>/map                                   nav_msgs/OccupancyGrid, the robot's own map in <r>/map
+//   /<r>/map                                   nav_msgs/OccupancyGrid, its own map in <r>/map
 //   /<r>/scan                                  sensor_msgs/LaserScan in <r>/base_link
 //   /<r>/odom                                  nav_msgs/Odometry, <r>/map -> <r>/base_link
 //   tf <r>/map -> <r>/base_link                the pose the robot believes (its localisation)
@@ -107,11 +107,11 @@ class SimNode {
     reader.get("starts", starts, [](const std::string& v) {
       return v == "close" || v == "far" ? std::string() : std::string("must be close or far");
     });
-    reader.get("seed", seed, [](const int& v) {
-      return v >= 0 ? std::string() : std::string("must be >= 0");
-    });
+    reader.get("seed", seed,
+               [](const int& v) { return v >= 0 ? std::string() : std::string("must be >= 0"); });
     reader.get("speed", speed_, [](const double& v) {
-      return std::isfinite(v) && v >= 0. ? std::string() : std::string("must be >= 0 (0 = unthrottled)");
+      return std::isfinite(v) && v >= 0. ? std::string()
+                                         : std::string("must be >= 0 (0 = unthrottled)");
     });
     reader.get("config", config_path);
     reader.get("time_limit", time_limit_, [](const double& v) {
@@ -127,8 +127,8 @@ class SimNode {
     reader.get("cache_dir", cache_dir);
     std::vector<std::string> no_move_base;
     reader.getNameList("no_move_base", no_move_base);
-    for (const auto& key : tmrrt::plugins::unknownParams(tmrrt::plugins::paramNamesIn(pnh_),
-                                                          reader.consumed()))
+    for (const auto& key :
+         tmrrt::plugins::unknownParams(tmrrt::plugins::paramNamesIn(pnh_), reader.consumed()))
       ROS_WARN("unknown parameter '%s' ignored", reader.qualified(key).c_str());
 
     tmrrt::sim::SimConfig base;
@@ -139,8 +139,8 @@ class SimNode {
     }
     base.time_cap = time_limit_;
     if (base.cache_dir.empty()) base.cache_dir = cache_dir;
-    tmrrt::sim::Scenario scenario = tmrrt::sim::makeScenario(
-        map, maps_dir, static_cast<std::size_t>(robots), starts, base);
+    tmrrt::sim::Scenario scenario =
+        tmrrt::sim::makeScenario(map, maps_dir, static_cast<std::size_t>(robots), starts, base);
     sim_ = std::make_unique<tmrrt::sim::Simulation>(scenario.world, scenario.config,
                                                     static_cast<std::uint64_t>(seed));
     info_.map = map;
@@ -215,8 +215,9 @@ class SimNode {
         continue;
       }
       if (speed_ > 0.) {
-        const auto due = wall0 + std::chrono::duration_cast<Clock::duration>(
-                                     std::chrono::duration<double>((sim_->time() + step - sim0) / speed_));
+        const auto due =
+            wall0 + std::chrono::duration_cast<Clock::duration>(
+                        std::chrono::duration<double>((sim_->time() + step - sim0) / speed_));
         std::this_thread::sleep_until(due);
       }
       sim_->step();
@@ -285,8 +286,8 @@ class SimNode {
     scan.header.frame_id = io.base_frame;
     scan.angle_min = 0.f;
     scan.angle_increment = static_cast<float>(robot.scan.angle_increment);
-    scan.angle_max = static_cast<float>(robot.scan.angle_increment *
-                                        std::max<double>(0., double(robot.scan.ranges.size()) - 1.));
+    scan.angle_max = static_cast<float>(
+        robot.scan.angle_increment * std::max<double>(0., double(robot.scan.ranges.size()) - 1.));
     scan.scan_time = static_cast<float>(1. / cfg.rate);
     scan.range_min = static_cast<float>(cfg.range_min);
     scan.range_max = static_cast<float>(cfg.range_max);
@@ -309,7 +310,8 @@ class SimNode {
     g.info.origin.orientation.w = 1.;
     const auto& nav = sim_->config().navigator;
     const double span = std::max(1e-9, nav.caution_cost + nav.unknown_cost);
-    g.data.resize(static_cast<std::size_t>(c.planWidth()) * static_cast<std::size_t>(c.planHeight()));
+    g.data.resize(static_cast<std::size_t>(c.planWidth()) *
+                  static_cast<std::size_t>(c.planHeight()));
     for (std::size_t p = 0; p < g.data.size(); ++p) {
       const float cost = c.planCost(static_cast<int>(p));
       g.data[p] = cost >= tmrrt::sim::Costmap::kLethal
@@ -435,8 +437,10 @@ class SimNode {
     if (!result_file_.empty()) {
       std::ofstream out(result_file_);
       out << tmrrt::explore::summaryJson(info_, {r});
-      if (!out) ROS_ERROR("could not write ~result_file '%s'", result_file_.c_str());
-      else ROS_INFO("wrote %s", result_file_.c_str());
+      if (!out)
+        ROS_ERROR("could not write ~result_file '%s'", result_file_.c_str());
+      else
+        ROS_INFO("wrote %s", result_file_.c_str());
     }
   }
 

@@ -172,8 +172,8 @@ class ExplorationSystem {
   SoloExplorer solo_{SoloParams{}, 0};         ///< pipeline.solo_*
   std::vector<Frontier> frontiers_;
   std::vector<Eigen::Vector2d> invalid_;
-  InvalidLifetimes lifetimes_;  ///< pipeline.invalid_ttl / invalid_retries of invalid_'s entries
-  GoalProgressMonitor progress_;        ///< pipeline.livelock_*
+  InvalidLifetimes lifetimes_;    ///< pipeline.invalid_ttl / invalid_retries of invalid_'s entries
+  GoalProgressMonitor progress_;  ///< pipeline.livelock_*
   std::vector<Eigen::Vector2d> swept_;  ///< frontiers the last sweep found, for the next filter
   double last_sweep_{-1e300};           ///< [s]
   std::vector<Eigen::Vector2d> last_detections_;

@@ -28,10 +28,11 @@ namespace tmrrt::assigner {
 /// (exact equality, as explore_lite) is not re-sent; progress = the frontier's min_distance
 /// decreasing; a goal without progress for progress_timeout is blacklisted and the robot re-plans;
 /// a goal the navigator ABORTED (or REJECTED / LOST) is blacklisted. A frontier whose goal is
-/// blacklisted is tried once more at its nearest clear cell (targetOf) before it is skipped. Blacklists are per robot and
-/// never shared (no MarkInvalid decisions); the filter's frontiers are not used. The pipeline's
-/// invalid list (input.invalid: its livelock guard, goal_progress.h) is honoured like the
-/// blacklist: a frontier whose centroid is within invalid_distance of an entry is skipped.
+/// blacklisted is tried once more at its nearest clear cell (targetOf) before it is skipped.
+/// Blacklists are per robot and never shared (no MarkInvalid decisions); the filter's frontiers are
+/// not used. The pipeline's invalid list (input.invalid: its livelock guard, goal_progress.h) is
+/// honoured like the blacklist: a frontier whose centroid is within invalid_distance of an entry is
+/// skipped.
 class GreedyStrategy : public AssignmentStrategy {
  public:
   GreedyStrategy() = default;

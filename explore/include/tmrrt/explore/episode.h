@@ -55,7 +55,7 @@ struct EpisodeResult {
   std::size_t invalid_left{0};  ///< invalid frontiers still listed at the end
   std::size_t livelocks{0};     ///< goal spots the livelock guard listed invalid
   std::size_t swept{0};         ///< frontiers the exhaustive sweep found that the detectors missed
-  double wall_s{0.};      ///< wall-clock duration of the episode [s] (measured by the caller)
+  double wall_s{0.};            ///< wall-clock duration of the episode [s] (measured by the caller)
   std::vector<std::string> log;  ///< notable events (faults noticed, robots lost/recovered)
   std::vector<RobotPlacement> placements;  ///< one per robot
   double all_merged_s{-1.};  ///< first time every robot's map was in the merged map [s]; -1 = never

@@ -9,8 +9,7 @@
 //   abort:R@T1-T2   robot R's navigator aborts every goal it has or gets from T1 to T2
 //   slow:RxF        robot R drives at F times its speed limits for the whole episode (0 < F <= 1)
 //   kidnap:R@T      robot R is carried to another free place at T; its localisation does not
-//   notice,
-//                   so its map goes on with the old pose
+//                   notice, so its map goes on with the old pose
 // Malformed specs throw std::invalid_argument naming the item and what is wrong, and so do faults
 // that could never happen (starting at or after the time limit) or contradict another one (two
 // windows of one kind for one robot that overlap, a robot dropped or slowed twice).

@@ -10,9 +10,10 @@
 namespace tmrrt::explore {
 
 /// Write a PNG of `system`'s cleaned merged map (free white, occupied black, unknown grey, light
-/// blue where the cleanup removed free cells of the merged map; north up) with the filtered frontiers (red discs, radius growing with the information gain), the
-/// invalid frontiers (blue crosses), each robot (green disc) and a line to its goal (orange).
-/// Throws std::runtime_error when the file cannot be written or there is no merged map yet.
+/// blue where the cleanup removed free cells of the merged map; north up) with the filtered
+/// frontiers (red discs, radius growing with the information gain), the invalid frontiers (blue
+/// crosses), each robot (green disc) and a line to its goal (orange). Throws std::runtime_error
+/// when the file cannot be written or there is no merged map yet.
 void renderPipelineState(const assigner::ExplorationSystem& system, const std::string& png_path);
 
 }  // namespace tmrrt::explore

@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include <octomap/OcTreeKey.h>
+#include <Eigen/Core>
 
 namespace octomap {
 class OcTree;
@@ -94,7 +94,9 @@ class Map2D {
   std::size_t count(Cell state) const;
 
   // --- transforms -----------------------------------------------------------------------------
-  bool inBounds(int x, int y) const { return x >= 0 && y >= 0 && x < info_.width && y < info_.height; }
+  bool inBounds(int x, int y) const {
+    return x >= 0 && y >= 0 && x < info_.width && y < info_.height;
+  }
   bool inBounds(const CellIndex& c) const { return inBounds(c.x, c.y); }
   /// Cell containing the world point [m]; nullopt outside the map or for non-finite input.
   std::optional<CellIndex> worldToCell(double wx, double wy) const;
@@ -167,7 +169,8 @@ class Map2D {
   void applyToTree(octomap::OcTree& tree, int x, int y, Cell state) const;
 
   void stampTile(int x, int y, std::uint64_t revision) {
-    tiles_[static_cast<std::size_t>(y >> kTileShift) * tiles_x_ + (x >> kTileShift)] = {writer_, revision};
+    tiles_[static_cast<std::size_t>(y >> kTileShift) * tiles_x_ + (x >> kTileShift)] = {writer_,
+                                                                                        revision};
   }
   void stampAllTiles();
 
@@ -180,9 +183,9 @@ class Map2D {
   mutable std::shared_ptr<octomap::OcTree> tree_;
   mutable std::vector<std::uint32_t> tree_pending_;  ///< raster indices (duplicates allowed)
   mutable bool tree_rebuild_{true};                  ///< too many pending: rebuild from raster
-  mutable std::mutex tree_mutex_;  ///< not copied or moved: each map has its own
-  int key_offset_x_{0};  ///< OcTree key of column 0
-  int key_offset_y_{0};  ///< OcTree key of row 0
+  mutable std::mutex tree_mutex_;                    ///< not copied or moved: each map has its own
+  int key_offset_x_{0};                              ///< OcTree key of column 0
+  int key_offset_y_{0};                              ///< OcTree key of row 0
   std::uint64_t revision_{0};
 };
 

@@ -28,12 +28,12 @@ enum class MapMode { Trinary, Scale, Raw };
 
 /// The contents of a map_server YAML file.
 struct MapMetadata {
-  std::string image;               ///< image path as written in the YAML (relative to the YAML)
-  double resolution{0.05};         ///< [m/cell]
+  std::string image;        ///< image path as written in the YAML (relative to the YAML)
+  double resolution{0.05};  ///< [m/cell]
   double origin_x{0.}, origin_y{0.}, origin_yaw{0.};  ///< [m], [m], [rad]
   bool negate{false};
-  double occupied_thresh{0.65};    ///< probability above which a cell is occupied
-  double free_thresh{0.196};       ///< probability below which a cell is free
+  double occupied_thresh{0.65};  ///< probability above which a cell is occupied
+  double free_thresh{0.196};     ///< probability below which a cell is free
   MapMode mode{MapMode::Trinary};
 };
 

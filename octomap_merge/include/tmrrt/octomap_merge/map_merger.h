@@ -62,18 +62,18 @@ const char* toString(PoseSource s);
 struct RobotStatus {
   std::size_t robot{0};
   PoseSource source{PoseSource::Pending};
-  bool merged{false};                   ///< its map is part of the merged map
-  std::string reason;                   ///< why it is left out (empty when merged)
-  std::optional<Pose2D> world_from_map; ///< known, reference or accepted transform
-  bool rewarped{false};                 ///< its layer was re-warped in this merge
-  bool extends_outside{false};          ///< fixed world: part of its map lies outside (clipped)
+  bool merged{false};                    ///< its map is part of the merged map
+  std::string reason;                    ///< why it is left out (empty when merged)
+  std::optional<Pose2D> world_from_map;  ///< known, reference or accepted transform
+  bool rewarped{false};                  ///< its layer was re-warped in this merge
+  bool extends_outside{false};           ///< fixed world: part of its map lies outside (clipped)
   // Estimation (robots without a known pose).
-  int attempts{0};                      ///< estimation attempts so far
-  double last_attempt_time{0.};         ///< [s] merge time of the last attempt
-  TransformEstimate last_attempt;       ///< the last attempt, accepted or not
+  int attempts{0};                          ///< estimation attempts so far
+  double last_attempt_time{0.};             ///< [s] merge time of the last attempt
+  TransformEstimate last_attempt;           ///< the last attempt, accepted or not
   std::optional<EstimateQuality> accepted;  ///< quality of the accepted (kept) estimate
-  double best_confidence{0.};           ///< best confidence of any attempt so far
-  bool estimating{false};               ///< an attempt is running (EstimationParams::background)
+  double best_confidence{0.};               ///< best confidence of any attempt so far
+  bool estimating{false};  ///< an attempt is running (EstimationParams::background)
 };
 
 /// \brief The outcome of merge(). The map pointers are owned by the merger and stay valid (and
@@ -108,8 +108,7 @@ class MapMerger {
   /// log-odds layer that is not CV_32F of the map's size.
   void setRobot(std::size_t i, RobotInput input);
   void setRobot(std::size_t i, std::shared_ptr<const map2d::Map2D> map,
-                std::optional<Pose2D> init_pose,
-                std::shared_ptr<const cv::Mat> log_odds = nullptr);
+                std::optional<Pose2D> init_pose, std::shared_ptr<const cv::Mat> log_odds = nullptr);
   /// Force a re-warp of robot i at the next merge (e.g. its log-odds layer changed in place).
   void markChanged(std::size_t i);
   /// Robot i's map frame changed (e.g. its SLAM restarted): forget its estimated transform and
@@ -187,7 +186,7 @@ class MapMerger {
   std::uint64_t world_version_{0};
   /// The reference robot whose map frame is the world (nullopt: known poses, or no map yet).
   std::optional<std::size_t> frame_owner_;
-  bool frame_known_{false};                 ///< the world is the known poses' frame
+  bool frame_known_{false};  ///< the world is the known poses' frame
   /// \brief A background attempt in flight.
   struct Job {
     std::size_t robot{0};
@@ -196,12 +195,12 @@ class MapMerger {
     std::future<Attempt> result;
   };
   std::optional<Job> job_;
-  std::size_t next_job_robot_{0};  ///< round robin over the robots due
-  cv::Mat state_;                      ///< composed merged states
-  cv::Mat cleaned_state_;              ///< state_ after the cleanup (cleanup enabled only)
-  int tiles_x_{0}, tiles_y_{0};        ///< merged grid tiles
-  std::vector<std::uint8_t> dirty_;    ///< merged tiles to recompose in this merge
-  std::vector<std::size_t> removed_;   ///< per merged tile: free cells the cleanup removed
+  std::size_t next_job_robot_{0};     ///< round robin over the robots due
+  cv::Mat state_;                     ///< composed merged states
+  cv::Mat cleaned_state_;             ///< state_ after the cleanup (cleanup enabled only)
+  int tiles_x_{0}, tiles_y_{0};       ///< merged grid tiles
+  std::vector<std::uint8_t> dirty_;   ///< merged tiles to recompose in this merge
+  std::vector<std::size_t> removed_;  ///< per merged tile: free cells the cleanup removed
   std::vector<std::int8_t> buffer_;
   map2d::Map2D merged_;
   map2d::Map2D cleaned_;

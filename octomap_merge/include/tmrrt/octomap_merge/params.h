@@ -17,9 +17,9 @@ namespace tmrrt::octomap_merge {
 /// 4-connected cross). Free cells removed by the opening become unknown; occupied and unknown
 /// cells are never changed. Defaults are the paper's (6 iterations, 3 x 3).
 struct CleanupParams {
-  bool enabled{true};   ///< used by MapMerger only (the free functions always clean)
-  int iterations{6};    ///< erosions, then as many dilations; >= 1
-  int kernel_size{3};   ///< [cells] odd, >= 3
+  bool enabled{true};  ///< used by MapMerger only (the free functions always clean)
+  int iterations{6};   ///< erosions, then as many dilations; >= 1
+  int kernel_size{3};  ///< [cells] odd, >= 3
 
   void validate(const std::string& prefix = "cleanup") const;
 };
@@ -54,10 +54,10 @@ enum class FeatureType { Orb, Akaze };
 /// >= min_agreement, wall_hits >= min_wall_hits and second_inliers <= max_ambiguity * inliers.
 struct EstimationParams {
   FeatureType feature{FeatureType::Orb};
-  int max_features{4000};           ///< ORB nfeatures (AKAZE: keeps the strongest this many)
-  float akaze_threshold{0.0005f};   ///< AKAZE detector response threshold
-  double ratio_test{0.8};           ///< Lowe's ratio on the two nearest descriptors, (0, 1]
-  double ransac_reproj_px{3.0};     ///< [cells] RANSAC inlier threshold
+  int max_features{4000};          ///< ORB nfeatures (AKAZE: keeps the strongest this many)
+  float akaze_threshold{0.0005f};  ///< AKAZE detector response threshold
+  double ratio_test{0.8};          ///< Lowe's ratio on the two nearest descriptors, (0, 1]
+  double ransac_reproj_px{3.0};    ///< [cells] RANSAC inlier threshold
   int ransac_max_iters{5000};
   double ransac_confidence{0.995};  ///< (0, 1)
   int min_inliers{12};
@@ -69,15 +69,15 @@ struct EstimationParams {
   int min_overlap_cells{500};        ///< known cells of both maps that coincide after the fit
   /// map_search: overlap_cells / known cells of the smaller map, [0, 1]
   double min_overlap_fraction{0.15};
-  double min_agreement{0.93};        ///< wall agreement after the fit, [0, 1]
+  double min_agreement{0.93};  ///< wall agreement after the fit, [0, 1]
   /// Refuse when the best other transform (RANSAC on the remaining matches) has more than this
   /// fraction of the inliers: repeated structure makes the match ambiguous. [0, 1]
   double max_ambiguity{0.4};
-  int min_wall_hits{30};            ///< wall cells that coincide after the fit
-  double blur_sigma_cells{1.0};      ///< Gaussian blur of the rendered map before detection; 0 = off
-  int wall_thickness_cells{1};       ///< walls are dilated by this radius [cells] for rendering
-  bool render_unknown_grey{true};    ///< render unknown grey (else like free)
-  double period_s{2.0};              ///< [s] MapMerger: minimum time between two attempts per robot
+  int min_wall_hits{30};           ///< wall cells that coincide after the fit
+  double blur_sigma_cells{1.0};    ///< Gaussian blur of the rendered map before detection; 0 = off
+  int wall_thickness_cells{1};     ///< walls are dilated by this radius [cells] for rendering
+  bool render_unknown_grey{true};  ///< render unknown grey (else like free)
+  double period_s{2.0};            ///< [s] MapMerger: minimum time between two attempts per robot
   /// MapMerger: a robot is matched again only once its map's known cells, or those of the maps it
   /// is matched against (the other merged robots'), have grown by this fraction since its last
   /// attempt, [0, 10]; 0 = on any change. An attempt is a global search (~0.3-1 s on a building),
@@ -89,10 +89,10 @@ struct EstimationParams {
   /// ~0.3-4 s on a building and would stall the merge and the decision cycle. Off (default) for
   /// simulated time: the result then depends on how long the attempt took on this machine.
   bool background{false};
-  bool map_search{true};             ///< candidates (features + rotation sweep) scored on the maps
-  double sweep_step_deg{1.0};        ///< [deg] rotation sweep step, (0, 90]
-  int coarse_factor{4};              ///< [cells] per coarse cell of the sweep, [1, 16]
-  int refine_candidates{48};         ///< candidates refined on the full grid, >= 2
+  bool map_search{true};       ///< candidates (features + rotation sweep) scored on the maps
+  double sweep_step_deg{1.0};  ///< [deg] rotation sweep step, (0, 90]
+  int coarse_factor{4};        ///< [cells] per coarse cell of the sweep, [1, 16]
+  int refine_candidates{48};   ///< candidates refined on the full grid, >= 2
   /// map_search: further candidates from the branch-and-bound correlative matcher (the exact best
   /// translation of each rotation over the whole overlap range, on a grid of `bnb_cell_factor`
   /// cells), refined like the sweep's; 0 = off, [0, 256]. Off by default: on the benchmark
@@ -100,13 +100,13 @@ struct EstimationParams {
   /// refused (ambiguous / imprecise), it caused wrong accepts below 30 % overlap, and it costs
   /// +25..75 % estimation time on the benchmark, ~10 x on 25 x 25 m maps.
   int bnb_candidates{0};
-  int bnb_cell_factor{2};            ///< [cells] per cell of the branch-and-bound grid, [1, 8]
-  double bnb_step_deg{1.0};          ///< [deg] rotation step of the branch and bound, (0, 90]
-  double min_margin{0.4};            ///< map_search: 1 - second / best score, [0, 1]
-  double distinct_m{0.5};            ///< [m] a candidate this far from the best is "another" one
-  double distinct_deg{5.0};          ///< [deg] or this far in angle
-  double free_weight{0.05};          ///< map score per free cell on free space (a wall hit is 1)
-  double conflict_weight{20.0};      ///< map score penalty per wall cell on the other's free space
+  int bnb_cell_factor{2};        ///< [cells] per cell of the branch-and-bound grid, [1, 8]
+  double bnb_step_deg{1.0};      ///< [deg] rotation step of the branch and bound, (0, 90]
+  double min_margin{0.4};        ///< map_search: 1 - second / best score, [0, 1]
+  double distinct_m{0.5};        ///< [m] a candidate this far from the best is "another" one
+  double distinct_deg{5.0};      ///< [deg] or this far in angle
+  double free_weight{0.05};      ///< map score per free cell on free space (a wall hit is 1)
+  double conflict_weight{20.0};  ///< map score penalty per wall cell on the other's free space
   /// map score penalty per conflict cell outside the structural groups (isolated wall cells on
   /// the other's free space more than 2 cells from its walls), [0, 100]
   double scatter_weight{3.0};
@@ -137,15 +137,15 @@ enum class FusionMode {
 /// cell boundary is at anchor + k * resolution for an integer k, so a world point keeps its cell
 /// forever and the origin only moves by whole multiples of the grow step.
 struct MergeParams {
-  double resolution{0.05};                    ///< [m/cell] merged grid (ignored with world_bounds)
+  double resolution{0.05};  ///< [m/cell] merged grid (ignored with world_bounds)
   std::optional<map2d::GridInfo> world_bounds;  ///< fixed merged grid; nullopt = growing grid
-  double anchor_x{0.}, anchor_y{0.};          ///< [m] lattice anchor of the growing grid
-  double grow_step_m{5.0};                    ///< [m] growing grid extends by multiples of this
+  double anchor_x{0.}, anchor_y{0.};            ///< [m] lattice anchor of the growing grid
+  double grow_step_m{5.0};                      ///< [m] growing grid extends by multiples of this
   FusionMode fusion{FusionMode::Max};
-  double map_occupied_logodds{2.0};   ///< LogOdds: contribution of an occupied cell without a layer
-  double map_free_logodds{-2.0};      ///< LogOdds: contribution of a free cell without a layer
-  double occupied_logodds{0.619};     ///< LogOdds: sum above = occupied (logit 0.65)
-  double free_logodds{-1.41};         ///< LogOdds: sum below = free (logit 0.196)
+  double map_occupied_logodds{2.0};  ///< LogOdds: contribution of an occupied cell without a layer
+  double map_free_logodds{-2.0};     ///< LogOdds: contribution of a free cell without a layer
+  double occupied_logodds{0.619};    ///< LogOdds: sum above = occupied (logit 0.65)
+  double free_logodds{-1.41};        ///< LogOdds: sum below = free (logit 0.196)
   EstimationParams estimation;
   CleanupParams cleanup;
 

@@ -23,8 +23,8 @@ namespace tmrrt::plugins {
 /// \brief A pipeline configuration read from rosparam, with what was dropped on the way.
 struct RosPipelineConfig {
   assigner::PipelineConfig config;
-  std::string strategy{"tmrrt"};       ///< as given (registry name or pluginlib lookup name)
-  std::vector<std::string> unknown;    ///< ROS names of the dropped unknown parameters
+  std::string strategy{"tmrrt"};     ///< as given (registry name or pluginlib lookup name)
+  std::vector<std::string> unknown;  ///< ROS names of the dropped unknown parameters
 };
 
 /// The ROS parameter name of a dotted config key below namespace `ns`:

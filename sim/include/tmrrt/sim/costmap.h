@@ -11,11 +11,11 @@
 
 namespace tmrrt::sim {
 
-/// \brief Inflation by counting: every occupied cell adds 1 to the lethal counter of the cells within
-/// the lethal radius (robot radius + margin) and to the caution counter within the caution radius,
-/// so a map change costs a disc stamp instead of a full distance transform. The planning grid
-/// (cells of `plan_downsample` x `plan_downsample` map cells) takes the cheapest of its map cells;
-/// it is lethal only when all of them are, which the margin check of SimConfig makes safe.
+/// \brief Inflation by counting: every occupied cell adds 1 to the lethal counter of the cells
+/// within the lethal radius (robot radius + margin) and to the caution counter within the caution
+/// radius, so a map change costs a disc stamp instead of a full distance transform. The planning
+/// grid (cells of `plan_downsample` x `plan_downsample` map cells) takes the cheapest of its map
+/// cells; it is lethal only when all of them are, which the margin check of SimConfig makes safe.
 class Costmap {
  public:
   static constexpr float kLethal = 1e30f;
@@ -77,7 +77,8 @@ class Costmap {
   int pw_{0}, ph_{0};
   std::vector<float> pcost_;
   double lethal_radius_{0.}, caution_radius_{0.};  ///< inflation radii [m]
-  std::vector<std::pair<int, float>> temporary_;  ///< planning cells pushTemporaryObstacles raised, old costs
+  std::vector<std::pair<int, float>>
+      temporary_;  ///< planning cells pushTemporaryObstacles raised, old costs
   std::vector<std::pair<int, float>> escape_;  ///< planning cells openEscape changed, old costs
   // The last pushTemporaryObstacles' discs and the raised cost it computed per planning cell
   // (those not lethal on the map), valid until refresh() sees a map change in their bounding box

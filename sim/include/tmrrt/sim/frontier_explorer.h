@@ -10,20 +10,21 @@ namespace tmrrt::sim {
 
 /// \brief Parameters of the nearest-frontier picker.
 struct FrontierExplorerParams {
-  double period{1.};            ///< how often each robot's goal is re-checked [s]
+  double period{1.};              ///< how often each robot's goal is re-checked [s]
   double min_goal_distance{0.5};  ///< ignore frontiers closer than this to the robot [m]
-  double clearance{0.3};        ///< no occupied cell within this distance of a goal [m]
-  double separation{1.5};       ///< keep goals this far from other robots' goals [m]
-  double blacklist_radius{0.5}; ///< aborted goals exclude frontiers within this distance [m]
+  double clearance{0.3};          ///< no occupied cell within this distance of a goal [m]
+  double separation{1.5};         ///< keep goals this far from other robots' goals [m]
+  double blacklist_radius{0.5};   ///< aborted goals exclude frontiers within this distance [m]
   int min_unknown_neighbours{1};  ///< a frontier cell has at least this many unknown 8-neighbours
 };
 
-/// \brief Each idle robot gets the nearest frontier cell (free, next to unknown) by BFS over the free
-/// cells of its own map; a goal that stops being a frontier is replaced; aborted goals are
+/// \brief Each idle robot gets the nearest frontier cell (free, next to unknown) by BFS over the
+/// free cells of its own map; a goal that stops being a frontier is replaced; aborted goals are
 /// blacklisted. done() once no robot finds a frontier.
 class NearestFrontierExplorer {
  public:
-  explicit NearestFrontierExplorer(assigner::RobotInterface& robots, FrontierExplorerParams params = {});
+  explicit NearestFrontierExplorer(assigner::RobotInterface& robots,
+                                   FrontierExplorerParams params = {});
   /// Call once per simulation step (acts at most every `period` per robot, or on a status change).
   void update();
   bool done() const { return done_; }
@@ -37,7 +38,8 @@ class NearestFrontierExplorer {
     bool exhausted{false};
     assigner::GoalStatus last_status{assigner::GoalStatus::NoGoal};
   };
-  bool pick(std::size_t i, const map2d::Map2D& map, const assigner::Pose2D& pose, assigner::Pose2D& goal);
+  bool pick(std::size_t i, const map2d::Map2D& map, const assigner::Pose2D& pose,
+            assigner::Pose2D& goal);
   bool isFrontier(const map2d::Map2D& map, int x, int y) const;
 
   assigner::RobotInterface& robots_;

@@ -52,7 +52,8 @@ class GridPlanner {
   /// With `tolerance` > 0 [planning cells] and the goal unreachable (lethal, or not connected to
   /// the start), plans to the reachable cell nearest to the goal within `tolerance` instead, as
   /// navfn's default_tolerance does; the path's last cell is then that cell.
-  bool plan(const Costmap& costmap, int start, int goal, std::vector<int>& path, double tolerance = 0.);
+  bool plan(const Costmap& costmap, int start, int goal, std::vector<int>& path,
+            double tolerance = 0.);
   /// Cells expanded by the last plan() call (the target-side flood's steps not counted).
   std::size_t expanded() const { return expanded_; }
   /// Use the target-side proof (default on; off gives the plain search, for tests).
@@ -73,29 +74,32 @@ class GridPlanner {
     std::uint32_t mark;
   };
   /// One A* search at fixed-point `scale`: 1 found, 0 no path, -1 a cost sum overflowed.
-  int search(const Costmap& costmap, int start, int goal, std::uint64_t scale, std::vector<int>& path);
+  int search(const Costmap& costmap, int start, int goal, std::uint64_t scale,
+             std::vector<int>& path);
   /// The non-lethal cell with a known-free map cell nearest to `goal` within `tolerance` [cells].
   int nearestKnownFree(const Costmap& costmap, int goal, double tolerance) const;
   /// After a failed search from `start`: plan to the cell it closed nearest to `goal` within
   /// `tolerance` [cells] (false if none).
-  bool toNearestReached(const Costmap& costmap, int start, int goal, double tolerance, std::uint64_t scale,
-                        std::vector<int>& path);
+  bool toNearestReached(const Costmap& costmap, int start, int goal, double tolerance,
+                        std::uint64_t scale, std::vector<int>& path);
   /// The cell closed by the last search nearest to `goal` within `tolerance` [cells], or -1.
   int nearestReached(const Costmap& costmap, int goal, double tolerance) const;
   /// toNearestReached after a search stopped by the proof (its closed set is not the component).
-  bool toNearestReachedProven(const Costmap& costmap, int start, int goal, double tolerance, std::uint64_t scale,
-                              std::vector<int>& path);
+  bool toNearestReachedProven(const Costmap& costmap, int start, int goal, double tolerance,
+                              std::uint64_t scale, std::vector<int>& path);
   /// Grow the target-side flood of the current search up to `steps` popped cells in all: 1 the
   /// flood ran out without meeting `start`, 2 it met the start, 0 budget used up.
   int flood(const Costmap& costmap, int start, std::size_t steps);
   /// No cost sum of a full search at `scale` could overflow the key (so a proof gives its answer).
   bool sumsFit(const Costmap& costmap, std::uint64_t scale, std::uint64_t key_max) const;
   /// The last successful search's path from `start` on (into `path`) when it is A*'s answer from
-  /// there: `start` is on it, the target and scale are the same and every cost it read is unchanged.
-  bool reusable(const Costmap& costmap, int start, int goal, std::uint64_t scale, std::uint64_t key_max,
-                std::vector<int>& path) const;
+  /// there: `start` is on it, the target and scale are the same and every cost it read is
+  /// unchanged.
+  bool reusable(const Costmap& costmap, int start, int goal, std::uint64_t scale,
+                std::uint64_t key_max, std::vector<int>& path) const;
   /// Keep the successful search just made (its path, the cells it read and their costs).
-  void keepForReuse(const Costmap& costmap, int goal, std::uint64_t scale, std::uint64_t cost, const std::vector<int>& path);
+  void keepForReuse(const Costmap& costmap, int goal, std::uint64_t scale, std::uint64_t cost,
+                    const std::vector<int>& path);
   /// Is cell `i` in the target-side flood of the last search?
   bool flooded(int i) const { return flood_mark_[static_cast<std::size_t>(i)] == generation_; }
   void push(std::uint64_t key);
@@ -110,17 +114,18 @@ class GridPlanner {
   std::size_t heap_size_{0};
   bool proofs_{true};
   bool proven_{false};  ///< the last search stopped by the proof (no path, closed set partial)
-  std::vector<std::uint32_t> flood_mark_;  ///< generation_ of the search whose flood reached the cell
+  std::vector<std::uint32_t>
+      flood_mark_;  ///< generation_ of the search whose flood reached the cell
   std::vector<int> flood_queue_;
   std::size_t flood_head_{0};
   // Reuse (see the class comment): the last successful search, the cells it read and their costs.
   bool reuse_{true};
   bool reuse_valid_{false};
   int reuse_goal_{-1};
-  int reuse_w_{0}, reuse_h_{0};  ///< its planning grid's size
+  int reuse_w_{0}, reuse_h_{0};                   ///< its planning grid's size
   std::uint64_t reuse_scale_{0}, reuse_cost_{0};  ///< its scale and the path's cost (fixed point)
   std::vector<int> reuse_path_;
-  std::vector<int> reuse_closed_;  ///< the cells it expanded (as closed_list_)
+  std::vector<int> reuse_closed_;   ///< the cells it expanded (as closed_list_)
   std::vector<float> reuse_costs_;  ///< the costs of the 3 x 3 cells around each of them
   /// Cells the current search expanded, the goal excepted: interior cells as they are, cells on
   /// the grid's border as ~index.

@@ -6,15 +6,16 @@
 
 namespace tmrrt::sim {
 
-/// floor(x) as an int, for |x| < 2^31 (what std::floor gives, in fewer instructions without SSE4.1).
+/// floor(x) as an int, for |x| < 2^31 (what std::floor gives, in fewer instructions without
+/// SSE4.1).
 inline int floorToInt(double x) {
   const int i = static_cast<int>(x);  // truncation toward zero
   return i - (x < static_cast<double>(i));
 }
 
 /// Visit the cells a ray from (ox, oy) along the unit direction (dx, dy) crosses, up to length
-/// `max_t`; all in cell units (a cell is [i, i+1) x [j, j+1)). `visit(ix, iy, t_enter)` gets each cell
-/// with the ray parameter where the ray enters it (0 for the first) and returns false to stop.
+/// `max_t`; all in cell units (a cell is [i, i+1) x [j, j+1)). `visit(ix, iy, t_enter)` gets each
+/// cell with the ray parameter where the ray enters it (0 for the first) and returns false to stop.
 /// Returns true if the ray reached max_t without being stopped.
 template <typename Visit>
 bool traverseGrid(double ox, double oy, double dx, double dy, double max_t, Visit&& visit) {

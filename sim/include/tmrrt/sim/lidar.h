@@ -11,9 +11,9 @@ namespace tmrrt::sim {
 
 /// \brief One scan: beam i points at `yaw + i * angle_increment` (robot-relative angles).
 struct Scan {
-  double angle_increment{0.};   ///< [rad]
-  double range_max{0.};         ///< [m]
-  std::vector<float> ranges;    ///< [m]; range_max where nothing was hit
+  double angle_increment{0.};     ///< [rad]
+  double range_max{0.};           ///< [m]
+  std::vector<float> ranges;      ///< [m]; range_max where nothing was hit
   std::vector<std::uint8_t> hit;  ///< kHitObstacle / kHitRobot where the beam ended, else 0
   /// [m] where the beam really ended (no range noise; range_max where nothing was hit): the
   /// simulator's own bookkeeping of what was seen, not a sensor reading.
@@ -39,8 +39,8 @@ class Lidar {
   explicit Lidar(const LidarParams& params);
   /// Scan from a world pose. `others` are discs the beams also stop at; `rng` (may be null) draws
   /// the Gaussian range noise of hits. Hits closer than range_min are reported as no return.
-  void scan(const World& world, const Pose2D& pose, const std::vector<Disc>& others, std::mt19937_64* rng,
-            Scan& out) const;
+  void scan(const World& world, const Pose2D& pose, const std::vector<Disc>& others,
+            std::mt19937_64* rng, Scan& out) const;
 
  private:
   LidarParams params_;

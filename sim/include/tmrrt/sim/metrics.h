@@ -8,7 +8,7 @@ namespace tmrrt::sim {
 
 /// \brief Episode metrics. Times are simulated seconds; -1 when the event did not happen.
 struct EpisodeMetrics {
-  double time{0.};            ///< simulated time so far [s]
+  double time{0.};  ///< simulated time so far [s]
   /// Share of the explorable area some robot's LiDAR swept (CoverageTracker) [0, 1].
   double coverage{0.};
   double seen_coverage{0.};   ///< union coverage of every cell a reachable pose sees [0, 1]
@@ -20,15 +20,16 @@ struct EpisodeMetrics {
   /// Explorable cells observed by more than one robot, over those observed by any:
   /// sum of the robots' observed cells / observed cells - 1, in [0, robots - 1].
   double overlap{0.};
-  std::size_t goals_sent{0}, goals_succeeded{0}, goals_aborted{0}, goals_rejected{0}, goals_preempted{0};
-  std::size_t goals_timed_out{0};      ///< reported by the exploration system
+  std::size_t goals_sent{0}, goals_succeeded{0}, goals_aborted{0}, goals_rejected{0},
+      goals_preempted{0};
+  std::size_t goals_timed_out{0};  ///< reported by the exploration system
   /// Of goals_aborted: no plan for the planner's patience / no progress; the rest are faults.
   std::size_t goals_aborted_no_plan{0}, goals_aborted_no_progress{0};
-  bool stuck{false};                   ///< time cap reached without 99 %
+  bool stuck{false};  ///< time cap reached without 99 %
   std::size_t observable_cells{0};
-  std::size_t seen_cells{0};           ///< cells some reachable pose sees (>= observable_cells)
-  double lower_bound{0.};              ///< [s] earliest time every observable cell could be seen
-  double t99_over_bound{-1.};          ///< T_99 / lower_bound, -1 without T_99
+  std::size_t seen_cells{0};   ///< cells some reachable pose sees (>= observable_cells)
+  double lower_bound{0.};      ///< [s] earliest time every observable cell could be seen
+  double t99_over_bound{-1.};  ///< T_99 / lower_bound, -1 without T_99
   std::vector<std::pair<double, double>> coverage_curve;  ///< (time [s], coverage) samples
 
   /// One JSON object (no curve unless `with_curve`).

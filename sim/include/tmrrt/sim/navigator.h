@@ -89,8 +89,9 @@ class Navigator {
   std::vector<int> cells_;
   std::vector<Eigen::Vector2d> robots_;  ///< other robots where last seen (map frame [m])
   std::size_t robots_seen_{0};           ///< the first robots_seen_ of them are in sight now
-  bool robots_cleared_{false};           ///< the recovery forgot the robots out of sight (this goal)
-  std::vector<Eigen::Vector2d> failed_robots_;  ///< the robots in the costmap at the last failed plan
+  bool robots_cleared_{false};  ///< the recovery forgot the robots out of sight (this goal)
+  std::vector<Eigen::Vector2d>
+      failed_robots_;               ///< the robots in the costmap at the last failed plan
   Eigen::Vector2d target_{0., 0.};  ///< where the path ends: the goal or its substitute [m]
   int substitute_{-1};  ///< planning cell that replaced the goal (plan_tolerance), -1 none yet
   std::vector<Eigen::Vector2d> path_;
@@ -100,7 +101,7 @@ class Navigator {
   bool replan_now_{false};
   double next_plan_{0.};
   double fail_since_{-1.};
-  int recoveries_{0};  ///< recoveries run for this goal (recovery_behaviors)
+  int recoveries_{0};                    ///< recoveries run for this goal (recovery_behaviors)
   std::uint64_t failed_version_{~0ull};  ///< costmap version of the last failed plan
   int failed_start_{-1};                 ///< its start cell
   Eigen::Vector2d progress_pos_{0., 0.};

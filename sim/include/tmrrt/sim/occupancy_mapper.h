@@ -27,7 +27,9 @@ class OccupancyMapper {
   void integrate(const Pose2D& pose, const Scan& scan, std::vector<CellChange>& changes);
 
   const map2d::GridInfo& info() const { return info_; }
-  map2d::Cell state(int index) const { return static_cast<map2d::Cell>(state_[static_cast<std::size_t>(index)]); }
+  map2d::Cell state(int index) const {
+    return static_cast<map2d::Cell>(state_[static_cast<std::size_t>(index)]);
+  }
   /// Trinary states, row-major, OccupancyGrid values.
   const std::vector<std::int8_t>& states() const { return state_; }
   float logOdds(int index) const { return logodds_[static_cast<std::size_t>(index)]; }
@@ -40,20 +42,21 @@ class OccupancyMapper {
   std::vector<float> logodds_;
   std::vector<std::int8_t> state_;
   std::vector<std::uint32_t> stamp_;  ///< scan id of the last update of a cell
-  std::vector<std::uint64_t> clamped_;  ///< bit per cell: log-odds at the free clamp (a miss is a no-op)
-  static constexpr int kBlockBits = 3;    ///< blocks of open_: 8 x 8 cells
-  int bw_{0};                             ///< blocks per row
-  std::vector<std::uint8_t> open_;        ///< per block: cells not at the free clamp
+  std::vector<std::uint64_t>
+      clamped_;  ///< bit per cell: log-odds at the free clamp (a miss is a no-op)
+  static constexpr int kBlockBits = 3;  ///< blocks of open_: 8 x 8 cells
+  int bw_{0};                           ///< blocks per row
+  std::vector<std::uint8_t> open_;      ///< per block: cells not at the free clamp
   std::vector<int> hits_;
   std::vector<double> cos_, sin_;  ///< beam directions of the last scan layout at yaw 0
   std::vector<double> ca_, sa_;    ///< scratch: beam directions of the current scan (map frame)
   std::vector<int> stop_;          ///< scratch: each beam's hit cell (-1 none, -2 off the grid)
   struct FastBeam {
-    double ca, sa;       ///< direction
-    double tdx, tdy;     ///< ray parameter per cell in x and y [cells] (|1 / ca|, |1 / sa|; inf if 0)
-    double len;          ///< length [cells]
-    int stop;            ///< its hit cell, -1 none
-    int ix, iy;          ///< the cell the traversal starts from (the origin's, or a later one)
+    double ca, sa;    ///< direction
+    double tdx, tdy;  ///< ray parameter per cell in x and y [cells] (|1 / ca|, |1 / sa|; inf if 0)
+    double len;       ///< length [cells]
+    int stop;         ///< its hit cell, -1 none
+    int ix, iy;       ///< the cell the traversal starts from (the origin's, or a later one)
   };
   std::vector<FastBeam> fast_;  ///< scratch: beams traversed without bounds checks (the first ones)
   std::uint32_t scan_id_{0};

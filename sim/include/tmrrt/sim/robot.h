@@ -38,11 +38,12 @@ struct AbortRecord {
   double time{0.};  ///< [s]
   Pose2D goal;      ///< map frame
   AbortCause cause{AbortCause::None};
-  Pose2D truth;     ///< the robot's true pose at the abort, world frame
+  Pose2D truth;  ///< the robot's true pose at the abort, world frame
 };
 
 /// \brief A robot's state. Its map frame is its start pose; `truth` is in the world frame and
-/// `believed()` (what the navigator and the mapper use) in the map frame, off by the localisation drift.
+/// `believed()` (what the navigator and the mapper use) in the map frame, off by the localisation
+/// drift.
 class SimRobot {
  public:
   SimRobot(std::size_t index, const Pose2D& start, const World& world, const SimConfig& config,
@@ -56,9 +57,9 @@ class SimRobot {
   void drift(double ds, double dyaw);
 
   std::size_t index;
-  Pose2D start;      ///< world frame
-  Pose2D truth;      ///< world frame
-  Twist twist;       ///< current body velocity
+  Pose2D start;        ///< world frame
+  Pose2D truth;        ///< world frame
+  Twist twist;         ///< current body velocity
   Pose2D drift_error;  ///< believed - true, map frame
   std::mt19937_64 rng;
   OccupancyMapper mapper;
@@ -66,18 +67,18 @@ class SimRobot {
   Navigator navigator;
   MapPublisher publisher;
   Scan scan;
-  std::vector<CellChange> changes;   ///< scratch of the last integration
+  std::vector<CellChange> changes;     ///< scratch of the last integration
   std::vector<Eigen::Vector2d> trace;  ///< world-frame path samples
-  std::vector<Pose2D> goals;         ///< goals received (map frame)
-  std::vector<AbortRecord> aborts;   ///< goals the navigator aborted, in order
-  double distance{0.};               ///< travelled [m]
-  double yield_until{-1.};           ///< [s] backing off to let a robot with right of way pass
+  std::vector<Pose2D> goals;           ///< goals received (map frame)
+  std::vector<AbortRecord> aborts;     ///< goals the navigator aborted, in order
+  double distance{0.};                 ///< travelled [m]
+  double yield_until{-1.};             ///< [s] backing off to let a robot with right of way pass
   RobotFaults faults;
   GoalStatus reported_status{GoalStatus::NoGoal};
   double reported_stamp{-1.};
-  Pose2D reported_pose;             ///< last pose the interface handed out (map frame)
-  double reported_pose_stamp{0.};   ///< its stamp [s]
-  std::size_t kidnaps{0};           ///< times kidnapped
+  Pose2D reported_pose;            ///< last pose the interface handed out (map frame)
+  double reported_pose_stamp{0.};  ///< its stamp [s]
+  std::size_t kidnaps{0};          ///< times kidnapped
 
  private:
   LocalisationNoiseParams noise_;

@@ -92,7 +92,8 @@ class Simulation {
   const SimRobot& robot(std::size_t i) const { return *robots_.at(i); }
   const Observability& observability() const { return obs_; }
   const CoverageTracker& coverage() const { return *coverage_; }
-  /// Is world cell (x, y) in collision with robot i's disc at world (px, py), or with another robot?
+  /// Is world cell (x, y) in collision with robot i's disc at world (px, py), or with another
+  /// robot?
   bool poseCollides(std::size_t robot, double px, double py) const;
 
  private:

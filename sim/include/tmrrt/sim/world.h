@@ -67,10 +67,11 @@ std::map<std::string, std::vector<Pose2D>> loadStartSets(const std::string& path
 /// `count` start poses for a world. Uses `<map>.starts.yaml` next to the map's YAML when it has the
 /// set with enough poses; otherwise places robots programmatically in the largest component of
 /// cells whose clearance is at least the radius + 0.15 m (the footprint plus the navigator's
-/// inflation, with slack; cells that clear the footprint only when no such cell exists): "close" packs them `spacing` [m] apart around the most open cell, "far"
-/// spreads them by farthest-point sampling. Throws std::invalid_argument for an unknown set or when
-/// not enough free poses exist.
-std::vector<Pose2D> defaultStarts(const World& world, const std::string& map_yaml, std::size_t count,
-                                  const std::string& set, double radius, double spacing = 2.05);
+/// inflation, with slack; cells that clear the footprint only when no such cell exists): "close"
+/// packs them `spacing` [m] apart around the most open cell, "far" spreads them by farthest-point
+/// sampling. Throws std::invalid_argument for an unknown set or when not enough free poses exist.
+std::vector<Pose2D> defaultStarts(const World& world, const std::string& map_yaml,
+                                  std::size_t count, const std::string& set, double radius,
+                                  double spacing = 2.05);
 
 }  // namespace tmrrt::sim
