@@ -12,19 +12,22 @@ say() { printf '[%s] %s\n' "$(basename "$0")" "$*"; }
 tmrrt_build() {
   local dir="$1"; shift
   say "configuring into ${dir#"$TMRRT_ROOT"/}"
-  cmake -S "$TMRRT_ROOT" -B "$dir" -DPYTHON_EXECUTABLE=/usr/bin/python3 "$@" >"$dir.configure.log" 2>&1 || {
+  cmake -S "$TMRRT_ROOT" -B "$dir" -DPYTHON_EXECUTABLE=/usr/bin/python3 "$@" \
+    >"$dir.configure.log" 2>&1 || {
     cat "$dir.configure.log"; say "configure failed (log: $dir.configure.log)"; return 1; }
   say "building with $JOBS jobs${TMRRT_TARGETS:+ (targets: $TMRRT_TARGETS)}"
   local targets=()
   for t in ${TMRRT_TARGETS:-}; do targets+=(--target "$t"); done
   cmake --build "$dir" -j "$JOBS" "${targets[@]}" >"$dir.build.log" 2>&1 || {
-    grep -E 'error|Error' -A3 "$dir.build.log" | head -n 60; say "build failed (log: $dir.build.log)"; return 1; }
+    grep -E 'error|Error' -A3 "$dir.build.log" | head -n 60
+    say "build failed (log: $dir.build.log)"; return 1; }
   if grep -q 'warning:' "$dir.build.log"; then
-    say "compiler warnings (log: $dir.build.log):"; grep 'warning:' "$dir.build.log" | sort -u | head -n 20
+    say "compiler warnings (log: $dir.build.log):"
+    grep 'warning:' "$dir.build.log" | sort -u | head -n 20
   fi
 }
 
-# ROS environment of a build tree (devel space), with /usr/share on ROS_PACKAGE_PATH for nodelet & co.
+# ROS environment of a build tree (devel space), /usr/share on ROS_PACKAGE_PATH for nodelet & co.
 tmrrt_ros_env() {
   local dir="$1"
   if [ -f "$dir/devel/setup.bash" ]; then
@@ -34,4 +37,29 @@ tmrrt_ros_env() {
     set -u
     export ROS_PACKAGE_PATH="${ROS_PACKAGE_PATH:+$ROS_PACKAGE_PATH:}/usr/share"
   fi
+}
+
+# tmrrt_run_start: notes the start time and load of a benchmark run (for tmrrt_run_record).
+tmrrt_run_start() {
+  TMRRT_RUN_STARTED="$(date -u +%FT%TZ)"
+  TMRRT_RUN_LOAD="$(cut -d' ' -f1-3 /proc/loadavg)"
+}
+
+# tmrrt_run_record <file> <command>: the record that opens a page of doc/results/ (JSON): the
+# command, the commit ("+changes" when the tree differs from it), the machine, start, end, load.
+tmrrt_run_record() {
+  local commit
+  commit="$(git -C "$TMRRT_ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+  git -C "$TMRRT_ROOT" diff --quiet HEAD -- . ':(exclude)doc/results' 2>/dev/null ||
+    commit="$commit+changes"
+  local cpu
+  cpu="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+  /usr/bin/python3 - "$1" "$2" "$commit" "$(uname -srm), $(nproc) cores, $cpu" \
+    "${TMRRT_RUN_STARTED:-?}" "$(date -u +%FT%TZ)" "${TMRRT_RUN_LOAD:-?}" <<'PY'
+import json, sys
+keys = ["command", "commit", "machine", "started", "finished", "load"]
+with open(sys.argv[1], "w") as f:
+    json.dump(dict(zip(keys, sys.argv[2:])), f, indent=1)
+    f.write("\n")
+PY
 }

@@ -74,17 +74,17 @@ def change(x, base):
 
 def table(root, data):
     lines = [
-        "# Paper reproduction: 3 robots, config/sim.yaml",
-        "",
         "Means +- standard deviations over the runs that reached 99 % coverage. 'stuck': hit the",
-        "time cap below 99 %; 'ended early': the system declared itself done below 99 % (mean final",
-        "coverage of all runs in the last column). 'vs rrt' gives the paper's figure ((rrt - x) / x,",
+        "time cap below 99 %; 'ended early': the system declared itself done below 99 % "
+        "(mean final",
+        "coverage of all runs in the last column). 'vs rrt' gives the paper's figure "
+        "((rrt - x) / x,",
         "positive = better than rrt) and the plain ratio x / rrt. Paper values: Lau et al. 2022,",
         "Sec. IV-A (Gazebo, gmapping, move_base with TEB), distances most likely per robot.",
         "",
-        "| map | strategy | runs | stuck | ended early | T_99 [s] | T_99 vs rrt | distance per robot [m] |"
-        " distance vs rrt | total distance [m] | T_99 / lower bound | final coverage | paper T [s] |"
-        " paper distance [m] |",
+        "| map | strategy | runs | stuck | ended early | T_99 [s] | T_99 vs rrt |"
+        " distance per robot [m] | distance vs rrt | total distance [m] | T_99 / lower bound |"
+        " final coverage | paper T [s] | paper distance [m] |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for mp in MAPS:
@@ -108,7 +108,8 @@ def table(root, data):
                 f"{'n/a' if math.isnan(rb) else f'{rb:.2f}'} | {cov:.4f} | "
                 f"{paper_t if paper_t else '-'} | {paper_d if paper_d else '-'} |")
     lines.append("")
-    lines.append("Paper's figures: map A duration 33.46 %, distance 65.26 %; map B 24.76 %, 47.78 %.")
+    lines.append("Paper's figures: map A duration 33.46 %, distance 65.26 %; "
+                 "map B 24.76 %, 47.78 %.")
     with open(os.path.join(root, "table.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
 
@@ -188,7 +189,8 @@ def sweep(root):
     fig.savefig(os.path.join(root, "rp_dist_sweep.png"), dpi=110)
     plt.close(fig)
     with open(os.path.join(root, "table.md"), "a") as f:
-        f.write("\n## rp_dist sweep on map_b (tmrrt)\n\n| rp_dist [m] | runs | reached 99 % | T_99 [s] |"
+        f.write("\n## rp_dist sweep on map_b (tmrrt)\n\n"
+                "| rp_dist [m] | runs | reached 99 % | T_99 [s] |"
                 " distance per robot [m] | final coverage |\n|---|---|---|---|---|---|\n")
         for x, d in points:
             f.write(f"| {x:g} | {d['n']} | {len(d['t99'])} | {fmt(*mean_std(d['t99'])[:2])} | "

@@ -124,7 +124,8 @@ def main():
     out = ["# Strategies on the evaluation set (`scripts/bench-strategies`)", ""]
     out.append(f"- command: `{run['command']}`")
     out.append(f"- commit: {run['commit']}; machine: {run['machine']}")
-    out.append(f"- ran {run['started']} to {run['finished']}; seed {run['seed']} (drawn when it ran)")
+    out.append(f"- ran {run['started']} to {run['finished']}; "
+               f"seed {run['seed']} (drawn when it ran)")
     out.append(f"- batches: {len(batches)} (map x robot count; starts close / far in turn, "
                "localisation noise in every third)")
     if layouts:
@@ -161,7 +162,8 @@ def main():
                     line += f" [{'run' if not suffix else 'pipeline'}](strategies/{name})"
         out.append(line)
     if len(failures) > MAX_PICTURES:
-        out.append(f"\n(pictures of the first {MAX_PICTURES}; the others are in results/strategies/)")
+        out.append(f"\n(pictures of the first {MAX_PICTURES}; "
+                   "the others are in results/strategies/)")
     with open(os.path.join(doc, "strategies.md"), "w") as f:
         f.write("\n".join(out) + "\n")
 
