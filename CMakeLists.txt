@@ -69,7 +69,7 @@ if(TMRRT_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# --- components, in dependency order (lowest first) ------------------------------------------------
+# --- components, in dependency order (lowest first) -----------------------------------------------
 foreach(component map2d ompl_frontier octomap_merge assigner sim explore)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})

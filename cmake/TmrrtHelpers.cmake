@@ -4,7 +4,7 @@
 function(tmrrt_target_settings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   if(TMRRT_SANITIZE)
-    # -O1: ASan's recommended level; the checks stay, the tests run several times faster than at -O0.
+    # -O1: ASan's recommended level; the checks stay, the tests run several times faster than -O0.
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all
                                              -fno-omit-frame-pointer -O1)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)

@@ -4,7 +4,8 @@ tmrrt_add_gtest(test_explore
     summary_test.cpp estimated_poses_test.cpp termination_test.cpp baselines_test.cpp
   DEPS tmrrt_explore_lib
   TIMEOUT 900
-  SANITIZE_FILTER "FaultSchedule.*:Summary.*:Episode.OneMinuteOfMapA:Episode.BadMapIsRefusedWithItsName")
+  SANITIZE_FILTER
+    "FaultSchedule.*:Summary.*:Episode.OneMinuteOfMapA:Episode.BadMapIsRefusedWithItsName")
 tmrrt_add_gtest(test_explore_command_line SOURCES command_line_test.cpp DEPS tmrrt_explore_lib
   TIMEOUT 60)
 # Runs the tools in build/bin against bad input.

@@ -72,9 +72,11 @@ add_test(NAME ros_netns_traffic
 set_tests_properties(ros_netns_traffic PROPERTIES TIMEOUT 90 SKIP_REGULAR_EXPRESSION "SKIPPED")
 # The simulator node in one namespace, the pipeline in the other: the exploration's ROS traffic
 # (maps, tf, move_base actions, clock) crosses the veth pair.
+set(tmrrt_netns_server "roslaunch tmrrt_exploration sim_exploration.launch pipeline:=false")
+string(APPEND tmrrt_netns_server " robots:=2 map:=map_a speed:=4")
 add_test(NAME ros_netns_exploration
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh --build-dir ${CMAKE_BINARY_DIR} --timeout 200
-          --server-cmd "roslaunch tmrrt_exploration sim_exploration.launch pipeline:=false robots:=2 map:=map_a speed:=4"
+          --server-cmd "${tmrrt_netns_server}"
           --client-cmd "${CMAKE_CURRENT_SOURCE_DIR}/netns_pipeline_client.sh")
 set_tests_properties(ros_netns_exploration PROPERTIES TIMEOUT 240 SKIP_REGULAR_EXPRESSION "SKIPPED")
 
