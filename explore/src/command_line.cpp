@@ -49,7 +49,7 @@ void declareExploreOptions(cli::ArgParser& args, ExploreOptions& o) {
   args.choice("--poses", o.poses, {"known", "estimate"},
               "robots' initial poses given, or estimated by map matching");
   args.text("--faults", o.faults, "SPEC",
-            "fault schedule, e.g. drop:2@120,mute:1@60-90 (see README)");
+            "fault schedule, e.g. drop:2@120,mute:1@60-90 (see doc/sim.md)");
   args.flag("--video", o.video, "also write DIR/run_<seed>.avi");
   args.flag("--no-png", o.no_png,
             "no pictures per run (run_<seed>.png: the episode; run_<seed>_pipeline.png: the "

@@ -164,10 +164,10 @@ MapSpec mapC() {
   return s;
 }
 
-/// office_<side>: a square side x side m office for the scale tests (issue "Faults, bad input and
-/// scale"): horizontal corridors (2 m) every 10 m with 4.8 x 3.7 m rooms on both sides behind 1 m
-/// doors, vertical corridors every 20 m joining them, at `res` m/cell. Starts: two rows of robots
-/// 1 m apart in the first corridor around the middle ("close") or spread over the corridors
+/// office_<side>: a square side x side m office for the scale tests: horizontal corridors (2 m)
+/// every 10 m with 4.8 x 3.7 m rooms on both sides behind 1 m doors, vertical corridors every 20 m
+/// joining them, at `res` m/cell. Starts: two rows of robots 1 m apart in the first corridor around
+/// the middle ("close") or spread over the corridors
 /// ("far").
 MapSpec office(double side, double res) {
   MapSpec s{"office_" + std::to_string(static_cast<int>(side)), side, side, {}, {}, {}, {}, res};

@@ -1,6 +1,6 @@
-// One test per fault kind on map_a (issue "Faults, bad input and scale"): the pipeline notices the
-// fault, frees the robot's goal, keeps its map data, takes the robot back when it returns, and the
-// other robots finish the exploration - no crash, no hang, no lost merged map.
+// One test per fault kind on map_a: the pipeline notices the fault, frees the robot's goal, keeps
+// its map data, takes the robot back when it returns, and the other robots finish the exploration -
+// no crash, no hang, no lost merged map.
 #include <algorithm>
 #include <string>
 

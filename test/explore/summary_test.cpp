@@ -17,7 +17,7 @@ TEST(Summary, StatsIgnoreMissingValues) {
   EXPECT_EQ(stats({}).n, 0u);
 }
 
-TEST(Summary, JsonHasTheFieldsOfTheIssue) {
+TEST(Summary, JsonHasEveryDocumentedField) {
   EpisodeResult r;
   r.seed = 3;
   r.metrics.t90 = 50.;
