@@ -27,9 +27,9 @@ struct EstimateQuality {
   int matches{0};           ///< after the ratio test
   int inliers{0};           ///< RANSAC inliers
   double inlier_ratio{0.};  ///< inliers / matches
-  double confidence{
-      0.};           ///< map_search: 1 - second_score / score; else inliers / (8 + 0.3 matches)
-  double scale{0.};  ///< scale of the RANSAC similarity (1 for a consistent fit)
+  /// map_search: 1 - second_score / score; else inliers / (8 + 0.3 matches)
+  double confidence{0.};
+  double scale{0.};       ///< scale of the RANSAC similarity (1 for a consistent fit)
   int second_inliers{0};  ///< inliers of the best other transform among the non-inliers
   int overlap_cells{0};   ///< cells known in both maps after the fit
   int wall_hits{0};       ///< moving walls within one cell of a reference wall (and vice versa)
