@@ -1,7 +1,8 @@
 # tmrrt_octomap_merge: merging robot maps (known / estimated poses) and the paper's map cleanup.
 tmrrt_add_library(tmrrt_octomap_merge
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include
-  SOURCES src/params.cpp src/warp.cpp src/cleanup.cpp src/pose_estimation.cpp src/map_score.cpp
+  SOURCES src/params.cpp src/warp.cpp src/cleanup.cpp src/pose_estimation.cpp src/acceptance.cpp
+          src/map_score.cpp
           src/map_fit.cpp src/map_search.cpp src/bnb_search.cpp
           src/map_merger.cpp
           src/map_merger_estimation.cpp

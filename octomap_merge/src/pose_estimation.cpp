@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -12,6 +11,7 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "acceptance.h"
 #include "map_search.h"
 #include "tmrrt/octomap_merge/warp.h"
 
@@ -81,13 +81,6 @@ void detect(const cv::Mat& gray, const EstimationParams& p, std::vector<cv::KeyP
   if (p.feature == FeatureType::Akaze && static_cast<int>(kp.size()) > p.max_features)
     cv::KeyPointsFilter::retainBest(kp, p.max_features);
   f->compute(gray, kp, desc);
-}
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
 }
 
 /// The feature match's rigid fit in cropped pixel coordinates, ref_px = r mov_px + tp; `reason`
@@ -205,6 +198,38 @@ FeatureFit featureFit(const cv::Mat& ref_state, const cv::Mat& mov_state,
   return out;
 }
 
+/// The moving map at resolution `res` (same origin), cropped like cropKnown.
+Cropped atResolution(const cv::Mat& moving, const map2d::GridInfo& moving_grid, double res) {
+  if (std::abs(moving_grid.resolution - res) <= 1e-9 * res) return cropKnown(moving, moving_grid);
+  map2d::GridInfo grid = moving_grid;
+  grid.resolution = res;
+  grid.width = static_cast<int>(std::ceil(moving_grid.width * moving_grid.resolution / res));
+  grid.height = static_cast<int>(std::ceil(moving_grid.height * moving_grid.resolution / res));
+  return cropKnown(
+      warpToGrid(moving, moving_grid, Pose2D{}, grid, cv::Rect(0, 0, grid.width, grid.height)),
+      grid);
+}
+
+/// The map search's figures of its best candidate (sr.refined.front()) in `q`: angles in degrees,
+/// lengths in metres (`res` m per cell), spreads of 180 deg / 1 km when they were not computed.
+void searchQuality(const detail::SearchResult& sr, const cv::Mat& reference, const cv::Mat& moving,
+                   double res, EstimateQuality& q) {
+  const detail::Candidate& best = sr.refined.front();
+  q.score = best.score;
+  q.second_score = sr.second;
+  q.from_features = best.from_features;
+  q.confidence = best.score > 0. ? 1. - std::max(0., sr.second) / best.score : 0.;
+  q.jackknife_deg = sr.jackknife.valid ? sr.jackknife.theta * 180. / M_PI : 180.;
+  q.jackknife_m = sr.jackknife.valid ? sr.jackknife.position * res : 1e3;
+  q.jackknife_far_m = sr.jackknife.valid ? sr.jackknife.far * res : 1e3;
+  q.weakest_walls = sr.weakest;
+  q.fit_sd_deg = sr.fit.valid ? sr.fit.theta * 180. / M_PI : 180.;
+  q.fit_sd_m = sr.fit.valid ? sr.fit.position * res : 1e3;
+  q.structural_conflicts = best.terms.structural_conflicts;
+  const int kr = cv::countNonZero(reference), km = cv::countNonZero(moving);
+  q.overlap_fraction = static_cast<double>(best.terms.overlap) / std::max(1, std::min(kr, km));
+}
+
 }  // namespace
 
 void checkAgreement(const cv::Mat& reference, const map2d::GridInfo& reference_grid,
@@ -239,19 +264,8 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
   TransformEstimate est;
   const double res = reference_grid.resolution;
 
-  // Moving map at the reference resolution (same origin).
-  cv::Mat mov_state = moving;
-  map2d::GridInfo mov_grid = moving_grid;
-  if (std::abs(moving_grid.resolution - res) > 1e-9 * res) {
-    mov_grid.resolution = res;
-    mov_grid.width = static_cast<int>(std::ceil(moving_grid.width * moving_grid.resolution / res));
-    mov_grid.height =
-        static_cast<int>(std::ceil(moving_grid.height * moving_grid.resolution / res));
-    mov_state = warpToGrid(moving, moving_grid, Pose2D{}, mov_grid,
-                           cv::Rect(0, 0, mov_grid.width, mov_grid.height));
-  }
   const Cropped ref_c = cropKnown(reference, reference_grid);
-  const Cropped mov_c = cropKnown(mov_state, mov_grid);
+  const Cropped mov_c = atResolution(moving, moving_grid, res);
   if (ref_c.state.empty() || mov_c.state.empty()) {
     est.reason =
         ref_c.state.empty() ? "reference map has no known cell" : "moving map has no known cell";
@@ -275,30 +289,7 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
     }
     est.reference_from_moving = toPose(fit.r, fit.tp);
     checkAgreement(ref_c.state, ref_c.grid, mov_c.state, mov_c.grid, est.reference_from_moving, q);
-    if (std::abs(q.scale - 1.) > params.max_scale_deviation)
-      est.reason = "scale " + fmt(q.scale) + " too far from 1";
-    else if (q.inliers < params.min_inliers)
-      est.reason = "inliers " + std::to_string(q.inliers) + " < min_inliers " +
-                   std::to_string(params.min_inliers);
-    else if (q.confidence < params.min_confidence)
-      est.reason =
-          "confidence " + fmt(q.confidence) + " < min_confidence " + fmt(params.min_confidence);
-    else if (q.inlier_ratio < params.min_inlier_ratio)
-      est.reason = "inlier ratio " + fmt(q.inlier_ratio) + " < min_inlier_ratio " +
-                   fmt(params.min_inlier_ratio);
-    else if (q.overlap_cells < params.min_overlap_cells)
-      est.reason = "overlap " + std::to_string(q.overlap_cells) + " cells < min_overlap_cells " +
-                   std::to_string(params.min_overlap_cells);
-    else if (q.second_inliers > params.max_ambiguity * q.inliers)
-      est.reason = "ambiguous: a second transform has " + std::to_string(q.second_inliers) +
-                   " inliers (> max_ambiguity " + fmt(params.max_ambiguity) + " x " +
-                   std::to_string(q.inliers) + ")";
-    else if (q.wall_hits < params.min_wall_hits)
-      est.reason = "wall hits " + std::to_string(q.wall_hits) + " < min_wall_hits " +
-                   std::to_string(params.min_wall_hits);
-    else if (q.agreement < params.min_agreement)
-      est.reason =
-          "wall agreement " + fmt(q.agreement) + " < min_agreement " + fmt(params.min_agreement);
+    est.reason = detail::featureFitRefusal(q, params);
     est.accepted = est.reason.empty();
     return est;
   }
@@ -360,49 +351,10 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
     diag->probe_result.reset();
     if (sr.probe) diag->probe_result = scored(*sr.probe);
   }
-  const double second = sr.second;
-  q.score = best.score;
-  q.second_score = second;
-  q.from_features = best.from_features;
-  q.confidence = best.score > 0. ? 1. - std::max(0., second) / best.score : 0.;
-  q.jackknife_deg = sr.jackknife.valid ? sr.jackknife.theta * 180. / M_PI : 180.;
-  q.jackknife_m = sr.jackknife.valid ? sr.jackknife.position * res : 1e3;
-  q.jackknife_far_m = sr.jackknife.valid ? sr.jackknife.far * res : 1e3;
-  q.weakest_walls = sr.weakest;
-  q.fit_sd_deg = sr.fit.valid ? sr.fit.theta * 180. / M_PI : 180.;
-  q.fit_sd_m = sr.fit.valid ? sr.fit.position * res : 1e3;
-  q.structural_conflicts = best.terms.structural_conflicts;
-  {
-    const int kr = cv::countNonZero(ref_c.state), km = cv::countNonZero(mov_c.state);
-    q.overlap_fraction = static_cast<double>(best.terms.overlap) / std::max(1, std::min(kr, km));
-  }
+  searchQuality(sr, ref_c.state, mov_c.state, res, q);
   est.reference_from_moving = poseOf(best);
   checkAgreement(ref_c.state, ref_c.grid, mov_c.state, mov_c.grid, est.reference_from_moving, q);
-  if (best.score <= 0.)
-    est.reason = "best map score " + fmt(best.score) + " <= 0";
-  else if (q.overlap_cells < params.min_overlap_cells)
-    est.reason = "overlap " + std::to_string(q.overlap_cells) + " cells < min_overlap_cells " +
-                 std::to_string(params.min_overlap_cells);
-  else if (q.overlap_fraction < params.min_overlap_fraction)
-    est.reason = "overlap fraction " + fmt(q.overlap_fraction) + " < min_overlap_fraction " +
-                 fmt(params.min_overlap_fraction);
-  else if (q.wall_hits < params.min_wall_hits)
-    est.reason = "wall hits " + std::to_string(q.wall_hits) + " < min_wall_hits " +
-                 std::to_string(params.min_wall_hits);
-  else if (q.agreement < params.min_agreement)
-    est.reason =
-        "wall agreement " + fmt(q.agreement) + " < min_agreement " + fmt(params.min_agreement);
-  else if (q.structural_conflicts > params.max_conflict_fraction * 0.5 * best.terms.wall_hits)
-    est.reason = "inconsistent: " + std::to_string(q.structural_conflicts) +
-                 " wall cells across free space (> max_conflict_fraction " +
-                 fmt(params.max_conflict_fraction) + " x " +
-                 std::to_string(best.terms.wall_hits / 2) + " matched wall cells)";
-  else if (q.confidence < params.min_margin)
-    est.reason = "ambiguous: margin 1 - " + fmt(second) + " / " + fmt(best.score) + " = " +
-                 fmt(q.confidence) + " < min_margin " + fmt(params.min_margin);
-  else if (q.jackknife_deg > params.max_jackknife_deg)
-    est.reason = "imprecise: jackknife angle sd " + fmt(q.jackknife_deg) +
-                 " deg > max_jackknife_deg " + fmt(params.max_jackknife_deg);
+  est.reason = detail::mapSearchRefusal(q, best.terms.wall_hits, params);
   est.accepted = est.reason.empty();
   return est;
 }
