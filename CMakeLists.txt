@@ -10,6 +10,10 @@ option(TMRRT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
+# Without a prefix of its own, `install` fills <build>/install (catkin_make passes its own).
+if(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
+  set(CMAKE_INSTALL_PREFIX ${CMAKE_BINARY_DIR}/install CACHE PATH "Install prefix" FORCE)
+endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -48,10 +52,18 @@ if(TMRRT_ROS)
       list(APPEND tmrrt_include_dirs ${component}/include)
     endif()
   endforeach()
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/plugins/include)
+    list(APPEND tmrrt_include_dirs plugins/include)
+  endif()
+  # Every library, so that another package can build on any layer (e.g. a strategy plugin on
+  # tmrrt_assigner); DEPENDS carries the include folders the public headers need.
   catkin_package(
     INCLUDE_DIRS ${tmrrt_include_dirs}
-    LIBRARIES tmrrt_map2d
+    LIBRARIES tmrrt_map2d tmrrt_ompl_frontier tmrrt_octomap_merge tmrrt_robot_interface
+              tmrrt_assigner tmrrt_pipeline tmrrt_sim tmrrt_explore_lib tmrrt_ros
     CATKIN_DEPENDS roscpp nodelet pluginlib actionlib tf2_ros nav_msgs move_base_msgs
+                   visualization_msgs geometry_msgs
+    DEPENDS EIGEN3 OMPL OCTOMAP OpenCV YAML_CPP
   )
 endif()
 
@@ -83,3 +95,5 @@ if(TMRRT_FUZZ)
 elseif(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)
   add_subdirectory(test)
 endif()
+
+include(TmrrtInstall)

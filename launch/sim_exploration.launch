@@ -27,6 +27,7 @@
   <node if="$(arg sim)" pkg="tmrrt_exploration" type="tmrrt_sim_node" name="tmrrt_sim"
         output="screen" required="$(arg shutdown_on_done)">
     <param name="map" value="$(arg map)"/>
+    <param name="maps_dir" value="$(find tmrrt_exploration)/maps"/>
     <param name="robots" value="$(arg robots)"/>
     <param name="starts" value="$(arg starts)"/>
     <param name="seed" value="$(arg seed)"/>
