@@ -9,10 +9,13 @@ JOBS="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
 say() { printf '[%s] %s\n' "$(basename "$0")" "$*"; }
 
 # tmrrt_build <build-dir> [cmake args...]: configure and build (all targets, or $TMRRT_TARGETS).
+# The install prefix is <build-dir>/.install, where test/install installs and checks the package
+# (hidden: roslaunch searches the source tree for launch files and skips hidden folders).
 tmrrt_build() {
   local dir="$1"; shift
   say "configuring into ${dir#"$TMRRT_ROOT"/}"
-  cmake -S "$TMRRT_ROOT" -B "$dir" -DPYTHON_EXECUTABLE=/usr/bin/python3 "$@" \
+  cmake -S "$TMRRT_ROOT" -B "$dir" -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+    -DCMAKE_INSTALL_PREFIX="$dir/.install" "$@" \
     >"$dir.configure.log" 2>&1 || {
     cat "$dir.configure.log"; say "configure failed (log: $dir.configure.log)"; return 1; }
   say "building with $JOBS jobs${TMRRT_TARGETS:+ (targets: $TMRRT_TARGETS)}"

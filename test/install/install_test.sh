@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The install space works on its own: installs the build tree (cmake --install, into its
-# CMAKE_INSTALL_PREFIX), then, in an environment with nothing but that prefix sourced,
+# CMAKE_INSTALL_PREFIX, which must lie in the build tree: scripts/test configures <build>/.install;
+# removed again at the end), then, in an environment with nothing but that prefix sourced,
 #   1. rospack finds tmrrt_exploration, its launch files, maps and both plugin descriptions there;
 #   2. builds test/install/external_strategy (a strategy plugin of another catkin package) against
 #      the installed headers and libraries;
@@ -22,17 +23,19 @@ fail() { echo "install_test.sh: FAILED: $*" >&2; exit 1; }
 
 prefix="$(sed -n 's/^CMAKE_INSTALL_PREFIX:PATH=//p' "$build/CMakeCache.txt")"
 [ -n "$prefix" ] || fail "no CMAKE_INSTALL_PREFIX in $build/CMakeCache.txt"
-case "$prefix" in
-  "$(cd "$build" && pwd)"/*) ;;
-  *) echo "install_test.sh: SKIPPED: the install prefix $prefix is outside the build tree" \
-       "(a tree configured before <build>/install became the default)"; exit 0 ;;
-esac
+build_abs="$(cd "$build" && pwd)"
+if [[ ! "$prefix" =~ ^"$build_abs"/\.[A-Za-z0-9_-]+$ ]]; then
+  echo "install_test.sh: SKIPPED: the install prefix $prefix is not a hidden folder of the" \
+    "build tree (scripts/test configures <build>/.install)"
+  exit 0
+fi
+tmp="$(mktemp -d)"
+# The installed copy goes again: in the source tree it would be a second tmrrt_exploration.
+trap 'rm -rf "$tmp" "$prefix"' EXIT
 cmake --install "$build" >"$build/install_test.install.log" 2>&1 ||
   { tail -n 20 "$build/install_test.install.log"; fail "cmake --install"; }
 [ -f "$prefix/setup.bash" ] || fail "no $prefix/setup.bash"
 
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
 # A clean environment: only the install prefix (and, through it, /usr's ROS) is sourced.
 run() {
   env -i HOME="$tmp" PATH=/usr/bin:/bin ROS_HOME="$tmp/ros_home" ROS_LOG_DIR="$tmp/log" \
