@@ -5,6 +5,8 @@ TMRRT_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # Debian's catkin needs the system python3 (with catkin_pkg), not a pyenv one earlier on PATH.
 export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"
 JOBS="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
+# The build tree the benchmark scripts build and run (TMRRT_BUILD overrides build/).
+TMRRT_BUILD="${TMRRT_BUILD:-$TMRRT_ROOT/build}"
 
 say() { printf '[%s] %s\n' "$(basename "$0")" "$*"; }
 
