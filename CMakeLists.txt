@@ -48,10 +48,18 @@ if(TMRRT_ROS)
       list(APPEND tmrrt_include_dirs ${component}/include)
     endif()
   endforeach()
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/plugins/include)
+    list(APPEND tmrrt_include_dirs plugins/include)
+  endif()
+  # Every library, so that another package can build on any layer (e.g. a strategy plugin on
+  # tmrrt_assigner); DEPENDS carries the include folders the public headers need.
   catkin_package(
     INCLUDE_DIRS ${tmrrt_include_dirs}
-    LIBRARIES tmrrt_map2d
+    LIBRARIES tmrrt_map2d tmrrt_ompl_frontier tmrrt_octomap_merge tmrrt_robot_interface
+              tmrrt_assigner tmrrt_pipeline tmrrt_sim tmrrt_explore_lib tmrrt_ros
     CATKIN_DEPENDS roscpp nodelet pluginlib actionlib tf2_ros nav_msgs move_base_msgs
+                   visualization_msgs geometry_msgs
+    DEPENDS EIGEN3 OMPL OCTOMAP OpenCV YAML_CPP
   )
 endif()
 
@@ -69,7 +77,7 @@ if(TMRRT_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# --- components, in dependency order (lowest first) ------------------------------------------------
+# --- components, in dependency order (lowest first) -----------------------------------------------
 foreach(component map2d ompl_frontier octomap_merge assigner sim explore)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
@@ -83,3 +91,5 @@ if(TMRRT_FUZZ)
 elseif(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)
   add_subdirectory(test)
 endif()
+
+include(TmrrtInstall)

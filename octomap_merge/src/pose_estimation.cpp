@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -12,6 +11,7 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "acceptance.h"
 #include "map_search.h"
 #include "tmrrt/octomap_merge/warp.h"
 
@@ -43,7 +43,8 @@ Cropped cropKnown(const cv::Mat& state, const map2d::GridInfo& grid) {
                      box.height + 2 * kMargin);
   cv::Mat out(big.size(), CV_8U, cv::Scalar(kStateUnknown));
   const cv::Rect inside = big & cv::Rect(0, 0, state.cols, state.rows);
-  state(inside).copyTo(out(cv::Rect(inside.x - big.x, inside.y - big.y, inside.width, inside.height)));
+  state(inside).copyTo(
+      out(cv::Rect(inside.x - big.x, inside.y - big.y, inside.width, inside.height)));
   map2d::GridInfo g = grid;
   g.width = big.width;
   g.height = big.height;
@@ -60,7 +61,8 @@ cv::Mat render(const cv::Mat& state, const EstimationParams& p) {
   cv::Mat wall = state == kStateOccupied;
   const int t = p.wall_thickness_cells;
   if (t > 0)
-    cv::dilate(wall, wall, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * t + 1, 2 * t + 1)));
+    cv::dilate(wall, wall,
+               cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * t + 1, 2 * t + 1)));
   gray.setTo(cv::Scalar(0), wall);
   const double sigma = p.blur_sigma_cells;
   if (sigma > 0.) cv::GaussianBlur(gray, gray, cv::Size(0, 0), sigma);
@@ -79,13 +81,6 @@ void detect(const cv::Mat& gray, const EstimationParams& p, std::vector<cv::KeyP
   if (p.feature == FeatureType::Akaze && static_cast<int>(kp.size()) > p.max_features)
     cv::KeyPointsFilter::retainBest(kp, p.max_features);
   f->compute(gray, kp, desc);
-}
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
 }
 
 /// The feature match's rigid fit in cropped pixel coordinates, ref_px = r mov_px + tp; `reason`
@@ -127,9 +122,9 @@ FeatureFit featureFit(const cv::Mat& ref_state, const cv::Mat& mov_state,
     return out;
   }
   std::vector<uchar> inlier_mask;
-  const cv::Mat m = cv::estimateAffinePartial2D(src, dst, inlier_mask, cv::RANSAC,
-                                                params.ransac_reproj_px, params.ransac_max_iters,
-                                                params.ransac_confidence, 10);
+  const cv::Mat m =
+      cv::estimateAffinePartial2D(src, dst, inlier_mask, cv::RANSAC, params.ransac_reproj_px,
+                                  params.ransac_max_iters, params.ransac_confidence, 10);
   if (m.empty()) {
     out.reason = "RANSAC found no transform";
     return out;
@@ -146,9 +141,9 @@ FeatureFit featureFit(const cv::Mat& ref_state, const cv::Mat& mov_state,
       }
     if (s2.size() >= 3) {
       std::vector<uchar> mask2;
-      const cv::Mat m2 = cv::estimateAffinePartial2D(s2, d2, mask2, cv::RANSAC,
-                                                     params.ransac_reproj_px, params.ransac_max_iters,
-                                                     params.ransac_confidence, 10);
+      const cv::Mat m2 =
+          cv::estimateAffinePartial2D(s2, d2, mask2, cv::RANSAC, params.ransac_reproj_px,
+                                      params.ransac_max_iters, params.ransac_confidence, 10);
       if (!m2.empty()) {
         const double s2c = std::hypot(m2.at<double>(0, 0), m2.at<double>(1, 0));
         // Same transform as the first (near-threshold support)? Compare both at the matches'
@@ -157,12 +152,14 @@ FeatureFit featureFit(const cv::Mat& ref_state, const cv::Mat& mov_state,
         for (const auto& p : src) c += p;
         c *= 1.f / static_cast<float>(src.size());
         auto apply = [&c](const cv::Mat& a) {
-          return cv::Point2d(a.at<double>(0, 0) * c.x + a.at<double>(0, 1) * c.y + a.at<double>(0, 2),
-                             a.at<double>(1, 0) * c.x + a.at<double>(1, 1) * c.y + a.at<double>(1, 2));
+          return cv::Point2d(
+              a.at<double>(0, 0) * c.x + a.at<double>(0, 1) * c.y + a.at<double>(0, 2),
+              a.at<double>(1, 0) * c.x + a.at<double>(1, 1) * c.y + a.at<double>(1, 2));
         };
         const double dpos = cv::norm(apply(m) - apply(m2));
-        const double dang = std::abs(Pose2D::wrapAngle(std::atan2(m.at<double>(1, 0), m.at<double>(0, 0)) -
-                                                       std::atan2(m2.at<double>(1, 0), m2.at<double>(0, 0))));
+        const double dang =
+            std::abs(Pose2D::wrapAngle(std::atan2(m.at<double>(1, 0), m.at<double>(0, 0)) -
+                                       std::atan2(m2.at<double>(1, 0), m2.at<double>(0, 0))));
         const bool different = dpos > 5. * params.ransac_reproj_px || dang > 5. * M_PI / 180.;
         if (different && std::abs(s2c - 1.) <= params.max_scale_deviation)
           q.second_inliers = static_cast<int>(std::count(mask2.begin(), mask2.end(), 1));
@@ -201,6 +198,38 @@ FeatureFit featureFit(const cv::Mat& ref_state, const cv::Mat& mov_state,
   return out;
 }
 
+/// The moving map at resolution `res` (same origin), cropped like cropKnown.
+Cropped atResolution(const cv::Mat& moving, const map2d::GridInfo& moving_grid, double res) {
+  if (std::abs(moving_grid.resolution - res) <= 1e-9 * res) return cropKnown(moving, moving_grid);
+  map2d::GridInfo grid = moving_grid;
+  grid.resolution = res;
+  grid.width = static_cast<int>(std::ceil(moving_grid.width * moving_grid.resolution / res));
+  grid.height = static_cast<int>(std::ceil(moving_grid.height * moving_grid.resolution / res));
+  return cropKnown(
+      warpToGrid(moving, moving_grid, Pose2D{}, grid, cv::Rect(0, 0, grid.width, grid.height)),
+      grid);
+}
+
+/// The map search's figures of its best candidate (sr.refined.front()) in `q`: angles in degrees,
+/// lengths in metres (`res` m per cell), spreads of 180 deg / 1 km when they were not computed.
+void searchQuality(const detail::SearchResult& sr, const cv::Mat& reference, const cv::Mat& moving,
+                   double res, EstimateQuality& q) {
+  const detail::Candidate& best = sr.refined.front();
+  q.score = best.score;
+  q.second_score = sr.second;
+  q.from_features = best.from_features;
+  q.confidence = best.score > 0. ? 1. - std::max(0., sr.second) / best.score : 0.;
+  q.jackknife_deg = sr.jackknife.valid ? sr.jackknife.theta * 180. / M_PI : 180.;
+  q.jackknife_m = sr.jackknife.valid ? sr.jackknife.position * res : 1e3;
+  q.jackknife_far_m = sr.jackknife.valid ? sr.jackknife.far * res : 1e3;
+  q.weakest_walls = sr.weakest;
+  q.fit_sd_deg = sr.fit.valid ? sr.fit.theta * 180. / M_PI : 180.;
+  q.fit_sd_m = sr.fit.valid ? sr.fit.position * res : 1e3;
+  q.structural_conflicts = best.terms.structural_conflicts;
+  const int kr = cv::countNonZero(reference), km = cv::countNonZero(moving);
+  q.overlap_fraction = static_cast<double>(best.terms.overlap) / std::max(1, std::min(kr, km));
+}
+
 }  // namespace
 
 void checkAgreement(const cv::Mat& reference, const map2d::GridInfo& reference_grid,
@@ -228,28 +257,18 @@ void checkAgreement(const cv::Mat& reference, const map2d::GridInfo& reference_g
 
 TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridInfo& reference_grid,
                                     const cv::Mat& moving, const map2d::GridInfo& moving_grid,
-                                    const EstimationParams& params,
-                                    EstimateDiagnostics* diag) {
+                                    const EstimationParams& params, EstimateDiagnostics* diag) {
   params.validate();
   checkImage(reference, reference_grid, "reference");
   checkImage(moving, moving_grid, "moving");
   TransformEstimate est;
   const double res = reference_grid.resolution;
 
-  // Moving map at the reference resolution (same origin).
-  cv::Mat mov_state = moving;
-  map2d::GridInfo mov_grid = moving_grid;
-  if (std::abs(moving_grid.resolution - res) > 1e-9 * res) {
-    mov_grid.resolution = res;
-    mov_grid.width = static_cast<int>(std::ceil(moving_grid.width * moving_grid.resolution / res));
-    mov_grid.height = static_cast<int>(std::ceil(moving_grid.height * moving_grid.resolution / res));
-    mov_state = warpToGrid(moving, moving_grid, Pose2D{}, mov_grid,
-                           cv::Rect(0, 0, mov_grid.width, mov_grid.height));
-  }
   const Cropped ref_c = cropKnown(reference, reference_grid);
-  const Cropped mov_c = cropKnown(mov_state, mov_grid);
+  const Cropped mov_c = atResolution(moving, moving_grid, res);
   if (ref_c.state.empty() || mov_c.state.empty()) {
-    est.reason = ref_c.state.empty() ? "reference map has no known cell" : "moving map has no known cell";
+    est.reason =
+        ref_c.state.empty() ? "reference map has no known cell" : "moving map has no known cell";
     return est;
   }
 
@@ -270,33 +289,13 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
     }
     est.reference_from_moving = toPose(fit.r, fit.tp);
     checkAgreement(ref_c.state, ref_c.grid, mov_c.state, mov_c.grid, est.reference_from_moving, q);
-    if (std::abs(q.scale - 1.) > params.max_scale_deviation)
-      est.reason = "scale " + fmt(q.scale) + " too far from 1";
-    else if (q.inliers < params.min_inliers)
-      est.reason = "inliers " + std::to_string(q.inliers) + " < min_inliers " +
-                   std::to_string(params.min_inliers);
-    else if (q.confidence < params.min_confidence)
-      est.reason = "confidence " + fmt(q.confidence) + " < min_confidence " + fmt(params.min_confidence);
-    else if (q.inlier_ratio < params.min_inlier_ratio)
-      est.reason = "inlier ratio " + fmt(q.inlier_ratio) + " < min_inlier_ratio " +
-                   fmt(params.min_inlier_ratio);
-    else if (q.overlap_cells < params.min_overlap_cells)
-      est.reason = "overlap " + std::to_string(q.overlap_cells) + " cells < min_overlap_cells " +
-                   std::to_string(params.min_overlap_cells);
-    else if (q.second_inliers > params.max_ambiguity * q.inliers)
-      est.reason = "ambiguous: a second transform has " + std::to_string(q.second_inliers) +
-                   " inliers (> max_ambiguity " + fmt(params.max_ambiguity) + " x " +
-                   std::to_string(q.inliers) + ")";
-    else if (q.wall_hits < params.min_wall_hits)
-      est.reason = "wall hits " + std::to_string(q.wall_hits) + " < min_wall_hits " +
-                   std::to_string(params.min_wall_hits);
-    else if (q.agreement < params.min_agreement)
-      est.reason = "wall agreement " + fmt(q.agreement) + " < min_agreement " + fmt(params.min_agreement);
+    est.reason = detail::featureFitRefusal(q, params);
     est.accepted = est.reason.empty();
     return est;
   }
 
-  // Map search: candidates from the features and the rotation sweep, refined and scored on the maps.
+  // Map search: candidates from the features and the rotation sweep, refined and scored on the
+  // maps.
   const detail::MapScorer scorer(ref_c.state, mov_c.state, params.free_weight,
                                  params.conflict_weight, params.scatter_weight);
   if (scorer.empty()) {
@@ -343,64 +342,25 @@ TransformEstimate estimateTransform(const cv::Mat& reference, const map2d::GridI
   if (diag) {
     auto scored = [&](const detail::Candidate& c) {
       const detail::MatchTerms& t = c.terms;
-      return EstimateDiagnostics::Scored{poseOf(c), c.score, c.from_features, t.overlap,
-                                         t.free_agree, t.wall_hits, t.wall_conflicts,
-                                         t.structural_conflicts};
+      return EstimateDiagnostics::Scored{
+          poseOf(c),    c.score,     c.from_features,  t.overlap,
+          t.free_agree, t.wall_hits, t.wall_conflicts, t.structural_conflicts};
     };
     diag->candidates.clear();
     for (const auto& c : sr.refined) diag->candidates.push_back(scored(c));
     diag->probe_result.reset();
     if (sr.probe) diag->probe_result = scored(*sr.probe);
   }
-  const double second = sr.second;
-  q.score = best.score;
-  q.second_score = second;
-  q.from_features = best.from_features;
-  q.confidence = best.score > 0. ? 1. - std::max(0., second) / best.score : 0.;
-  q.jackknife_deg = sr.jackknife.valid ? sr.jackknife.theta * 180. / M_PI : 180.;
-  q.jackknife_m = sr.jackknife.valid ? sr.jackknife.position * res : 1e3;
-  q.jackknife_far_m = sr.jackknife.valid ? sr.jackknife.far * res : 1e3;
-  q.weakest_walls = sr.weakest;
-  q.fit_sd_deg = sr.fit.valid ? sr.fit.theta * 180. / M_PI : 180.;
-  q.fit_sd_m = sr.fit.valid ? sr.fit.position * res : 1e3;
-  q.structural_conflicts = best.terms.structural_conflicts;
-  {
-    const int kr = cv::countNonZero(ref_c.state), km = cv::countNonZero(mov_c.state);
-    q.overlap_fraction = static_cast<double>(best.terms.overlap) / std::max(1, std::min(kr, km));
-  }
+  searchQuality(sr, ref_c.state, mov_c.state, res, q);
   est.reference_from_moving = poseOf(best);
   checkAgreement(ref_c.state, ref_c.grid, mov_c.state, mov_c.grid, est.reference_from_moving, q);
-  if (best.score <= 0.)
-    est.reason = "best map score " + fmt(best.score) + " <= 0";
-  else if (q.overlap_cells < params.min_overlap_cells)
-    est.reason = "overlap " + std::to_string(q.overlap_cells) + " cells < min_overlap_cells " +
-                 std::to_string(params.min_overlap_cells);
-  else if (q.overlap_fraction < params.min_overlap_fraction)
-    est.reason = "overlap fraction " + fmt(q.overlap_fraction) + " < min_overlap_fraction " +
-                 fmt(params.min_overlap_fraction);
-  else if (q.wall_hits < params.min_wall_hits)
-    est.reason = "wall hits " + std::to_string(q.wall_hits) + " < min_wall_hits " +
-                 std::to_string(params.min_wall_hits);
-  else if (q.agreement < params.min_agreement)
-    est.reason = "wall agreement " + fmt(q.agreement) + " < min_agreement " + fmt(params.min_agreement);
-  else if (q.structural_conflicts > params.max_conflict_fraction * 0.5 * best.terms.wall_hits)
-    est.reason = "inconsistent: " + std::to_string(q.structural_conflicts) +
-                 " wall cells across free space (> max_conflict_fraction " +
-                 fmt(params.max_conflict_fraction) + " x " + std::to_string(best.terms.wall_hits / 2) +
-                 " matched wall cells)";
-  else if (q.confidence < params.min_margin)
-    est.reason = "ambiguous: margin 1 - " + fmt(second) + " / " + fmt(best.score) + " = " +
-                 fmt(q.confidence) + " < min_margin " + fmt(params.min_margin);
-  else if (q.jackknife_deg > params.max_jackknife_deg)
-    est.reason = "imprecise: jackknife angle sd " + fmt(q.jackknife_deg) + " deg > max_jackknife_deg " +
-                 fmt(params.max_jackknife_deg);
+  est.reason = detail::mapSearchRefusal(q, best.terms.wall_hits, params);
   est.accepted = est.reason.empty();
   return est;
 }
 
 TransformEstimate estimateTransform(const map2d::Map2D& reference, const map2d::Map2D& moving,
-                                    const EstimationParams& params,
-                                    EstimateDiagnostics* diag) {
+                                    const EstimationParams& params, EstimateDiagnostics* diag) {
   return estimateTransform(toStateImage(reference), reference.info(), toStateImage(moving),
                            moving.info(), params, diag);
 }
