@@ -18,6 +18,7 @@ tmrrt_add_library(tmrrt_sim
     src/simulation.cpp
     src/sim_interface.cpp
     src/frontier_explorer.cpp
+    src/path_query.cpp
     src/scenario.cpp
     src/layout_plan.cpp
     src/layout_generator.cpp

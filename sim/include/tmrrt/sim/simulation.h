@@ -19,6 +19,7 @@
 #include "tmrrt/sim/lidar.h"
 #include "tmrrt/sim/metrics.h"
 #include "tmrrt/sim/observability.h"
+#include "tmrrt/sim/path_query.h"
 #include "tmrrt/sim/robot.h"
 #include "tmrrt/sim/world.h"
 
@@ -92,6 +93,11 @@ class Simulation {
   const SimRobot& robot(std::size_t i) const { return *robots_.at(i); }
   const Observability& observability() const { return obs_; }
   const CoverageTracker& coverage() const { return *coverage_; }
+  /// A plan for robot i now, on its costmap and avoiding the robots in it, as its navigator plans
+  /// (planPath of path_query.h; map frame [m], tolerance [m]); robots whose inflation covers the
+  /// start are left out (the robot would stand there). The navigator's goal and path stay.
+  PathQuery planPath(std::size_t robot, const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
+                     double tolerance);
   /// Is world cell (x, y) in collision with robot i's disc at world (px, py), or with another robot?
   bool poseCollides(std::size_t robot, double px, double py) const;
 
