@@ -21,6 +21,8 @@
   <!-- Run the pipeline only (the simulator elsewhere, e.g. another machine): sim:=false. -->
   <arg name="sim" default="true"/>
   <arg name="pipeline" default="true"/>
+  <!-- For another stack (pipeline:=false): the merged map on /map and /map_merge/map, tf map. -->
+  <arg name="publish_merged_map" default="false"/>
 
   <param name="use_sim_time" value="true"/>
 
@@ -36,6 +38,8 @@
     <param name="result_file" value="$(arg result_file)"/>
     <param name="shutdown_on_done" value="$(arg shutdown_on_done)"/>
     <param name="strategy" value="$(arg strategy)"/>
+    <param name="publish_merged_map" value="$(arg publish_merged_map)"/>
+    <param name="merged_map_topic" value="/map,/map_merge/map"/>
   </node>
 
   <group if="$(arg pipeline)">

@@ -45,10 +45,18 @@ tmrrt_nodelet_node(tmrrt_global_detector_node tmrrt_exploration/GlobalDetector g
 tmrrt_nodelet_node(tmrrt_local_detector_node tmrrt_exploration/LocalDetector local_detector)
 tmrrt_nodelet_node(tmrrt_frontier_filter_node tmrrt_exploration/FrontierFilter frontier_filter)
 
+# tmrrt_sim_ros: what tmrrt_sim_node offers beyond the simulator's own topics - move_base's plan
+# services, goals and plan requests in any tf frame, costmap_2d's published values, the merged map,
+# the end of an episode and its result for any exploration stack.
+tmrrt_add_library(tmrrt_sim_ros
+  SOURCES src/sim/costmap_grid.cpp src/sim/frame_resolver.cpp src/sim/plan_services.cpp
+          src/sim/merged_map.cpp src/sim/episode_judge.cpp
+  PUBLIC_DEPS tmrrt_ros tmrrt_sim tmrrt_octomap_merge tmrrt_explore_lib ${catkin_LIBRARIES})
+
 # tmrrt_sim_node: the simulator of sim/ under ROS (clock, maps, scans, odom, tf, costmaps,
 # move_base action servers).
 add_executable(tmrrt_sim_node src/nodes/sim_node.cpp)
-target_link_libraries(tmrrt_sim_node PRIVATE tmrrt_ros tmrrt_explore_lib tmrrt_sim
+target_link_libraries(tmrrt_sim_node PRIVATE tmrrt_sim_ros tmrrt_explore_lib tmrrt_sim
                                              ${catkin_LIBRARIES} Threads::Threads)
 target_compile_definitions(tmrrt_sim_node PRIVATE TMRRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   TMRRT_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -8,6 +8,11 @@ tmrrt_add_gtest(test_ros_conversions
   SOURCES conversions_test.cpp markers_test.cpp param_reader_test.cpp
   DEPS tmrrt_ros TIMEOUT 60)
 
+# The simulator node's parts: costmap_2d's values.
+tmrrt_add_gtest(test_sim_ros
+  SOURCES costmap_grid_test.cpp
+  DEPS tmrrt_sim_ros TIMEOUT 60)
+
 set(TMRRT_ROS_NODE_DIR ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 
 # tmrrt_ros_test_node(<name> SOURCES ... [GTEST]): a node for the rostests (built with `all`).
@@ -63,6 +68,9 @@ if(CATKIN_ENABLE_TESTING)
   tmrrt_add_rostest(missing_move_base.test TIMEOUT 180 DEPENDS ${sim_deps})
   tmrrt_add_rostest(bad_map.test TIMEOUT 180 DEPENDS ${sim_deps})
   tmrrt_add_rostest(map_rate.test TIMEOUT 120 DEPENDS ${sim_deps})
+  # The simulator as move_base + SLAM for any client: make_plan, goal frames, costmap values.
+  tmrrt_ros_test_node(test_sim_services GTEST SOURCES sim_services_rostest.cpp)
+  tmrrt_add_rostest(sim_services.test TIMEOUT 150 DEPENDS test_sim_services tmrrt_sim_node)
 endif()
 
 # ROS traffic between two network namespaces over a veth pair (prints SKIPPED, counted as skipped,

@@ -7,23 +7,33 @@
 //   /<r>/scan                                  sensor_msgs/LaserScan in <r>/base_link
 //   /<r>/odom                                  nav_msgs/Odometry, <r>/map -> <r>/base_link
 //   tf <r>/map -> <r>/base_link                the pose the robot believes (its localisation)
-//   /<r>/move_base_node/global_costmap/costmap nav_msgs/OccupancyGrid, the navigator's inflated
-//                                              planning grid (0 free .. 99 costly, 100 lethal)
+//   /<r>/move_base_node/global_costmap/costmap nav_msgs/OccupancyGrid, the navigator's planning
+//                                              grid in costmap_2d's values (-1 unknown, 0 free,
+//                                              1-98 inflation, 99 inscribed, 100 lethal)
 //   action /<r>/move_base                      move_base_msgs/MoveBaseAction: the navigator's
-//                                              statuses, feedback (base_position) and results
+//                                              statuses, feedback (base_position) and results;
+//                                              goals in any frame tf transforms into <r>/map
+//   services /<r>/move_base_node/NavfnROS/make_plan and /<r>/move_base/make_plan
+//                                              nav_msgs/GetPlan, planned by the navigator
 //   params /<r>/map_merge/init_pose_{x,y,yaw}  the start pose in the world (set before anything
 //                                              is advertised)
 // and ~metrics (std_msgs/String, EpisodeMetrics::toJson once per simulated second).
-// It listens to exploration_status (the Assigner nodelet's YAML status): when the pipeline says
-// done, or at the time limit, it writes ~result_file (tmrrt_explore's summary.json format, one run)
-// and, with ~shutdown_on_done, exits 0.
+// The episode ends when exploration_status (the Assigner nodelet's YAML status) says done, when
+// ~done_topic (std_msgs/Bool) says true, with ~stop_at_99 at 99 % coverage plus ~settle [s], or at
+// the time limit; then it writes ~result_file (tmrrt_explore's summary.json format, one run) and
+// ~coverage_file (its coverage.csv) from its own measurements - coverage, T_90 / T_99, distances,
+// the goals its action servers received - and, with ~shutdown_on_done, exits 0.
 //
 // Private parameters: map (name in maps_dir or a map_server YAML; map_b), maps_dir, robots (3),
 // starts (close | far), seed (1), speed (1: real time; k: k times faster; 0: as fast as possible),
 // config (a combined YAML config; only its `sim:` section is used), time_limit [s] (1800),
-// result_file (""), shutdown_on_done (false), strategy and config_name (recorded in the result),
+// result_file (""), coverage_file (""), stop_at_99 (false), settle [s] (0), done_topic (""),
+// shutdown_on_done (false), strategy and config_name (recorded in the result),
 // no_move_base (robot names without an action server, to test a missing move_base),
-// costmap_rate [Hz] (1), cache_dir (observable-area cache).
+// costmap_rate [Hz] (1), cost_scaling_factor [1/m] (10, the published inflation's decay),
+// cache_dir (observable-area cache), publish_merged_map (false: with true the robots' maps merged
+// at their start poses on merged_map_topic, "/map" or a list such as "/map,/map_merge/map", in
+// merged_map_frame "map", at merged_map_rate [Hz] (1), and the static tf map -> <r>/map).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -44,12 +54,15 @@
 #include <std_msgs/String.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/transform_broadcaster.h>
-#include <yaml-cpp/yaml.h>
 
 #include "tmrrt/explore/episode.h"
-#include "tmrrt/explore/summary.h"
 #include "tmrrt/plugins/conversions.h"
 #include "tmrrt/plugins/param_reader.h"
+#include "tmrrt/plugins/sim/costmap_grid.h"
+#include "tmrrt/plugins/sim/episode_judge.h"
+#include "tmrrt/plugins/sim/frame_resolver.h"
+#include "tmrrt/plugins/sim/merged_map.h"
+#include "tmrrt/plugins/sim/plan_services.h"
 #include "tmrrt/sim/scenario.h"
 #include "tmrrt/sim/simulation.h"
 
@@ -117,14 +130,38 @@ class SimNode {
     reader.get("time_limit", time_limit_, [](const double& v) {
       return std::isfinite(v) && v > 0. ? std::string() : std::string("must be > 0 [s]");
     });
-    reader.get("result_file", result_file_);
+    tmrrt::plugins::sim::JudgeParams judge;
+    reader.get("result_file", judge.result_file);
+    reader.get("coverage_file", judge.coverage_file);
+    reader.get("stop_at_99", judge.stop_at_99);
+    reader.get("settle", judge.settle, [](const double& v) {
+      return std::isfinite(v) && v >= 0. ? std::string() : std::string("must be >= 0 [s]");
+    });
+    reader.get("done_topic", judge.done_topic);
     reader.get("shutdown_on_done", shutdown_on_done_);
     reader.get("strategy", strategy_);
     reader.get("config_name", config_name_);
     reader.get("costmap_rate", costmap_rate_, [](const double& v) {
       return std::isfinite(v) && v > 0. ? std::string() : std::string("must be > 0 [Hz]");
     });
+    reader.get("cost_scaling_factor", costmap_values_.cost_scaling_factor, [](const double& v) {
+      return std::isfinite(v) && v > 0. ? std::string() : std::string("must be > 0 [1/m]");
+    });
     reader.get("cache_dir", cache_dir);
+    bool merged = false;
+    tmrrt::plugins::sim::MergedMapParams merged_params;
+    reader.get("publish_merged_map", merged);
+    reader.getNameList("merged_map_topic", merged_params.topics);
+    if (merged_params.topics.empty())
+      throw ParamError(reader.qualified("merged_map_topic"), "must name at least one topic");
+    reader.get("merged_map_frame", merged_params.frame, [](const std::string& v) {
+      return tmrrt::plugins::sim::bareFrame(v).empty() ? std::string("must not be empty")
+                                                       : std::string();
+    });
+    merged_params.frame = tmrrt::plugins::sim::bareFrame(merged_params.frame);
+    reader.get("merged_map_rate", merged_params.rate, [](const double& v) {
+      return std::isfinite(v) && v > 0. ? std::string() : std::string("must be > 0 [Hz]");
+    });
     std::vector<std::string> no_move_base;
     reader.getNameList("no_move_base", no_move_base);
     for (const auto& key : tmrrt::plugins::unknownParams(tmrrt::plugins::paramNamesIn(pnh_),
@@ -153,6 +190,9 @@ class SimNode {
     seed_ = static_cast<std::uint64_t>(seed);
 
     const auto& cfg = sim_->config();
+    costmap_values_.inscribed_radius = cfg.robot.radius;
+    costmap_values_.inflation_radius =
+        std::max(cfg.navigator.caution_radius, cfg.robot.radius + cfg.navigator.inflation_margin);
     lidar_period_ = std::max(1, static_cast<int>(std::lround(1. / (cfg.lidar.rate * cfg.step))));
     costmap_period_ = std::max(1, static_cast<int>(std::lround(1. / (costmap_rate_ * cfg.step))));
     metrics_period_ = std::max(1, static_cast<int>(std::lround(1. / cfg.step)));
@@ -169,7 +209,9 @@ class SimNode {
     }
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
     metrics_pub_ = pnh_.advertise<std_msgs::String>("metrics", 1, true);
-    status_sub_ = nh_.subscribe("exploration_status", 10, &SimNode::onStatus, this);
+    judge_ = std::make_unique<tmrrt::plugins::sim::EpisodeJudge>(nh_, judge, info_, seed_);
+    frames_ = std::make_unique<tmrrt::plugins::sim::FrameResolver>();
+    plans_ = std::make_unique<tmrrt::plugins::sim::PlanServices>(nh_, *sim_, *frames_);
     for (std::size_t i = 0; i < sim_->robotCount(); ++i) {
       auto io = std::make_unique<RobotIo>();
       io->name = iface.robotName(i);
@@ -186,10 +228,17 @@ class SimNode {
         io->server->registerGoalCallback([this, i] { onGoal(i); });
         io->server->registerPreemptCallback([this, i] { onPreempt(i); });
         io->server->start();
+        plans_->add(i, io->name);
       } else {
         ROS_WARN("%s: no move_base action server (parameter no_move_base)", io->name.c_str());
       }
       robots_.push_back(std::move(io));
+    }
+    if (merged) {
+      std::vector<std::string> names;
+      for (const auto& io : robots_) names.push_back(io->name);
+      merged_map_ = std::make_unique<tmrrt::plugins::sim::MergedMapPublisher>(nh_, merged_params,
+                                                                              *sim_, names);
     }
     ROS_INFO("simulating %s with %zu robots (%s starts, seed %d) at %s", map.c_str(),
              sim_->robotCount(), starts.c_str(), seed,
@@ -208,7 +257,10 @@ class SimNode {
       if (stepping) publishStep();
       ros::spinOnce();
       if (stepping) updateServers();
-      if (!finished_ && (pipeline_done_ || sim_->capReached())) finish(wall0);
+      if (!finished_) {
+        const std::string why = judge_->over(*sim_);
+        if (!why.empty()) finish(why, wall0);
+      }
       if (finished_ && shutdown_on_done_) break;
       if (finished_) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -267,10 +319,12 @@ class SimNode {
       if (k % static_cast<std::uint64_t>(costmap_period_) == 0 &&
           robot.costmap.version() != io.costmap_version) {
         io.costmap_version = robot.costmap.version();
-        publishCostmap(io, robot.costmap, t);
+        io.costmap_pub.publish(tmrrt::plugins::sim::costmapGrid(
+            robot.costmap, robot.mapper.states(), costmap_values_, io.map_frame, t));
       }
     }
     if (!tfs.empty()) tf_.sendTransform(tfs);
+    if (merged_map_) merged_map_->update(*sim_);
     if (k % static_cast<std::uint64_t>(metrics_period_) == 0) {
       std_msgs::String m;
       m.data = sim_->metrics().toJson();
@@ -296,48 +350,24 @@ class SimNode {
     io.scan_pub.publish(scan);
   }
 
-  void publishCostmap(RobotIo& io, const tmrrt::sim::Costmap& c, const ros::Time& t) {
-    nav_msgs::OccupancyGrid g;
-    g.header.stamp = t;
-    g.header.frame_id = io.map_frame;
-    g.info.map_load_time = t;
-    g.info.resolution = static_cast<float>(c.planResolution());
-    g.info.width = static_cast<std::uint32_t>(c.planWidth());
-    g.info.height = static_cast<std::uint32_t>(c.planHeight());
-    g.info.origin.position.x = c.info().origin_x;
-    g.info.origin.position.y = c.info().origin_y;
-    g.info.origin.orientation.w = 1.;
-    const auto& nav = sim_->config().navigator;
-    const double span = std::max(1e-9, nav.caution_cost + nav.unknown_cost);
-    g.data.resize(static_cast<std::size_t>(c.planWidth()) * static_cast<std::size_t>(c.planHeight()));
-    for (std::size_t p = 0; p < g.data.size(); ++p) {
-      const float cost = c.planCost(static_cast<int>(p));
-      g.data[p] = cost >= tmrrt::sim::Costmap::kLethal
-                      ? 100
-                      : static_cast<std::int8_t>(std::clamp((cost - 1.) / span * 99., 0., 99.));
-    }
-    io.costmap_pub.publish(g);
-  }
-
   // --- move_base action servers ------------------------------------------------------------
   void onGoal(std::size_t i) {
     RobotIo& io = *robots_[i];
     const auto goal = io.server->acceptNewGoal();  // preempts the previous goal, if any
     io.in_flight = false;
     if (!goal) return;
+    judge_->countGoal();
     const std::string source = "/" + io.name + "/move_base goal";
-    const std::string frame = goal->target_pose.header.frame_id;
-    const std::string bare = !frame.empty() && frame[0] == '/' ? frame.substr(1) : frame;
-    if (!bare.empty() && bare != io.map_frame) {
+    std::string error;
+    const auto pose = frames_->toFrame(goal->target_pose, io.map_frame, source, error);
+    if (!pose) {
       move_base_msgs::MoveBaseResult r;
-      io.server->setAborted(r, "goal frame '" + frame + "' is not " + io.map_frame);
-      ROS_WARN("%s: refused a goal in frame '%s' (expected %s)", io.name.c_str(), frame.c_str(),
-               io.map_frame.c_str());
+      io.server->setAborted(r, error);
+      ROS_WARN("%s", error.c_str());
       return;
     }
     try {
-      const auto pose = tmrrt::plugins::fromMsg(goal->target_pose.pose, source);
-      sim_->interface().sendGoal(i, pose);
+      sim_->interface().sendGoal(i, *pose);
       io.in_flight = true;
     } catch (const std::exception& e) {
       move_base_msgs::MoveBaseResult r;
@@ -397,64 +427,33 @@ class SimNode {
   }
 
   // --- the end of an episode ---------------------------------------------------------------
-  void onStatus(const std_msgs::String::ConstPtr& msg) {
-    try {
-      const YAML::Node s = YAML::Load(msg->data);
-      if (!s.IsMap()) return;
-      if (s["goals_sent"]) goals_sent_ = s["goals_sent"].as<std::size_t>();
-      if (s["timeouts"]) timeouts_ = s["timeouts"].as<std::size_t>();
-      if (s["done"] && s["done"].as<bool>() && !pipeline_done_) {
-        pipeline_done_ = true;
-        done_time_ = s["done_time"] ? s["done_time"].as<double>() : sim_->time();
-        sim_->markDone();
-        ROS_INFO("the pipeline reports exploration done at t = %.1f s", done_time_);
-      }
-    } catch (const YAML::Exception& e) {
-      ROS_WARN_THROTTLE(10., "exploration_status: not a YAML mapping (%s)", e.what());
-    }
-  }
-
-  void finish(std::chrono::steady_clock::time_point wall0) {
+  void finish(const std::string& why, std::chrono::steady_clock::time_point wall0) {
     finished_ = true;
-    tmrrt::explore::EpisodeResult r;
-    r.seed = seed_;
-    r.metrics = sim_->metrics();
-    r.completed = r.metrics.t99 >= 0.;
-    r.stuck = !r.completed && sim_->capReached();
-    r.done_s = pipeline_done_ ? done_time_ : -1.;
-    r.goals = goals_sent_;
-    r.aborted = r.metrics.goals_aborted + r.metrics.goals_rejected;
-    r.timeouts = timeouts_;
-    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    ROS_INFO("episode over at t = %.1f s (%s): coverage %.4f, T_99 %.1f s, %.1f s wall",
-             sim_->time(), pipeline_done_ ? "pipeline done" : "time limit", r.metrics.coverage,
-             r.metrics.t99, r.wall_s);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const auto r = judge_->finish(*sim_, why, wall);
     std_msgs::String m;
     m.data = r.metrics.toJson();
     metrics_pub_.publish(m);
-    if (!result_file_.empty()) {
-      std::ofstream out(result_file_);
-      out << tmrrt::explore::summaryJson(info_, {r});
-      if (!out) ROS_ERROR("could not write ~result_file '%s'", result_file_.c_str());
-      else ROS_INFO("wrote %s", result_file_.c_str());
-    }
   }
 
   ros::NodeHandle nh_, pnh_;
   std::unique_ptr<tmrrt::sim::Simulation> sim_;
   std::vector<std::unique_ptr<RobotIo>> robots_;
   ros::Publisher clock_pub_, metrics_pub_;
-  ros::Subscriber status_sub_;
   tf2_ros::TransformBroadcaster tf_;
+  std::unique_ptr<tmrrt::plugins::sim::FrameResolver> frames_;
+  std::unique_ptr<tmrrt::plugins::sim::PlanServices> plans_;
+  std::unique_ptr<tmrrt::plugins::sim::MergedMapPublisher> merged_map_;
+  tmrrt::plugins::sim::CostmapValueParams costmap_values_;
   tmrrt::explore::BatchInfo info_;
   std::uint64_t seed_{1};
   double speed_{1.}, time_limit_{1800.}, costmap_rate_{1.};
-  std::string result_file_, strategy_{"tmrrt"}, config_name_;
+  std::string strategy_{"tmrrt"}, config_name_;
   bool shutdown_on_done_{false};
   int lidar_period_{4}, costmap_period_{20}, metrics_period_{20};
-  bool pipeline_done_{false}, finished_{false};
-  double done_time_{-1.};
-  std::size_t goals_sent_{0}, timeouts_{0};
+  bool finished_{false};
+  std::unique_ptr<tmrrt::plugins::sim::EpisodeJudge> judge_;
 };
 
 }  // namespace
