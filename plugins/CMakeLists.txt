@@ -7,6 +7,7 @@ tmrrt_add_library(tmrrt_ros
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/include
   SOURCES src/conversions.cpp src/markers.cpp src/param_reader.cpp src/ros_robot_interface.cpp
           src/pipeline_params.cpp src/nodelet_status.cpp src/strategy_loader.cpp
+          src/anchor_aliases.cpp
   PUBLIC_DEPS tmrrt_map2d tmrrt_robot_interface tmrrt_pipeline ${catkin_LIBRARIES} yaml-cpp)
 target_include_directories(tmrrt_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 

@@ -8,9 +8,9 @@ tmrrt_add_gtest(test_ros_conversions
   SOURCES conversions_test.cpp markers_test.cpp param_reader_test.cpp
   DEPS tmrrt_ros TIMEOUT 60)
 
-# The simulator node's parts: costmap_2d's values.
+# The simulator node's parts: costmap_2d's values, the anchors' parameter names.
 tmrrt_add_gtest(test_sim_ros
-  SOURCES costmap_grid_test.cpp
+  SOURCES costmap_grid_test.cpp anchor_aliases_test.cpp
   DEPS tmrrt_sim_ros TIMEOUT 60)
 
 set(TMRRT_ROS_NODE_DIR ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})

@@ -8,8 +8,11 @@
 //   invalid_frontiers, current_goals (geometry_msgs/PoseArray), exploration_markers
 //   (visualization_msgs/MarkerArray: RRT trees, frontiers, invalid frontiers, goals) and
 //   exploration_status (std_msgs/String, a YAML mapping: started, done, done_time, counters).
-// Services: ~start and ~reset (std_srvs/Trigger). With autostart (default) it starts once every
-// robot's map topic is advertised (or after start_timeout), without any RViz click.
+// Services: ~start and ~reset (std_srvs/Trigger); the same from TM-RRT's topics start_topic
+// (/explore_start) and reset_topic (/explore_reset), std_msgs/Bool true ("" = not subscribed).
+// With autostart (default) it starts once every robot's map topic is advertised (or after
+// start_timeout), without any RViz click. The parameter names of rrt_exploration's and TM-RRT's
+// assigners are accepted as aliases (anchor_aliases.h), each with one log line.
 // The strategy comes from pluginlib by the `strategy` parameter (strategy_loader.h).
 #include <cmath>
 #include <memory>
@@ -23,6 +26,7 @@
 #include <nodelet/nodelet.h>
 #include <ros/master.h>
 #include <ros/ros.h>
+#include <std_msgs/Bool.h>
 #include <std_msgs/String.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -33,6 +37,7 @@
 #include "tmrrt/assigner/exploration_system.h"
 #include "tmrrt/octomap_merge/map_merger.h"
 #include "tmrrt/ompl_frontier/rrt_frontier.h"
+#include "tmrrt/plugins/anchor_aliases.h"
 #include "tmrrt/plugins/conversions.h"
 #include "tmrrt/plugins/markers.h"
 #include "tmrrt/plugins/param_reader.h"
@@ -56,9 +61,14 @@ class AssignerNodelet : public nodelet::Nodelet {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     ros::NodeHandle& nh = getNodeHandle();
     try {
-      ParamReader reader(readNamespace(pnh), pnh.getNamespace());
+      YAML::Node params = readNamespace(pnh);
+      for (const auto& line : applyAnchorAliases(params, pnh.getNamespace()))
+        NODELET_INFO("%s", line.c_str());
+      ParamReader reader(params, pnh.getNamespace());
       robot_params_ = RosRobotInterfaceParams::read(reader);
       reader.get("autostart", autostart_);
+      reader.get("start_topic", start_topic_);
+      reader.get("reset_topic", reset_topic_);
       reader.get("seed", seed_, [](const int& v) {
         return v >= 0 ? std::string() : std::string("must be >= 0");
       });
@@ -98,6 +108,10 @@ class AssignerNodelet : public nodelet::Nodelet {
     status_pub_ = nh.advertise<std_msgs::String>("exploration_status", 1, true);
     start_srv_ = pnh.advertiseService("start", &AssignerNodelet::onStart, this);
     reset_srv_ = pnh.advertiseService("reset", &AssignerNodelet::onReset, this);
+    if (!start_topic_.empty())
+      start_sub_ = nh.subscribe(start_topic_, 10, &AssignerNodelet::onStartTopic, this);
+    if (!reset_topic_.empty())
+      reset_sub_ = nh.subscribe(reset_topic_, 10, &AssignerNodelet::onResetTopic, this);
     started_wall_ = ros::WallTime::now();
     wait_timer_ = nh.createWallTimer(ros::WallDuration(0.5),
                                      [this](const ros::WallTimerEvent&) { maybeStart(); });
@@ -171,6 +185,22 @@ class AssignerNodelet : public nodelet::Nodelet {
     res.success = system_ != nullptr;
     res.message = system_ ? "exploring" : "could not start (see the log)";
     return true;
+  }
+
+  // TM-RRT's start / reset topics: true does what the services do.
+  void onStartTopic(const std_msgs::Bool::ConstPtr& m) {
+    if (!m->data) return;
+    std_srvs::Trigger::Request req;
+    std_srvs::Trigger::Response res;
+    onStart(req, res);
+    NODELET_INFO("%s: %s", start_topic_.c_str(), res.message.c_str());
+  }
+  void onResetTopic(const std_msgs::Bool::ConstPtr& m) {
+    if (!m->data) return;
+    std_srvs::Trigger::Request req;
+    std_srvs::Trigger::Response res;
+    onReset(req, res);
+    if (!res.success) NODELET_WARN("%s: %s", reset_topic_.c_str(), res.message.c_str());
   }
 
   bool onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
@@ -362,6 +392,7 @@ class AssignerNodelet : public nodelet::Nodelet {
   double marker_rate_{2.};     ///< [Hz, ROS time]
   double start_timeout_{30.};  ///< [s, wall] wait for the robots' map topics at most this long
   bool publish_tf_{true};
+  std::string start_topic_{"/explore_start"}, reset_topic_{"/explore_reset"};
 
   // state (all callbacks run on this nodelet's single-threaded queue)
   std::unique_ptr<StrategyLoader> strategies_;  // outlives system_ (declared before it)
@@ -374,6 +405,7 @@ class AssignerNodelet : public nodelet::Nodelet {
   ros::Publisher map_pub_, cleaned_pub_, points_pub_, frontiers_pub_, invalid_pub_, goals_pub_,
       markers_pub_, status_pub_;
   ros::ServiceServer start_srv_, reset_srv_;
+  ros::Subscriber start_sub_, reset_sub_;
   ros::WallTimer wait_timer_, status_timer_;
   ros::Timer cycle_timer_, marker_timer_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
