@@ -71,6 +71,9 @@ if(CATKIN_ENABLE_TESTING)
   # The simulator as move_base + SLAM for any client: make_plan, goal frames, costmap values.
   tmrrt_ros_test_node(test_sim_services GTEST SOURCES sim_services_rostest.cpp)
   tmrrt_add_rostest(sim_services.test TIMEOUT 150 DEPENDS test_sim_services tmrrt_sim_node)
+  # A stack written to the anchors' interfaces (Python, make_plan, goals in `map`), judged by the
+  # simulator to 99 %.
+  tmrrt_add_rostest(external_stack_map_a.test TIMEOUT 340 DEPENDS ${sim_deps})
 endif()
 
 # ROS traffic between two network namespaces over a veth pair (prints SKIPPED, counted as skipped,

@@ -5,6 +5,10 @@
 //                               file (tmrrt_explore's summary.json format) says the same;
 //                               with ~placements (e.g. "reference,estimated,estimated") each
 //                               robot ends in the merged map with that pose source
+//   ~check = judged             an exploration stack other than the pipeline: the simulator alone
+//                               ends the episode and writes ~result_file and ~coverage_file;
+//                               coverage >= ~min_coverage, T_99 <= ~time_limit, at least
+//                               ~min_goals goals counted at the action servers, a coverage curve
 //   ~check = missing_move_base  robot ~missing has no action server: it is reported by name, the
 //                               pipeline marks it lost, and the other robots keep exploring
 //   ~check = map_rate           /a/map and /b/map arrive at ~rate_a and ~rate_b [Hz, sim time]
@@ -13,6 +17,7 @@
 //                               the field), and every robot keeps exploring
 // Figures come from the simulator's ~metrics topic (EpisodeMetrics JSON).
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -139,6 +144,39 @@ TEST_F(SimExploration, Run) {
       }
       EXPECT_EQ(sources, expected) << s;
     }
+  } else if (check == "judged") {
+    const double min_coverage = pnh_.param("min_coverage", 0.99);
+    const double time_limit = pnh_.param("time_limit", 600.);
+    const int min_goals = pnh_.param("min_goals", 3);
+    const std::string result_file = pnh_.param<std::string>("result_file", "");
+    const std::string coverage_file = pnh_.param<std::string>("coverage_file", "");
+    // A file left by an earlier run is not this episode's (the episode takes minutes to end).
+    std::remove(result_file.c_str());
+    std::remove(coverage_file.c_str());
+    ASSERT_TRUE(spinUntil([&] { return std::ifstream(result_file).good(); }, wall_limit))
+        << "no result file " << result_file << " after " << wall_limit << " s wall; metrics "
+        << metrics();
+    const YAML::Node doc = YAML::LoadFile(result_file);
+    ASSERT_TRUE(doc["runs"] && doc["runs"].size() == 1u && doc["summary"]) << doc;
+    const YAML::Node r = doc["runs"][0];
+    std::cout << "judged run: " << r << "\n";
+    RecordProperty("coverage", std::to_string(r["coverage"].as<double>()));
+    RecordProperty("t99", r["t99_s"].IsNull() ? "-1" : r["t99_s"].as<std::string>());
+    RecordProperty("goals", r["goals"].as<std::string>());
+    EXPECT_EQ(doc["map"].as<std::string>(), "map_a");
+    EXPECT_GE(r["coverage"].as<double>(), min_coverage);
+    ASSERT_FALSE(r["t99_s"].IsNull()) << "T_99 not reached";
+    EXPECT_LE(r["t99_s"].as<double>(), time_limit);
+    EXPECT_FALSE(r["t90_s"].IsNull());
+    EXPECT_GE(r["goals"].as<int>(), min_goals) << "goals not counted at the action servers";
+    EXPECT_GT(r["total_distance_m"].as<double>(), 1.);
+    std::ifstream curve(coverage_file);
+    ASSERT_TRUE(curve.good()) << "no coverage file " << coverage_file;
+    std::string line;
+    int rows = -1;  // the header
+    while (std::getline(curve, line)) ++rows;
+    EXPECT_GE(rows, static_cast<int>(r["t99_s"].as<double>()))
+        << "a coverage curve sampled every simulated second";
   } else if (check == "missing_move_base") {
     const std::string missing = pnh_.param<std::string>("missing", "robot_2");
     const double explore_s = pnh_.param("explore_s", 60.);
