@@ -14,8 +14,8 @@ group is dropped without such a cell or when its information gain (unknown area 
 ~info_radius [m], m^2) is below ~min_gain. An idle robot takes the group of highest
 revenue info_multiplier * gain * (hysteresis_gain within hysteresis_radius) - path length
 (make_plan); groups with no plan, and goals that were aborted or timed out, are blacklisted
-within ~invalid_radius [m]. With no group left for ~done_after [s] it publishes True on
-~done_topic.
+within ~invalid_radius [m] for ~invalid_lifetime [s]. With no group left for ~done_after [s] it
+publishes True on ~done_topic.
 """
 import math
 
@@ -116,8 +116,9 @@ class Explorer:
         self.min_gain = p("~min_gain", 0.02)
         self.costmap_threshold = p("~costmap_threshold", 70)
         self.invalid_radius = p("~invalid_radius", 0.3)
+        self.invalid_lifetime = p("~invalid_lifetime", 30.0)
         self.goal_timeout = p("~goal_timeout", 40.0)
-        self.done_after = p("~done_after", 15.0)
+        self.done_after = p("~done_after", 45.0)
         self.rate = p("~rate", 2.0)
         self.map = None
         self.invalid = []
@@ -182,21 +183,27 @@ class Explorer:
             out.append((c, gain))
         return out
 
+    def forget(self, point):
+        self.invalid.append((np.array(point), rospy.Time.now()))
+
     def valid(self, c, gain):
         if gain < self.min_gain:
             return False
-        return not any(np.linalg.norm(c - q) < self.invalid_radius for q in self.invalid)
+        return not any(np.linalg.norm(c - q) < self.invalid_radius for q, _ in self.invalid)
 
     def step(self):
         now = rospy.Time.now()
+        # Plans fail while another robot stands in the way: a blacklisted spot is retried later.
+        self.invalid = [(q, t) for q, t in self.invalid
+                        if (now - t).to_sec() < self.invalid_lifetime]
         for r in self.robots:
             s = r.state()
             if s in BUSY and (now - r.goal_time).to_sec() > self.goal_timeout:
                 r.client.cancel_goal()
-                self.invalid.append(r.goal)
+                self.forget(r.goal)
                 r.goal = None
             elif s in (GoalStatus.ABORTED, GoalStatus.REJECTED) and r.goal is not None:
-                self.invalid.append(r.goal)
+                self.forget(r.goal)
                 r.goal = None
         candidates = [(c, g) for c, g in self.frontiers() if self.valid(c, g)]
         if not candidates:
@@ -214,7 +221,7 @@ class Explorer:
                     gain *= self.hysteresis_gain
                 length = r.plan_length(pos, c)
                 if math.isinf(length):
-                    self.invalid.append(c)
+                    self.forget(c)
                     continue
                 rev = self.info_multiplier * gain - length
                 if rev > best_rev:
