@@ -10,8 +10,8 @@
 
 namespace tmrrt::plugins {
 
-/// \brief One alias: the anchors' name and the project key it becomes. A key with "{s}" names the
-/// strategy's own section (tmrrt.* or rrt.*: the anchors' assigners share the names).
+/// \brief One alias: the anchors' name and the project key it becomes, by strategy (the anchors'
+/// assigners share the names; the project keeps them in tmrrt.* and rrt.*).
 struct AnchorAlias {
   const char* alias;
   const char* tmrrt_key;  ///< with strategy tmrrt (and any other but rrt); "" = no key
