@@ -1,6 +1,7 @@
 // The pipeline's parameters as a standalone node sees them (pipeline_params.test): an
 // out-of-range value is refused with its ROS name and a non-zero exit; an unknown parameter is
-// warned about by name and the node keeps running; the same through readPipelineConfig directly.
+// warned about by name and the node keeps running; the anchors' names are read as the project's
+// keys; the same through readPipelineConfig directly.
 #include <array>
 #include <cstdio>
 #include <string>
@@ -54,6 +55,22 @@ TEST(PipelineParams, UnknownParameterIsWarnedAboutAndTheNodeRuns) {
   EXPECT_EQ(code, 124) << "the node should still run when timeout ends it\n" << out;
   EXPECT_NE(out.find("/warn_assigner/tmrrt/no_such_key"), std::string::npos) << out;
   EXPECT_NE(out.find("/warn_assigner/no_such_top_level"), std::string::npos) << out;
+}
+
+TEST(PipelineParams, AnchorNamesAreReadAsTheProjectsKeysWithOneLineEach) {
+  ros::param::set("/alias_assigner/n_robots", 2);
+  ros::param::set("/alias_assigner/autostart", false);
+  ros::param::set("/alias_assigner/time_per_meter", 6.0);
+  ros::param::set("/alias_assigner/rp_metric_distance", -1.0);  // refused under its project key
+  const auto [code, out] = run("timeout 20 " + kNode + " __name:=alias_assigner");
+  EXPECT_EQ(code, 1) << out;
+  EXPECT_NE(out.find("'/alias_assigner/time_per_meter' read as '/alias_assigner/tmrrt/t_pm'"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("/alias_assigner/robot_namelist' = robot_1,robot_2"), std::string::npos)
+      << out;
+  EXPECT_NE(out.find("/alias_assigner/tmrrt/rp_dist"), std::string::npos) << out;
+  EXPECT_EQ(out.find("unknown parameter"), std::string::npos) << out;
 }
 
 TEST(PipelineParams, RosparamTreeReadsLikeTheYamlConfig) {
