@@ -57,7 +57,7 @@ if(CATKIN_ENABLE_TESTING)
   # Parameters: refusal with the name (non-zero exit), unknown ones warned about.
   tmrrt_ros_test_node(test_pipeline_params GTEST SOURCES pipeline_params_rostest.cpp)
   target_compile_definitions(test_pipeline_params PRIVATE TMRRT_NODE_DIR="${TMRRT_ROS_NODE_DIR}")
-  tmrrt_add_rostest(pipeline_params.test TIMEOUT 90
+  tmrrt_add_rostest(pipeline_params.test TIMEOUT 120
     DEPENDS test_pipeline_params tmrrt_assigner_node tmrrt_nodelets tmrrt_strategy_plugins)
   # tmrrt_sim_node + the pipeline: a full map_a exploration, a missing move_base, and
   # pipeline/merge_rate observable in the /map rate.

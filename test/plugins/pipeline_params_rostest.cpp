@@ -1,7 +1,8 @@
 // The pipeline's parameters as a standalone node sees them (pipeline_params.test): an
 // out-of-range value is refused with its ROS name and a non-zero exit; an unknown parameter is
 // warned about by name and the node keeps running; the anchors' names are read as the project's
-// keys; the same through readPipelineConfig directly.
+// keys; /explore_start starts a node without autostart; the same through readPipelineConfig
+// directly.
 #include <array>
 #include <cstdio>
 #include <string>
@@ -71,6 +72,19 @@ TEST(PipelineParams, AnchorNamesAreReadAsTheProjectsKeysWithOneLineEach) {
       << out;
   EXPECT_NE(out.find("/alias_assigner/tmrrt/rp_dist"), std::string::npos) << out;
   EXPECT_EQ(out.find("unknown parameter"), std::string::npos) << out;
+}
+
+TEST(PipelineParams, ExploreStartTopicStartsWithoutAutostart) {
+  ros::param::set("/start_assigner/robot_namelist", "robot_1");
+  ros::param::set("/start_assigner/autostart", false);
+  const std::string publish =
+      "(sleep 4; rostopic pub -1 /explore_start std_msgs/Bool 'data: true' >/dev/null) & ";
+  // Line-buffered stdout: the INFO lines must reach the pipe before timeout ends the node.
+  const auto [code, out] =
+      run(publish + "stdbuf -oL timeout 12 " + kNode + " __name:=start_assigner");
+  EXPECT_EQ(code, 124) << out;
+  EXPECT_NE(out.find("exploration started with 1 robots"), std::string::npos) << out;
+  EXPECT_NE(out.find("/explore_start: exploring"), std::string::npos) << out;
 }
 
 TEST(PipelineParams, RosparamTreeReadsLikeTheYamlConfig) {

@@ -177,7 +177,8 @@ class AssignerNodelet : public nodelet::Nodelet {
     }
     start_requested_ = true;
     if (!system_) {
-      started_wall_ = ros::WallTime() - ros::WallDuration(1e6);  // no waiting: start now
+      // No waiting: start now (WallTime() - 1e6 s would be negative, which ros::Time refuses).
+      started_wall_ = ros::WallTime::now() - ros::WallDuration(start_timeout_ + 1.);
       maybeStart();
     } else {
       running_ = true;
