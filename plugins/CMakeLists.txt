@@ -51,7 +51,7 @@ tmrrt_nodelet_node(tmrrt_frontier_filter_node tmrrt_exploration/FrontierFilter f
 # the end of an episode and its result for any exploration stack.
 tmrrt_add_library(tmrrt_sim_ros
   SOURCES src/sim/costmap_grid.cpp src/sim/frame_resolver.cpp src/sim/plan_services.cpp
-          src/sim/merged_map.cpp src/sim/episode_judge.cpp
+          src/sim/merged_map.cpp src/sim/episode_judge.cpp src/sim/clicked_points.cpp
   PUBLIC_DEPS tmrrt_ros tmrrt_sim tmrrt_octomap_merge tmrrt_explore_lib ${catkin_LIBRARIES})
 
 # tmrrt_sim_node: the simulator of sim/ under ROS (clock, maps, scans, odom, tf, costmaps,

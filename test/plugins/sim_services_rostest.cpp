@@ -1,12 +1,15 @@
 // tmrrt_sim_node as a stand-in for move_base + SLAM, seen by a client of move_base: the two
 // make_plan services, goals in the global frame `map` and in a frame tf does not know, the
-// costmap in costmap_2d's values, the merged map on /map_merge/map and the tf map -> robot maps.
-#include <atomic>
+// costmap in costmap_2d's values, the merged map on /map_merge/map and the tf map -> robot maps,
+// rrt_exploration's five clicked points (the world's corners, then robot_1's start).
+#include <algorithm>
 #include <chrono>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include <actionlib/client/simple_action_client.h>
+#include <geometry_msgs/PointStamped.h>
 #include <gtest/gtest.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/GetPlan.h>
@@ -43,6 +46,11 @@ class SimServices : public ::testing::Test {
           std::lock_guard<std::mutex> lock(m_);
           merged_ = g;
         });
+    clicked_sub_ = nh_.subscribe<geometry_msgs::PointStamped>(
+        "/clicked_point", 10, [this](const geometry_msgs::PointStamped::ConstPtr& p) {
+          std::lock_guard<std::mutex> lock(m_);
+          clicked_.push_back(*p);
+        });
   }
   /// robot's base_link in `map`, waiting up to 30 s wall.
   geometry_msgs::TransformStamped where(const std::string& robot) {
@@ -61,7 +69,8 @@ class SimServices : public ::testing::Test {
   ros::NodeHandle nh_;
   tf2_ros::Buffer tf_;
   std::unique_ptr<tf2_ros::TransformListener> listener_;
-  ros::Subscriber costmap_sub_, map_sub_;
+  ros::Subscriber costmap_sub_, map_sub_, clicked_sub_;
+  std::vector<geometry_msgs::PointStamped> clicked_;
   std::mutex m_;
   nav_msgs::OccupancyGrid::ConstPtr costmap_, merged_;
 };
@@ -110,7 +119,7 @@ TEST_F(SimServices, MoveBaseStandIn) {
   while (std::chrono::steady_clock::now() < end) {
     {
       std::lock_guard<std::mutex> lock(m_);
-      if (costmap_ && merged_) break;
+      if (costmap_ && merged_ && clicked_.size() >= 5) break;  // the points come 1 s after
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
@@ -135,6 +144,18 @@ TEST_F(SimServices, MoveBaseStandIn) {
   EXPECT_EQ(other, 0);
   EXPECT_EQ(merged_->header.frame_id, "map");
   EXPECT_GT(merged_->data.size(), 0u);
+  ASSERT_GE(clicked_.size(), 5u);
+  double x = 0., y = 0.;
+  ASSERT_TRUE(ros::param::get("/robot_1/map_merge/init_pose_x", x));
+  ASSERT_TRUE(ros::param::get("/robot_1/map_merge/init_pose_y", y));
+  EXPECT_EQ(clicked_[4].header.frame_id, "map");
+  EXPECT_NEAR(clicked_[4].point.x, x, 1e-6);
+  EXPECT_NEAR(clicked_[4].point.y, y, 1e-6);
+  // The first and the third are opposite corners around the start.
+  EXPECT_LT(std::min(clicked_[0].point.x, clicked_[2].point.x), x);
+  EXPECT_GT(std::max(clicked_[0].point.x, clicked_[2].point.x), x);
+  EXPECT_LT(std::min(clicked_[0].point.y, clicked_[2].point.y), y);
+  EXPECT_GT(std::max(clicked_[0].point.y, clicked_[2].point.y), y);
 }
 
 }  // namespace

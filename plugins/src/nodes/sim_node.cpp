@@ -33,7 +33,10 @@
 // costmap_rate [Hz] (1), cost_scaling_factor [1/m] (10, the published inflation's decay),
 // cache_dir (observable-area cache), publish_merged_map (false: with true the robots' maps merged
 // at their start poses on merged_map_topic, "/map" or a list such as "/map,/map_merge/map", in
-// merged_map_frame "map", at merged_map_rate [Hz] (1), and the static tf map -> <r>/map).
+// merged_map_frame "map", at merged_map_rate [Hz] (1), and the static tf map -> <r>/map),
+// publish_clicked_points (false: with true rrt_exploration's five clicked points - the world's
+// corners and robot_1's start, in merged_map_frame - on clicked_point_topic "/clicked_point" to
+// every new subscriber).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -58,6 +61,7 @@
 #include "tmrrt/explore/episode.h"
 #include "tmrrt/plugins/conversions.h"
 #include "tmrrt/plugins/param_reader.h"
+#include "tmrrt/plugins/sim/clicked_points.h"
 #include "tmrrt/plugins/sim/costmap_grid.h"
 #include "tmrrt/plugins/sim/episode_judge.h"
 #include "tmrrt/plugins/sim/frame_resolver.h"
@@ -162,6 +166,12 @@ class SimNode {
     reader.get("merged_map_rate", merged_params.rate, [](const double& v) {
       return std::isfinite(v) && v > 0. ? std::string() : std::string("must be > 0 [Hz]");
     });
+    bool clicked = false;
+    std::string clicked_topic = "/clicked_point";
+    reader.get("publish_clicked_points", clicked);
+    reader.get("clicked_point_topic", clicked_topic, [](const std::string& v) {
+      return v.empty() ? std::string("must not be empty") : std::string();
+    });
     std::vector<std::string> no_move_base;
     reader.getNameList("no_move_base", no_move_base);
     for (const auto& key : tmrrt::plugins::unknownParams(tmrrt::plugins::paramNamesIn(pnh_),
@@ -234,6 +244,9 @@ class SimNode {
       }
       robots_.push_back(std::move(io));
     }
+    if (clicked)
+      clicked_ = std::make_unique<tmrrt::plugins::sim::ClickedPoints>(
+          nh_, clicked_topic, merged_params.frame, sim_->world().info(), sim_->robot(0).start);
     if (merged) {
       std::vector<std::string> names;
       for (const auto& io : robots_) names.push_back(io->name);
@@ -325,6 +338,7 @@ class SimNode {
     }
     if (!tfs.empty()) tf_.sendTransform(tfs);
     if (merged_map_) merged_map_->update(*sim_);
+    if (clicked_) clicked_->update(t);
     if (k % static_cast<std::uint64_t>(metrics_period_) == 0) {
       std_msgs::String m;
       m.data = sim_->metrics().toJson();
@@ -445,6 +459,7 @@ class SimNode {
   std::unique_ptr<tmrrt::plugins::sim::FrameResolver> frames_;
   std::unique_ptr<tmrrt::plugins::sim::PlanServices> plans_;
   std::unique_ptr<tmrrt::plugins::sim::MergedMapPublisher> merged_map_;
+  std::unique_ptr<tmrrt::plugins::sim::ClickedPoints> clicked_;
   tmrrt::plugins::sim::CostmapValueParams costmap_values_;
   tmrrt::explore::BatchInfo info_;
   std::uint64_t seed_{1};
