@@ -17,6 +17,8 @@
   <arg name="strategy" default="external"/>
   <arg name="publish_merged_map" default="true"/>
   <arg name="merged_map_topic" default="/map,/map_merge/map"/>
+  <!-- rrt_exploration's detectors wait for five points on /clicked_point: sent by the simulator. -->
+  <arg name="publish_clicked_points" default="true"/>
 
   <param name="use_sim_time" value="true"/>
   <node pkg="tmrrt_exploration" type="tmrrt_sim_node" name="tmrrt_sim" output="screen"
@@ -34,6 +36,7 @@
     <param name="strategy" value="$(arg strategy)"/>
     <param name="publish_merged_map" value="$(arg publish_merged_map)"/>
     <param name="merged_map_topic" value="$(arg merged_map_topic)"/>
+    <param name="publish_clicked_points" value="$(arg publish_clicked_points)"/>
     <param name="result_file" value="$(arg result_file)"/>
     <param name="coverage_file" value="$(arg coverage_file)"/>
     <param name="shutdown_on_done" value="true"/>
