@@ -31,7 +31,8 @@ tmrrt_add_library(tmrrt_assigner
     src/localisation_monitor.cpp
   PUBLIC_DEPS tmrrt_robot_interface tmrrt_map2d Eigen3::Eigen
   PRIVATE_DEPS tmrrt_ompl_frontier yaml-cpp ${OMPL_LIBRARIES} ${OpenCV_LIBS})
-target_include_directories(tmrrt_assigner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_include_directories(tmrrt_assigner SYSTEM PRIVATE
+  ${OMPL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
 # tmrrt_pipeline: the exploration pipeline (merge -> cleanup -> detectors -> filter -> assignment)
 # driven through the robot interface, and its combined configuration.

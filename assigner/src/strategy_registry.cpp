@@ -9,8 +9,7 @@
 namespace tmrrt::assigner {
 
 const std::vector<std::string>& strategyNames() {
-  static const std::vector<std::string> names{"tmrrt", "rrt", "greedy", "utility",
-                                              "coordinated"};
+  static const std::vector<std::string> names{"tmrrt", "rrt", "greedy", "utility", "coordinated"};
   return names;
 }
 

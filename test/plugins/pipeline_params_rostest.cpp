@@ -1,7 +1,10 @@
 // The pipeline's parameters as a standalone node sees them (pipeline_params.test): an
 // out-of-range value is refused with its ROS name and a non-zero exit; an unknown parameter is
-// warned about by name and the node keeps running; the same through readPipelineConfig directly.
+// warned about by name and the node keeps running; the anchors' names are read as the project's
+// keys; /explore_start starts a node without autostart; the same through readPipelineConfig
+// directly.
 #include <sys/wait.h>
+
 #include <array>
 #include <cstdio>
 #include <string>
@@ -54,6 +57,35 @@ TEST(PipelineParams, UnknownParameterIsWarnedAboutAndTheNodeRuns) {
   EXPECT_EQ(code, 124) << "the node should still run when timeout ends it\n" << out;
   EXPECT_NE(out.find("/warn_assigner/tmrrt/no_such_key"), std::string::npos) << out;
   EXPECT_NE(out.find("/warn_assigner/no_such_top_level"), std::string::npos) << out;
+}
+
+TEST(PipelineParams, AnchorNamesAreReadAsTheProjectsKeysWithOneLineEach) {
+  ros::param::set("/alias_assigner/n_robots", 2);
+  ros::param::set("/alias_assigner/autostart", false);
+  ros::param::set("/alias_assigner/time_per_meter", 6.0);
+  ros::param::set("/alias_assigner/rp_metric_distance", -1.0);  // refused under its project key
+  const auto [code, out] = run("timeout 20 " + kNode + " __name:=alias_assigner");
+  EXPECT_EQ(code, 1) << out;
+  EXPECT_NE(out.find("'/alias_assigner/time_per_meter' read as '/alias_assigner/tmrrt/t_pm'"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("/alias_assigner/robot_namelist' = robot_1,robot_2"), std::string::npos)
+      << out;
+  EXPECT_NE(out.find("/alias_assigner/tmrrt/rp_dist"), std::string::npos) << out;
+  EXPECT_EQ(out.find("unknown parameter"), std::string::npos) << out;
+}
+
+TEST(PipelineParams, ExploreStartTopicStartsWithoutAutostart) {
+  ros::param::set("/start_assigner/robot_namelist", "robot_1");
+  ros::param::set("/start_assigner/autostart", false);
+  const std::string publish =
+      "(sleep 4; rostopic pub -1 /explore_start std_msgs/Bool 'data: true' >/dev/null) & ";
+  // Line-buffered stdout: the INFO lines must reach the pipe before timeout ends the node.
+  const auto [code, out] =
+      run(publish + "stdbuf -oL timeout 12 " + kNode + " __name:=start_assigner");
+  EXPECT_EQ(code, 124) << out;
+  EXPECT_NE(out.find("exploration started with 1 robots"), std::string::npos) << out;
+  EXPECT_NE(out.find("/explore_start: exploring"), std::string::npos) << out;
 }
 
 TEST(PipelineParams, RosparamTreeReadsLikeTheYamlConfig) {
