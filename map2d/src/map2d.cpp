@@ -190,15 +190,6 @@ std::optional<CellIndex> Map2D::worldToCell(double wx, double wy) const {
   return CellIndex{static_cast<int>(fx), static_cast<int>(fy)};
 }
 
-CellIndex Map2D::worldToCellUnchecked(double wx, double wy) const {
-  return {static_cast<int>(std::floor((wx - info_.origin_x) / info_.resolution)),
-          static_cast<int>(std::floor((wy - info_.origin_y) / info_.resolution))};
-}
-
-Eigen::Vector2d Map2D::cellToWorld(int x, int y) const {
-  return {info_.origin_x + (x + 0.5) * info_.resolution, info_.origin_y + (y + 0.5) * info_.resolution};
-}
-
 Cell Map2D::at(int x, int y) const {
   if (!inBounds(x, y))
     throw std::out_of_range("Map2D::at: cell " + cellText(x, y) + " outside the " +

@@ -15,5 +15,6 @@ tmrrt_add_gtest(test_assigner
     map_consistency_test.cpp
     localisation_monitor_test.cpp
     solo_explorer_test.cpp
+    map_queries_test.cpp
   DEPS tmrrt_assigner tmrrt_pipeline
   TIMEOUT 120)

@@ -17,6 +17,7 @@
 // cell <-> key translation is exact integer arithmetic (`keyOf`).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -99,9 +100,15 @@ class Map2D {
   /// Cell containing the world point [m]; nullopt outside the map or for non-finite input.
   std::optional<CellIndex> worldToCell(double wx, double wy) const;
   /// Cell containing the point without bounds check (may be outside; floor semantics).
-  CellIndex worldToCellUnchecked(double wx, double wy) const;
+  CellIndex worldToCellUnchecked(double wx, double wy) const {
+    return {static_cast<int>(std::floor((wx - info_.origin_x) / info_.resolution)),
+            static_cast<int>(std::floor((wy - info_.origin_y) / info_.resolution))};
+  }
   /// World coordinates [m] of the centre of a cell (valid for any index, in bounds or not).
-  Eigen::Vector2d cellToWorld(int x, int y) const;
+  Eigen::Vector2d cellToWorld(int x, int y) const {
+    return {info_.origin_x + (x + 0.5) * info_.resolution,
+            info_.origin_y + (y + 0.5) * info_.resolution};
+  }
   Eigen::Vector2d cellToWorld(const CellIndex& c) const { return cellToWorld(c.x, c.y); }
   /// Is the world point inside the map rectangle?
   bool containsWorld(double wx, double wy) const { return worldToCell(wx, wy).has_value(); }
