@@ -2,6 +2,7 @@ tmrrt_add_gtest(test_explore
   SOURCES episode_test.cpp fault_schedule_test.cpp faults_test.cpp kidnap_test.cpp
     mislocalisation_test.cpp
     summary_test.cpp estimated_poses_test.cpp termination_test.cpp baselines_test.cpp
+    recorded_episode_test.cpp
   DEPS tmrrt_explore_lib
   TIMEOUT 900
   SANITIZE_FILTER "FaultSchedule.*:Summary.*:Episode.OneMinuteOfMapA:Episode.BadMapIsRefusedWithItsName")
