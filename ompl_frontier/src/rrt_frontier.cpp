@@ -7,10 +7,13 @@
 
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/datastructures/NearestNeighborsSqrtApprox.h>
 #include <ompl/geometric/PathGeometric.h>
-#include <ompl/tools/config/SelfConfig.h>
 
 #include "tmrrt/ompl_frontier/motion_classifier.h"
+#include "tmrrt/ompl_frontier/nearest_neighbors_grid2d.h"
 
 namespace tmrrt::ompl_frontier {
 
@@ -43,6 +46,12 @@ double secondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+/// One more on a counter that only this thread writes (other threads only read it).
+template <class U>
+void bump(std::atomic<U>& counter) {
+  counter.store(counter.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+}
+
 }  // namespace
 
 RRTFrontier::RRTFrontier(const ob::SpaceInformationPtr& si, std::shared_ptr<const map2d::Map2D> map)
@@ -55,6 +64,8 @@ RRTFrontier::RRTFrontier(const ob::SpaceInformationPtr& si, std::shared_ptr<cons
   declareParam<bool>("local", this, &RRTFrontier::setLocal, &RRTFrontier::getLocal, "0,1");
   declareParam<unsigned int>("max_frontiers", this, &RRTFrontier::setMaxFrontiers,
                              &RRTFrontier::getMaxFrontiers, "0:1:1000");
+  declareParam<std::string>("nearest_neighbors", this, &RRTFrontier::setNearestNeighbors,
+                            &RRTFrontier::getNearestNeighbors, "grid,gnat,sqrtapprox,linear");
   addPlannerProgressProperty("frontiers INTEGER",
                              [this] { return std::to_string(frontierCount()); });
   addPlannerProgressProperty("iterations INTEGER",
@@ -80,32 +91,92 @@ void RRTFrontier::setSeed(std::uint_fast32_t seed) {
   rng_.setLocalSeed(seed);
 }
 
+std::shared_ptr<ompl::NearestNeighbors<RRTFrontier::Motion*>> RRTFrontier::makeNearestNeighbors(
+    const std::string& name) {
+  using M = Motion*;
+  if (name == "grid")
+    return std::make_shared<NearestNeighborsGrid2D<M>>([](const M& m) { return m->pos; });
+  if (name == "gnat") return std::make_shared<ompl::NearestNeighborsGNATNoThreadSafety<M>>();
+  if (name == "sqrtapprox") return std::make_shared<ompl::NearestNeighborsSqrtApprox<M>>();
+  if (name == "linear") return std::make_shared<ompl::NearestNeighborsLinear<M>>();
+  return nullptr;
+}
+
+void RRTFrontier::setNearestNeighbors(const std::string& name) {
+  std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn = makeNearestNeighbors(name);
+  if (!nn)
+    throw std::invalid_argument(
+        "RRTFrontier: parameter 'nearest_neighbors' must be grid, gnat, "
+        "sqrtapprox or linear, got '" +
+        name + "'");
+  nn->setDistanceFunction(
+      [this](const Motion* a, const Motion* b) { return distanceFunction(a, b); });
+  for (Motion& m : motions_) nn->add(&m);  // in order of growth, so ties resolve as before
+  nn_ = std::move(nn);
+  nn_name_ = name;
+}
+
 void RRTFrontier::setup() {
   ob::Planner::setup();
-  if (!nn_) nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
-  nn_->setDistanceFunction(
-      [this](const Motion* a, const Motion* b) { return distanceFunction(a, b); });
+  if (!nn_) setNearestNeighbors(nn_name_);
 }
 
 void RRTFrontier::freeTree() {
-  if (nn_) {
-    std::vector<Motion*> motions;
-    nn_->list(motions);
-    for (Motion* m : motions) {
-      si_->freeState(m->state);
-      delete m;
-    }
-    nn_->clear();
-  }
+  if (nn_) nn_->clear();
+  for (const Motion& m : motions_)
+    if (m.state != nullptr) si_->freeState(m.state);
+  motions_.clear();
   root_ = nullptr;
-  tree_size_ = 0;
-  for (FrontierRecord& r : records_) r.parent = nullptr;
+  tree_size_.store(0, std::memory_order_relaxed);
+  ++generation_;  // the records' parents are gone
 }
 
 void RRTFrontier::freeMemory() {
   freeTree();
-  for (FrontierRecord& r : records_) si_->freeState(r.state);
+  for (const FrontierRecord& r : records_)
+    if (r.state != nullptr) si_->freeState(r.state);
   records_.clear();
+  records_head_ = 0;
+}
+
+RRTFrontier::Motion* RRTFrontier::addMotion(const Eigen::Vector2d& pos, Motion* parent) {
+  Motion& m = motions_.emplace_back();
+  m.pos = pos;
+  m.parent = parent;
+  nn_->add(&m);
+  tree_size_.store(motions_.size(), std::memory_order_relaxed);
+  return &m;
+}
+
+void RRTFrontier::recordFrontier(const Eigen::Vector2d& pos, Motion* parent) {
+  FrontierRecord rec;
+  rec.pos = pos;
+  rec.parent = parent;
+  rec.generation = generation_;
+  if (records_.size() < kMaxRecordedFrontiers) {
+    records_.push_back(rec);
+    return;
+  }
+  FrontierRecord& oldest = records_[records_head_];
+  if (oldest.state != nullptr) si_->freeState(oldest.state);
+  oldest = rec;
+  records_head_ = (records_head_ + 1) % records_.size();
+}
+
+ob::State* RRTFrontier::stateOf(const Motion* m) const {
+  if (m->state == nullptr) {
+    m->state = si_->allocState();
+    fromVector(m->pos, m->state);
+  }
+  return m->state;
+}
+
+ob::State* RRTFrontier::stateOf(const FrontierRecord& r) const {
+  if (r.state == nullptr) {
+    r.state = si_->allocState();
+    fromVector(r.pos, r.state);
+  }
+  return r.state;
 }
 
 void RRTFrontier::clear() {
@@ -138,7 +209,8 @@ void RRTFrontier::setRobotPose(const Eigen::Vector2d& position) {
 
 void RRTFrontier::refreshMap() {
   bool changed = box_map_ == nullptr;
-  if (map_pending_.exchange(false, std::memory_order_acq_rel)) {
+  if (map_pending_.load(std::memory_order_acquire) &&
+      map_pending_.exchange(false, std::memory_order_acq_rel)) {
     std::lock_guard<std::mutex> lock(map_mutex_);
     if (pending_map_) {
       // The same map object handed in again changes nothing unless its revision moved.
@@ -159,13 +231,7 @@ bool RRTFrontier::ensureRoot() {
   std::optional<Eigen::Vector2d> p = robot_pose_;
   if (!p && pdef_ && pdef_->getStartStateCount() > 0) p = toVector(pdef_->getStartState(0));
   if (!p) return false;
-  auto* m = new Motion;
-  m->state = si_->allocState();
-  m->pos = *p;
-  fromVector(m->pos, m->state);
-  nn_->add(m);
-  root_ = m;
-  tree_size_ = nn_->size();
+  root_ = addMotion(*p, nullptr);
   return true;
 }
 
@@ -181,42 +247,23 @@ bool RRTFrontier::iterate(Call& call) {
   const Eigen::Vector2d x_new =
       len > range_ ? Eigen::Vector2d(near->pos + d * (range_ / len)) : query.pos;
   const MotionClass mc = classifyMotion(*map_, near->pos, x_new);
-  ++iterations_;
+  bump(iterations_);
   if (mc.type == EdgeClass::Obstacle) return false;
   if (mc.type == EdgeClass::Free) {
-    auto* m = new Motion;
-    m->state = si_->allocState();
-    m->pos = x_new;
-    m->parent = near;
-    fromVector(x_new, m->state);
-    nn_->add(m);
-    tree_size_ = nn_->size();
+    addMotion(x_new, near);
     return false;
   }
   // Frontier.
   call.found.push_back(mc.frontier);
-  ++frontiers_total_;
-  if (first_frontier_time_.load() < 0.)
+  bump(frontiers_total_);
+  if (first_frontier_time_.load(std::memory_order_relaxed) < 0.)
     first_frontier_time_ = busy_time_ + secondsSince(call.start);
-  FrontierRecord rec;
-  rec.state = si_->allocState();
-  rec.parent = near;
-  fromVector(mc.frontier, rec.state);
-  records_.push_back(rec);
-  if (records_.size() > kMaxRecordedFrontiers) {
-    si_->freeState(records_.front().state);
-    records_.pop_front();
-  }
+  recordFrontier(mc.frontier, near);
   if (call.goal != nullptr && !call.solved && mc.has_last_free) {
     ob::State* end = si_->allocState();
     fromVector(mc.last_free, end);
     if (call.goal->isSatisfied(end)) {
-      auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-      std::vector<const Motion*> chain;
-      for (const Motion* m = near; m != nullptr; m = m->parent) chain.push_back(m);
-      for (auto it = chain.rbegin(); it != chain.rend(); ++it) path->append((*it)->state);
-      path->append(end);
-      pdef_->addSolutionPath(path, false, 0., getName());
+      addSolutionPath(near, mc.last_free);
       call.solved = true;
     }
     si_->freeState(end);
@@ -226,6 +273,21 @@ bool RRTFrontier::iterate(Call& call) {
     ensureRoot();
   }
   return true;
+}
+
+void RRTFrontier::addSolutionPath(const Motion* last, const Eigen::Vector2d& end) {
+  auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+  std::vector<const Motion*> chain;
+  for (const Motion* m = last; m != nullptr; m = m->parent) chain.push_back(m);
+  ob::State* s = si_->allocState();
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    fromVector((*it)->pos, s);
+    path->append(s);  // copies the state
+  }
+  fromVector(end, s);
+  path->append(s);
+  si_->freeState(s);
+  pdef_->addSolutionPath(path, false, 0., getName());
 }
 
 template <class Stop>
@@ -284,20 +346,16 @@ std::vector<Eigen::Vector2d> RRTFrontier::takeFrontiers() {
 }
 
 std::vector<Eigen::Vector2d> RRTFrontier::treeNodes() const {
-  std::vector<Motion*> motions;
-  if (nn_) nn_->list(motions);
   std::vector<Eigen::Vector2d> out;
-  out.reserve(motions.size());
-  for (const Motion* m : motions) out.push_back(m->pos);
+  out.reserve(motions_.size());
+  for (const Motion& m : motions_) out.push_back(m.pos);
   return out;
 }
 
 std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> RRTFrontier::treeEdges() const {
-  std::vector<Motion*> motions;
-  if (nn_) nn_->list(motions);
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> out;
-  for (const Motion* m : motions)
-    if (m->parent != nullptr) out.emplace_back(m->parent->pos, m->pos);
+  for (const Motion& m : motions_)
+    if (m.parent != nullptr) out.emplace_back(m.parent->pos, m.pos);
   return out;
 }
 
@@ -308,20 +366,19 @@ std::optional<Eigen::Vector2d> RRTFrontier::root() const {
 
 void RRTFrontier::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
-  std::vector<Motion*> motions;
-  if (nn_) nn_->list(motions);
-  for (const Motion* m : motions) {
-    if (m->parent == nullptr)
-      data.addStartVertex(ob::PlannerDataVertex(m->state));
+  for (const Motion& m : motions_) {  // in order of growth
+    if (m.parent == nullptr)
+      data.addStartVertex(ob::PlannerDataVertex(stateOf(&m)));
     else
-      data.addEdge(ob::PlannerDataVertex(m->parent->state), ob::PlannerDataVertex(m->state));
+      data.addEdge(ob::PlannerDataVertex(stateOf(m.parent)), ob::PlannerDataVertex(stateOf(&m)));
   }
-  for (const FrontierRecord& r : records_) {
-    if (r.parent != nullptr)
-      data.addEdge(ob::PlannerDataVertex(r.parent->state),
-                   ob::PlannerDataVertex(r.state, kFrontierTag));
+  for (std::size_t i = 0; i < records_.size(); ++i) {  // oldest first
+    const FrontierRecord& r = records_[(records_head_ + i) % records_.size()];
+    if (r.parent != nullptr && r.generation == generation_)
+      data.addEdge(ob::PlannerDataVertex(stateOf(r.parent)),
+                   ob::PlannerDataVertex(stateOf(r), kFrontierTag));
     else
-      data.addVertex(ob::PlannerDataVertex(r.state, kFrontierTag));
+      data.addVertex(ob::PlannerDataVertex(stateOf(r), kFrontierTag));
   }
 }
 

@@ -4,15 +4,19 @@
 //                           [--seed N] [--start x,y] [--known-radius M] [--range M]
 //                           [--goal-radius M]
 // Writes the OMPL benchmark log (for ompl_benchmark_statistics FILE.log -d FILE.db) and prints a
-// table: extensions per second, time to the first frontier, recall of the frontier clusters after
-// 10, 50 and 100 ms, and the raster-vs-OcTree validity checker speed ratio.
+// table per nearest-neighbour structure of the detector (parameter nearest_neighbors: grid, gnat):
+// extensions per second, time to the first frontier, recall of the frontier clusters after 5, 10,
+// 25, 50, 100 and 200 ms, and the raster-vs-OcTree validity checker speed ratio.
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <numeric>
+#include <string>
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -42,7 +46,10 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr double kCheckpoints[] = {0.010, 0.050, 0.100};  // [s]
+constexpr double kCheckpoints[] = {0.005, 0.010, 0.025, 0.050, 0.100, 0.200};  // [s]
+constexpr int kCheckpointCount = sizeof(kCheckpoints) / sizeof(kCheckpoints[0]);
+/// Nearest-neighbour structures the table compares (RRTFrontier parameter nearest_neighbors).
+const char* const kStructures[] = {"grid", "gnat"};
 
 /// Mean time [ns] of one isValid() over every cell centre of the map, repeated `passes` times.
 double checkerNanoseconds(const ob::SpaceInformationPtr& si, const of::MapValidityChecker& checker,
@@ -66,26 +73,27 @@ double checkerNanoseconds(const ob::SpaceInformationPtr& si, const of::MapValidi
 
 /// \brief Figures of one detector configuration from the plain C++ API.
 struct DetectorFigures {
-  double iterations_per_s{0.}, insertions_per_s{0.}, first_frontier_s{0.};
+  double iterations_per_s{0.}, insertions_per_s{0.}, first_frontier_s{0.};  // [1/s], [1/s], [s]
   int first_found{0};
-  double recall[3]{0., 0., 0.};
+  double recall[kCheckpointCount]{};  ///< at each of kCheckpoints
 };
 
 DetectorFigures measureDetector(const std::shared_ptr<const m2::Map2D>& map,
-                                const Eigen::Vector2d& start, bool local, double range,
-                                std::uint_fast32_t seed, unsigned runs,
-                                const of::ClusterRecall& scorer) {
+                                const Eigen::Vector2d& start, bool local,
+                                const std::string& structure, double range, std::uint_fast32_t seed,
+                                unsigned runs, const of::ClusterRecall& scorer) {
   DetectorFigures f;
   for (unsigned r = 0; r < runs; ++r) {
     of::RRTFrontier det(map);
     det.setLocal(local);
+    det.setNearestNeighbors(structure);
     det.setRange(range);
     det.setMaxFrontiers(0);
     det.setSeed(seed + 1000u * (r + 1));
     det.setRobotPose(start);
     std::vector<Eigen::Vector2d> found;
     double elapsed = 0.;
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < kCheckpointCount; ++k) {
       const double budget = kCheckpoints[k] - elapsed;
       const auto t0 = Clock::now();
       auto pts = det.detect(ob::timedPlannerTerminationCondition(budget));
@@ -103,6 +111,18 @@ DetectorFigures measureDetector(const std::shared_ptr<const m2::Map2D>& map,
   }
   if (f.first_found > 0) f.first_frontier_s /= f.first_found;
   return f;
+}
+
+/// Planner name of the detector: RRTFrontierGlobal / RRTFrontierLocal, the structure appended
+/// for any but the default grid (RRTFrontierGlobalGNAT).
+std::string detectorName(bool local, const std::string& structure) {
+  std::string name = local ? "RRTFrontierLocal" : "RRTFrontierGlobal";
+  if (structure != "grid") {
+    std::string upper = structure;
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    name += upper;
+  }
+  return name;
 }
 
 std::string fixed(double v, int digits) {
@@ -159,8 +179,11 @@ int run(int argc, char** argv) {
 
   // --- plain-API figures of the detector
   // ----------------------------------------------------------
-  const DetectorFigures global = measureDetector(map, start, false, range, seed, runs, scorer);
-  const DetectorFigures local = measureDetector(map, start, true, range, seed, runs, scorer);
+  std::map<std::string, DetectorFigures> figures;  // by planner name
+  for (const char* structure : kStructures)
+    for (bool is_local : {false, true})
+      figures[detectorName(is_local, structure)] =
+          measureDetector(map, start, is_local, structure, range, seed, runs, scorer);
 
   // --- ompl::tools::Benchmark
   // ---------------------------------------------------------------------
@@ -190,15 +213,17 @@ int run(int argc, char** argv) {
   bench.addExperimentParameter("recall_radius", "REAL", fixed(recall_radius, 4));
   bench.addExperimentParameter("goal_radius", "REAL", fixed(goal_radius, 4));
 
-  for (bool is_local : {false, true}) {
-    auto p = std::make_shared<of::RRTFrontier>(si, map);
-    p->setName(is_local ? "RRTFrontierLocal" : "RRTFrontierGlobal");
-    p->setLocal(is_local);
-    p->setRange(range);
-    p->setMaxFrontiers(0);  // run the whole time; the first frontier is the exact solution
-    p->setSeed(seed + (is_local ? 2u : 1u));
-    bench.addPlanner(p);
-  }
+  for (const char* structure : kStructures)
+    for (bool is_local : {false, true}) {
+      auto p = std::make_shared<of::RRTFrontier>(si, map);
+      p->setName(detectorName(is_local, structure));
+      p->setLocal(is_local);
+      p->setNearestNeighbors(structure);  // also a planner parameter of the log
+      p->setRange(range);
+      p->setMaxFrontiers(0);  // run the whole time; the first frontier is the exact solution
+      p->setSeed(seed + (is_local ? 2u : 1u));
+      bench.addPlanner(p);
+    }
   auto rrt = std::make_shared<og::RRT>(si);
   rrt->setRange(range);
   bench.addPlanner(rrt);
@@ -273,31 +298,29 @@ int run(int argc, char** argv) {
     return v.empty() ? -1.
                      : std::accumulate(v.begin(), v.end(), 0.) / static_cast<double>(v.size());
   };
-  std::cout << std::left << std::setw(20) << "planner" << std::right << std::setw(12) << "iter/s"
-            << std::setw(12) << "insert/s" << std::setw(14) << "first [ms]" << std::setw(10)
-            << "R@10ms" << std::setw(10) << "R@50ms" << std::setw(10) << "R@100ms" << std::setw(12)
-            << "frontiers" << std::setw(10) << "R@limit"
+  std::cout << std::left << std::setw(24) << "planner" << std::right << std::setw(11) << "ext/s"
+            << std::setw(11) << "insert/s" << std::setw(12) << "first [ms]";
+  for (double t : kCheckpoints) std::cout << std::setw(9) << "R@" + fixed(1e3 * t, 0) + "ms";
+  std::cout << std::setw(11) << "frontiers" << std::setw(9) << "R@limit"
             << "\n";
   auto row = [&](const std::string& name, const DetectorFigures* f) {
-    std::cout << std::left << std::setw(20) << name << std::right;
+    std::cout << std::left << std::setw(24) << name << std::right;
     if (f != nullptr) {
-      std::cout << std::setw(12) << fixed(f->iterations_per_s, 0) << std::setw(12)
+      std::cout << std::setw(11) << fixed(f->iterations_per_s, 0) << std::setw(11)
                 << (f->insertions_per_s > 0. ? fixed(f->insertions_per_s, 0) : std::string("-"))
-                << std::setw(14)
-                << (f->first_found > 0 ? fixed(1e3 * f->first_frontier_s, 3) : std::string("none"))
-                << std::setw(10) << fixed(f->recall[0], 3) << std::setw(10)
-                << fixed(f->recall[1], 3) << std::setw(10) << fixed(f->recall[2], 3);
+                << std::setw(12)
+                << (f->first_found > 0 ? fixed(1e3 * f->first_frontier_s, 3) : std::string("none"));
+      for (double r : f->recall) std::cout << std::setw(9) << fixed(r, 3);
     } else {
       const double m = mean(first_times[name]);
-      std::cout << std::setw(12) << "-" << std::setw(12) << "-" << std::setw(14)
-                << (m >= 0. ? fixed(1e3 * m, 3) : std::string("none")) << std::setw(10) << "-"
-                << std::setw(10) << "-" << std::setw(10) << "-";
+      std::cout << std::setw(11) << "-" << std::setw(11) << "-" << std::setw(12)
+                << (m >= 0. ? fixed(1e3 * m, 3) : std::string("none"));
+      for (int k = 0; k < kCheckpointCount; ++k) std::cout << std::setw(9) << "-";
     }
-    std::cout << std::setw(12) << fixed(per_run[name].first, 1) << std::setw(10)
+    std::cout << std::setw(11) << fixed(per_run[name].first, 1) << std::setw(9)
               << fixed(per_run[name].second, 3) << "\n";
   };
-  row("RRTFrontierGlobal", &global);
-  row("RRTFrontierLocal", &local);
+  for (const auto& [name, f] : figures) row(name, &f);
   row("RRT", nullptr);
   row("RRTConnect", nullptr);
   std::cout << "\n(iter/s, insert/s, first and R@ms: plain C++ API, mean of " << runs

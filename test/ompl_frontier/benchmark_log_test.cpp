@@ -44,18 +44,23 @@ TEST(BenchmarkLog, RoundTripsThroughOmplBenchmarkStatistics) {
   in >> configs >> runs >> with_frontiers >> resolution;
   std::string names;
   std::getline(in >> std::ws, names);
-  EXPECT_EQ(configs, 4);
-  EXPECT_EQ(runs, 8);            // 4 planners x 2 runs
-  EXPECT_GE(with_frontiers, 4);  // at least both RRTFrontier configurations found frontiers
+  EXPECT_EQ(configs, 6);
+  EXPECT_EQ(runs, 12);           // 6 planners x 2 runs
+  EXPECT_GE(with_frontiers, 8);  // at least the four RRTFrontier configurations found frontiers
   EXPECT_DOUBLE_EQ(resolution, 0.05);
   EXPECT_NE(names.find("RRTFrontierGlobal"), std::string::npos) << names;
   EXPECT_NE(names.find("RRTFrontierLocal"), std::string::npos) << names;
+  EXPECT_NE(names.find("RRTFrontierGlobalGNAT"), std::string::npos) << names;
   EXPECT_NE(names.find("RRTConnect"), std::string::npos) << names;
   // The printed table mentions the checker ratio.
   std::ifstream so(dir / "stdout.txt");
   std::stringstream ss;
   ss << so.rdbuf();
   EXPECT_NE(ss.str().find("OcTree/raster time ratio"), std::string::npos);
+  // Extensions per second and recall over time, for each nearest-neighbour structure.
+  EXPECT_NE(ss.str().find("ext/s"), std::string::npos);
+  EXPECT_NE(ss.str().find("R@50ms"), std::string::npos);
+  EXPECT_NE(ss.str().find("RRTFrontierLocalGNAT"), std::string::npos);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "tmrrt/ompl_frontier/rrt_frontier.h"
 
 #include <atomic>
+#include <string>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -98,6 +99,34 @@ TEST(RRTFrontier, SameSeedSameFrontiers) {
   EXPECT_EQ(run(5, false), run(5, false));
   EXPECT_EQ(run(5, true), run(5, true));
   EXPECT_NE(run(5, false), run(6, false));
+}
+
+// The exact structures (grid, the default; GNAT; linear scan) grow the same tree for the same
+// seed, also when the structure changes mid-run (the tree moves into the new one).
+TEST(RRTFrontier, NearestNeighborStructuresGrowTheSameTree) {
+  auto map = testing::room(30);
+  auto run = [&](const std::string& first, const std::string& then) {
+    RRTFrontier det(map);
+    det.setSeed(4);
+    det.setMaxFrontiers(0);
+    det.setNearestNeighbors(first);
+    det.setRobotPose(kStart);
+    std::vector<Eigen::Vector2d> pts = det.detect(1500);
+    det.setNearestNeighbors(then);
+    for (const auto& p : det.detect(1500)) pts.push_back(p);
+    for (const auto& p : det.treeNodes()) pts.push_back(p);
+    return pts;
+  };
+  const auto grid = run("grid", "grid");
+  EXPECT_GT(grid.size(), 100u);
+  EXPECT_EQ(run("gnat", "gnat"), grid);
+  EXPECT_EQ(run("linear", "grid"), grid);
+  EXPECT_EQ(run("grid", "gnat"), grid);
+  RRTFrontier det(map);
+  EXPECT_EQ(det.getNearestNeighbors(), "grid");
+  EXPECT_THROW(det.setNearestNeighbors("kdtree"), std::invalid_argument);
+  EXPECT_TRUE(det.params().setParam("nearest_neighbors", "gnat"));  // the planner parameter
+  EXPECT_EQ(det.getNearestNeighbors(), "gnat");
 }
 
 TEST(RRTFrontier, MapSwapUnderAGlobalDetectorKeepsTheTree) {

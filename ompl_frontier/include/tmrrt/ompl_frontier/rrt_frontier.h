@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -25,8 +26,9 @@ namespace tmrrt::ompl_frontier {
 ///
 /// Each iteration samples a point uniformly in the bounding box of the map's known cells grown by
 /// `range` on each side (so that edges from the outermost nodes can reach the unknown beyond the
-/// box; recomputed when the map or its revision changes), finds the
-/// nearest tree node (OMPL NearestNeighbors, GNAT by default), steers towards the sample by at most
+/// box; recomputed when the map or its revision changes), finds the nearest tree node (an
+/// ompl::NearestNeighbors chosen by the parameter `nearest_neighbors`, by default the exact grid
+/// NearestNeighborsGrid2D), steers towards the sample by at most
 /// `range` [m] and classifies the edge with classifyMotion(): a Free edge adds the new node, a
 /// Frontier edge yields a frontier point (centre of the first unknown cell; not added to the tree),
 /// an Obstacle edge is discarded. Global mode keeps the tree; local mode clears it and re-roots it
@@ -75,6 +77,14 @@ class RRTFrontier : public ompl::base::Planner {
   /// Return from solve()/detect() after this many frontiers in the call; 0 = never (default 1).
   void setMaxFrontiers(unsigned int n) { max_frontiers_ = n; }
   unsigned int getMaxFrontiers() const { return max_frontiers_; }
+  /// Nearest-neighbour structure of the tree: "grid" (NearestNeighborsGrid2D, default), "gnat"
+  /// (ompl::NearestNeighborsGNATNoThreadSafety, what OMPL's planners pick), "sqrtapprox"
+  /// (approximate) or "linear". The exact ones (grid, gnat, linear) grow the same tree for the same
+  /// seed (they differ only in how they break exact ties, which uniform samples do not produce).
+  /// A tree that exists moves into the new structure in its order of growth. Throws
+  /// std::invalid_argument naming the parameter for any other name.
+  void setNearestNeighbors(const std::string& name);
+  const std::string& getNearestNeighbors() const { return nn_name_; }
   /// Seed of the planner's sampler.
   void setSeed(std::uint_fast32_t seed);
 
@@ -107,22 +117,37 @@ class RRTFrontier : public ompl::base::Planner {
   std::optional<Eigen::Vector2d> root() const;
 
  protected:
-  /// \brief A tree node (like OMPL RRT's Motion, plus the position for fast distances).
+  /// \brief A tree node (like OMPL RRT's Motion); the state exists only once getPlannerData()
+  /// asked for it, the position serves everything else.
   struct Motion {
-    ompl::base::State* state{nullptr};
+    mutable ompl::base::State* state{nullptr};  ///< \brief allocated on demand
     Motion* parent{nullptr};
-    Eigen::Vector2d pos{0., 0.};  ///< [m]
+    Eigen::Vector2d pos{0., 0.};  ///< \brief [m]
   };
   /// \brief A detected frontier point, kept for getPlannerData().
   struct FrontierRecord {
-    ompl::base::State* state{nullptr};
-    Motion* parent{nullptr};  ///< nulled when the tree is reset
+    mutable ompl::base::State* state{nullptr};  ///< \brief allocated on demand
+    Eigen::Vector2d pos{0., 0.};                ///< \brief [m]
+    Motion* parent{nullptr};                    ///< \brief valid while `generation` is current
+    std::uint64_t generation{0};                ///< \brief tree the parent belongs to
   };
   /// What stops a call and where its solutions go.
   struct Call;
 
+  /// The structure named by parameter nearest_neighbors; nullptr for an unknown name.
+  static std::shared_ptr<ompl::NearestNeighbors<Motion*>> makeNearestNeighbors(
+      const std::string& name);
   void freeMemory();
   void freeTree();
+  /// A new tree node at `pos` [m] (stored in motions_, added to nn_).
+  Motion* addMotion(const Eigen::Vector2d& pos, Motion* parent);
+  /// Remember a frontier point for getPlannerData() (the oldest beyond kMaxRecordedFrontiers go).
+  void recordFrontier(const Eigen::Vector2d& pos, Motion* parent);
+  /// Append the tree path root ... `last` and then `end` [m] to the problem as an exact solution.
+  void addSolutionPath(const Motion* last, const Eigen::Vector2d& end);
+  /// The state of a motion or record, allocated on first use.
+  ompl::base::State* stateOf(const Motion* m) const;
+  ompl::base::State* stateOf(const FrontierRecord& r) const;
   /// Pick up a pending map; recompute the sampling box when the map changed.
   void refreshMap();
   /// Root the tree if empty. False if no root is known.
@@ -136,6 +161,9 @@ class RRTFrontier : public ompl::base::Planner {
   std::vector<Eigen::Vector2d> run(Stop&& stop, Call& call);
 
   std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;  ///< \brief the tree
+  std::string nn_name_{"grid"};                          ///< \brief parameter nearest_neighbors
+  std::deque<Motion> motions_;   ///< \brief the tree's nodes in order of growth
+  std::uint64_t generation_{0};  ///< \brief incremented when the tree is reset
   Motion* root_{nullptr};
   std::shared_ptr<const map2d::Map2D> map_;  ///< \brief map of the running iteration
   std::uint64_t map_revision_{0};
@@ -149,7 +177,8 @@ class RRTFrontier : public ompl::base::Planner {
   bool local_{false};                          ///< \brief local (re-rooting) mode
   unsigned int max_frontiers_{1};              ///< \brief frontiers per call, 0 = unlimited
   ompl::RNG rng_;
-  std::deque<FrontierRecord> records_;
+  std::vector<FrontierRecord> records_;   ///< \brief ring of the latest frontier points
+  std::size_t records_head_{0};           ///< \brief oldest record once the ring is full
   std::vector<Eigen::Vector2d> untaken_;  ///< \brief solve()'s frontier points
   std::atomic<std::uint64_t> frontiers_total_{0};
   std::atomic<std::uint64_t> iterations_{0};
