@@ -42,6 +42,9 @@ void declareExploreOptions(cli::ArgParser& args, ExploreOptions& o) {
   args.count("--runs", o.runs, 1, 100000, "episodes (default 1); run k uses seed SEED + k");
   args.whole("--seed", o.seed, 0, 4000000000u, "first seed (default 1)");
   args.count("--jobs", o.jobs, 1, 256, "episodes in parallel (default 1)");
+  args.text("--shard", o.shard, "K/N",
+            "run only the K-th of N slices of the runs (run k when k % N = K - 1); tmrrt_merge "
+            "joins the slices' folders into the batch's summary");
   args.real("--time-limit", o.time_limit, 1., 1e7,
             "simulated time cap per episode [s] (default 1800)");
   args.choice("--starts", o.starts, {"close", "far"}, "start set of the map (default close)");

@@ -18,6 +18,33 @@ std::string num(double v) {
   return s.str();
 }
 
+/// The value summary.json holds for v: its 10 significant digits read back (a merge of slices
+/// reads those, so the statistics are computed from them in every case).
+double asWritten(double v) {
+  if (!std::isfinite(v)) return v;
+  std::istringstream s(num(v));
+  s.imbue(std::locale::classic());
+  double out = v;
+  s >> out;
+  return out;
+}
+
+/// The runs with every figure summary.json writes as it writes it.
+std::vector<EpisodeResult> runsAsWritten(const std::vector<EpisodeResult>& runs) {
+  std::vector<EpisodeResult> out = runs;
+  for (EpisodeResult& r : out) {
+    sim::EpisodeMetrics& m = r.metrics;
+    for (double* v :
+         {&m.t90, &m.t99, &r.done_s, &m.time, &m.total_distance, &m.coverage, &m.seen_coverage,
+          &m.overlap, &m.lower_bound, &m.t99_over_bound, &r.wall_s, &r.all_merged_s})
+      *v = asWritten(*v);
+    for (double& d : m.distance) d = asWritten(d);
+    for (RobotPlacement& p : r.placements)
+      for (double* v : {&p.merged_at_s, &p.error_m, &p.error_deg}) *v = asWritten(*v);
+  }
+  return out;
+}
+
 /// -1 marks "did not happen" in the metrics: JSON null.
 std::string event(double v) {
   return v < 0. ? "null" : num(v);
@@ -205,7 +232,8 @@ Stats stats(std::vector<double> values) {
   return s;
 }
 
-std::string summaryJson(const BatchInfo& info, const std::vector<EpisodeResult>& runs) {
+std::string summaryJson(const BatchInfo& info, const std::vector<EpisodeResult>& all) {
+  const std::vector<EpisodeResult> runs = runsAsWritten(all);
   std::ostringstream o;
   o << "{\n  \"map\": " << str(info.map) << ",\n  \"strategy\": " << str(info.strategy)
     << ",\n  \"robots\": " << info.robots << ",\n  \"config\": " << str(info.config)
@@ -268,7 +296,8 @@ std::string coverageCsv(const std::vector<EpisodeResult>& runs) {
   return o.str();
 }
 
-void printTable(std::ostream& out, const BatchInfo& info, const std::vector<EpisodeResult>& runs) {
+void printTable(std::ostream& out, const BatchInfo& info, const std::vector<EpisodeResult>& all) {
+  const std::vector<EpisodeResult> runs = runsAsWritten(all);
   auto line = [&](const char* name, const std::vector<double>& v, const char* unit) {
     const Stats s = stats(v);
     out << "  " << std::left << std::setw(22) << name << std::right;

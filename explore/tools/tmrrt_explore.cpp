@@ -25,6 +25,7 @@
 #include "tmrrt/explore/command_line.h"
 #include "tmrrt/explore/episode.h"
 #include "tmrrt/explore/fault_schedule.h"
+#include "tmrrt/explore/shards.h"
 #include "tmrrt/explore/summary.h"
 #include "tmrrt/sim/scenario.h"
 
@@ -154,6 +155,7 @@ std::string runOne(const ExploreOptions& o, EpisodeSpec spec, EpisodeResult& res
 /// Everything the episodes need, checked once before the first starts. Throws with the name of
 /// the flag, file or field at fault.
 EpisodeSpec prepareBatch(const ExploreOptions& o) {
+  if (!o.shard.empty()) tmrrt::explore::parseShard(o.shard);
   EpisodeSpec base;
   base.map = o.map;
   base.maps_dir = std::string(TMRRT_SOURCE_DIR) + "/maps";
@@ -210,14 +212,18 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  std::vector<EpisodeResult> results(o.runs);
-  std::vector<std::string> file_errors(o.runs);
+  const tmrrt::explore::Shard shard =
+      o.shard.empty() ? tmrrt::explore::Shard{} : tmrrt::explore::parseShard(o.shard);
+  const std::vector<std::size_t> slice = tmrrt::explore::shardRuns(o.runs, shard);
+  const std::size_t runs = slice.size();
+  std::vector<EpisodeResult> results(runs);
+  std::vector<std::string> file_errors(runs);
   std::atomic<std::size_t> next{0};
-  Progress progress(o.runs, isatty(STDERR_FILENO) != 0);
+  Progress progress(std::max<std::size_t>(runs, 1), isatty(STDERR_FILENO) != 0);
   auto worker = [&] {
-    for (std::size_t k = next++; k < o.runs; k = next++) {
+    for (std::size_t k = next++; k < runs; k = next++) {
       EpisodeSpec spec = base;
-      spec.seed = o.seed + k;
+      spec.seed = o.seed + slice[k];
       const auto t0 = std::chrono::steady_clock::now();
       file_errors[k] = runOne(o, spec, results[k]);
       results[k].wall_s =
@@ -226,18 +232,19 @@ int main(int argc, char** argv) {
     }
   };
   std::vector<std::thread> pool;
-  for (std::size_t j = 0; j < std::min(o.jobs, o.runs); ++j) pool.emplace_back(worker);
+  for (std::size_t j = 0; j < std::min(o.jobs, runs); ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
 
   int status = 0;
-  for (std::size_t k = 0; k < o.runs; ++k) {
+  for (std::size_t k = 0; k < runs; ++k) {
+    const std::uint64_t seed = o.seed + slice[k];
     if (!results[k].error.empty()) {
-      std::cerr << "tmrrt_explore: run with seed " << o.seed + k << " failed: " << results[k].error
+      std::cerr << "tmrrt_explore: run with seed " << seed << " failed: " << results[k].error
                 << "\n";
       status = 1;
     }
     if (!file_errors[k].empty()) {
-      std::cerr << "tmrrt_explore: run with seed " << o.seed + k << ": " << file_errors[k] << "\n";
+      std::cerr << "tmrrt_explore: run with seed " << seed << ": " << file_errors[k] << "\n";
       status = 1;
     }
   }

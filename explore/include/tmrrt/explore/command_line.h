@@ -17,6 +17,7 @@ namespace tmrrt::explore {
 struct ExploreOptions {
   std::string map, out, strategy, faults, poses;
   std::string starts{"close"};
+  std::string shard;                   ///< --shard K/N ("" = every run)
   std::string config_path;             ///< --config (the caller sets the default)
   std::vector<std::string> overrides;  ///< --set KEY=VALUE, in order
   std::size_t robots{3}, runs{1}, jobs{1};
