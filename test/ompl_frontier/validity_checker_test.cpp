@@ -1,6 +1,7 @@
 #include "tmrrt/ompl_frontier/validity_checker.h"
 
 #include <filesystem>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -124,6 +125,39 @@ TEST(KnownBox, FollowsWritesAndMatchesAScan) {
   EXPECT_NEAR(knownBox(copy)->lo.x(), -1.0, 1e-9);
   EXPECT_NEAR(knownBox(m)->lo.x(), 0.0, 1e-9);
   EXPECT_EQ(knownBox(m)->hi, scanKnownBox(m)->hi);
+}
+
+TEST(KnownBox, IncrementalBoxEqualsAFullScanThroughWritesCopiesAndClears) {
+  // A map over several tiles, written at random (known cells going back to unknown too), copied
+  // and cleared; another grid in between: the tile-wise box always equals the full scan.
+  std::mt19937 rng(9);
+  map2d::Map2D m(map2d::GridInfo{200, 150, 0.05, -3.0, 1.0});
+  map2d::Map2D other(map2d::GridInfo{70, 90, 0.05, -3.0, 1.0});
+  std::uniform_int_distribution<int> x(0, 199), y(0, 149), state(0, 2), burst(1, 40);
+  const map2d::Cell states[] = {map2d::Cell::Unknown, map2d::Cell::Free, map2d::Cell::Occupied};
+  auto expectScan = [](const map2d::Map2D& map) {
+    const auto a = knownBox(map), b = scanKnownBox(map);
+    ASSERT_EQ(a.has_value(), b.has_value());
+    if (a) {
+      EXPECT_EQ(a->lo, b->lo);
+      EXPECT_EQ(a->hi, b->hi);
+    }
+  };
+  for (int step = 0; step < 300; ++step) {
+    for (int k = burst(rng); k > 0; --k) m.set(x(rng), y(rng), states[state(rng)]);
+    expectScan(m);
+    if (step % 37 == 0) {
+      map2d::Map2D copy = m;
+      copy.set(x(rng), y(rng), map2d::Cell::Unknown);
+      expectScan(copy);
+      expectScan(m);
+    }
+    if (step % 53 == 0) {
+      other.set(3, 4, map2d::Cell::Free);
+      expectScan(other);
+    }
+    if (step % 101 == 100) m.fill(map2d::Cell::Unknown);
+  }
 }
 
 }  // namespace

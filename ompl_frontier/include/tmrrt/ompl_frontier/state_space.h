@@ -22,7 +22,8 @@ struct Box2 {
 /// The map's rectangle [m].
 Box2 mapBox(const map2d::Map2D& map);
 /// Bounding box [m] of the cells that are not unknown (cell outlines); nullopt if none. The last
-/// answer per thread is cached by (map.identity(), map.revision()).
+/// answer per thread is cached by (map.identity(), map.revision()); a map of the same grid is
+/// rescanned only in the tiles whose stamp differs from the last map's.
 std::optional<Box2> knownBox(const map2d::Map2D& map);
 /// The same, always scanning every cell.
 std::optional<Box2> scanKnownBox(const map2d::Map2D& map);
