@@ -3,6 +3,7 @@
 // while elements are removed.
 #include <gtest/gtest.h>
 
+#include <deque>
 #include <memory>
 #include <random>
 #include <vector>
@@ -99,6 +100,34 @@ TEST(NearestNeighborsGrid2D, TiesOnALatticeGoToTheFirstAdded) {
   std::vector<V> queries;
   for (int y = -25; y <= 25; ++y)
     for (int x = -25; x <= 25; ++x) queries.emplace_back(0.25 * x, 0.25 * y);
+  expectSameAnswers(s, queries);
+}
+
+TEST(NearestNeighborsGrid2D, PointsAndQueriesOnBucketBordersHaveTheNearestOfALinearScan) {
+  // Grow the grid, then add points exactly on its bucket borders and corners (equidistant from
+  // several buckets' elements) and query on borders, corners and bucket centres.
+  std::mt19937 rng(13);
+  const std::vector<V> seed_points = uniform(rng, 400, 0., 8.);
+  Pair s;
+  for (const V& p : seed_points) s.add(&p);
+  const double h = s.grid.cellSize();
+  ASSERT_GT(h, 0.);
+  const V o = s.grid.gridOrigin();
+  const auto [w, ht] = s.grid.gridSize();
+  std::uniform_int_distribution<int> bx(0, w), by(0, ht), kind(0, 2);
+  std::deque<V> border;  // stable addresses
+  std::vector<V> queries;
+  for (int i = 0; i < 600; ++i) {
+    const double x = o.x() + bx(rng) * h, y = o.y() + by(rng) * h;  // a bucket corner
+    const int k = kind(rng);
+    const V p = k == 0 ? V(x, y) : (k == 1 ? V(x, y + 0.5 * h) : V(x + 0.5 * h, y));
+    if (i % 2 == 0 && s.grid.cellSize() == h) {
+      border.push_back(p);
+      s.add(&border.back());
+    }
+    queries.push_back(p);
+    queries.emplace_back(x + 0.5 * h, y + 0.5 * h);  // a bucket centre
+  }
   expectSameAnswers(s, queries);
 }
 

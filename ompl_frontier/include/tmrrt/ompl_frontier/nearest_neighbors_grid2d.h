@@ -66,6 +66,8 @@ class NearestNeighborsGrid2D : public ompl::NearestNeighbors<T> {
   double cellSize() const { return grid_ ? cell_ : 0.; }
   /// Buckets along x and y (1 x 1 while all elements share one bucket).
   std::pair<int, int> gridSize() const { return {width_, height_}; }
+  /// Lower-left corner of bucket (0, 0) [position unit] (meaningful while cellSize() > 0).
+  Eigen::Vector2d gridOrigin() const { return {ox_, oy_}; }
   /// Buckets holding at least one element.
   std::size_t occupiedBuckets() const { return nonempty_; }
   /// Levels of counts above the buckets.
