@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
+
+#include "disc_memo.h"
 
 namespace tmrrt::assigner {
 
@@ -126,22 +129,45 @@ bool anyInRow(const map2d::Map2D& map, int y, Span s, map2d::Cell state) {
   return false;
 }
 
+/// The cells forEachSpanInDisc (and cellAt) may read for the disc of `radius` around p.
+DiscMemo::Cells discCells(const map2d::Map2D& map, const Eigen::Vector2d& p, double radius) {
+  const map2d::CellIndex c = map.worldToCellUnchecked(p.x(), p.y());
+  const int n = static_cast<int>(std::ceil(radius / map.resolution())) + 1;  // [cells]
+  return {c.x - n, c.y - n, c.x + n, c.y + n};
+}
+
+enum class Query { Count = 1, Any = 2 };
+
+int queryKind(Query q, map2d::Cell state) {
+  return static_cast<int>(q) * 256 + static_cast<std::uint8_t>(static_cast<std::int8_t>(state));
+}
+
+/// This thread's memo of answers (the explore tool runs episodes on several threads).
+DiscMemo& memo() {
+  thread_local DiscMemo m;
+  return m;
+}
+
 }  // namespace
 
 int countCells(const map2d::Map2D& map, const Eigen::Vector2d& p, double radius,
                map2d::Cell state) {
   int count = 0;
-  if (!p.allFinite()) {
+  if (!p.allFinite() || !std::isfinite(radius)) {
     forEachCellInDisc(map, p, radius, [&](map2d::Cell s, const Eigen::Vector2d&) {
       count += s == state ? 1 : 0;
       return false;
     });
     return count;
   }
+  const DiscMemo::Cells cells = discCells(map, p, radius);
+  const int kind = queryKind(Query::Count, state);
+  if (const std::optional<int> known = memo().find(map, p, radius, kind, cells)) return *known;
   forEachSpanInDisc(map, p, radius, [&](int y, Span s) {
     count += countInRow(map, y, s, state);
     return false;
   });
+  memo().store(map, p, radius, kind, cells, count);
   return count;
 }
 
@@ -179,11 +205,16 @@ double sharedUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p,
 bool anyCellWithin(const map2d::Map2D& map, const Eigen::Vector2d& p, double radius,
                    map2d::Cell state) {
   if (cellAt(map, p) == state) return true;
-  if (!p.allFinite())
+  if (!p.allFinite() || !std::isfinite(radius))
     return forEachCellInDisc(map, p, radius,
                              [&](map2d::Cell s, const Eigen::Vector2d&) { return s == state; });
-  return forEachSpanInDisc(map, p, radius,
-                           [&](int y, Span s) { return anyInRow(map, y, s, state); });
+  const DiscMemo::Cells cells = discCells(map, p, radius);
+  const int kind = queryKind(Query::Any, state);
+  if (const std::optional<int> known = memo().find(map, p, radius, kind, cells)) return *known != 0;
+  const bool any =
+      forEachSpanInDisc(map, p, radius, [&](int y, Span s) { return anyInRow(map, y, s, state); });
+  memo().store(map, p, radius, kind, cells, any ? 1 : 0);
+  return any;
 }
 
 map2d::Cell cellAt(const map2d::Map2D& map, const Eigen::Vector2d& p) {

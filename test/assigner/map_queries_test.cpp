@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "tmrrt/assigner/map_queries.h"
 
@@ -90,6 +91,40 @@ TEST(MapQueries, DiscCountsEqualTheCellByCellDefinition) {
       ASSERT_EQ(sharedUnknownArea(map, p, q, r), sharedByDefinition(map, p, q, r));
       ASSERT_EQ(sharedUnknownArea(map, p, near_q, r), sharedByDefinition(map, p, near_q, r));
     }
+  }
+}
+
+TEST(MapQueries, RememberedAnswersFollowWritesAndCopies) {
+  // The same queries again and again while the map changes under them (writes, a copy written
+  // apart from the original, a fill, another map of the same grid): always the definition.
+  std::mt19937 rng(8);
+  map2d::Map2D map = randomMap(0.05, rng);
+  map2d::Map2D other = randomMap(0.05, rng);
+  std::vector<V> points;
+  for (int k = 0; k < 40; ++k) points.push_back(randomPoint(map, rng));
+  std::uniform_int_distribution<int> x(0, map.width() - 1), y(0, map.height() - 1), st(0, 2);
+  const Cell states[] = {Cell::Unknown, Cell::Free, Cell::Occupied};
+  auto expectDefinition = [&](const map2d::Map2D& m) {
+    for (const V& p : points)
+      for (Cell s : states) {
+        const int expected = countByDefinition(m, p, 0.6, s);
+        ASSERT_EQ(countCells(m, p, 0.6, s), expected) << p.transpose();
+        ASSERT_EQ(anyCellWithin(m, p, 0.3, s),
+                  countByDefinition(m, p, 0.3, s) > 0 || cellAt(m, p) == s);
+      }
+  };
+  for (int step = 0; step < 30; ++step) {
+    expectDefinition(map);
+    for (int k = 0; k < 20; ++k) map.set(x(rng), y(rng), states[st(rng)]);
+    if (step % 7 == 3) {
+      map2d::Map2D copy = map;
+      expectDefinition(copy);
+      copy.set(x(rng), y(rng), states[st(rng)]);
+      expectDefinition(copy);
+      expectDefinition(map);
+    }
+    if (step % 11 == 5) expectDefinition(other);
+    if (step == 20) map.fill(Cell::Free);
   }
 }
 
