@@ -4,11 +4,11 @@
 
 set(tmrrt_libraries tmrrt_map2d tmrrt_ompl_frontier tmrrt_octomap_merge tmrrt_robot_interface
                     tmrrt_assigner tmrrt_pipeline tmrrt_sim tmrrt_explore_lib)
-set(tmrrt_tools tmrrt_explore make_maps sim_run frontier_demo)
+set(tmrrt_tools tmrrt_explore tmrrt_merge make_maps sim_run frontier_demo)
 set(tmrrt_header_dirs map2d ompl_frontier octomap_merge assigner sim explore)
 
 if(TMRRT_ROS)
-  list(APPEND tmrrt_libraries tmrrt_ros tmrrt_nodelets tmrrt_strategy_plugins)
+  list(APPEND tmrrt_libraries tmrrt_ros tmrrt_nodelets tmrrt_strategy_plugins tmrrt_sim_ros)
   list(APPEND tmrrt_header_dirs plugins)
   set(tmrrt_lib_dir ${CATKIN_PACKAGE_LIB_DESTINATION})
   set(tmrrt_bin_dir ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -18,6 +18,7 @@ if(TMRRT_ROS)
   install(TARGETS tmrrt_assigner_node tmrrt_map_merge_node tmrrt_global_detector_node
                   tmrrt_local_detector_node tmrrt_frontier_filter_node tmrrt_sim_node
           RUNTIME DESTINATION ${tmrrt_bin_dir})
+  install(PROGRAMS plugins/scripts/tmrrt_benchmark_external DESTINATION ${tmrrt_bin_dir})
   # pluginlib reads the descriptions at ${prefix}/plugins/ (package.xml's exports).
   install(FILES plugins/nodelet_plugins.xml plugins/strategy_plugins.xml
           DESTINATION ${tmrrt_share_dir}/plugins)
