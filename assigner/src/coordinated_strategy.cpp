@@ -136,19 +136,19 @@ std::vector<Decision> CoordinatedStrategy::assign(const AssignmentInput& input) 
   std::vector<Decision> out;
   const std::size_t n = input.robots.size();
   if (progress_.size() < n) progress_.resize(n);
-  refreshTargets(input);
-  // A robot needs a goal when it has none, or its goal's segment is gone (the area was seen).
-  std::vector<int> current(n, -1);
-  bool someone_needs = false;
-  for (std::size_t i = 0; i < n; ++i) {
-    const RobotState& r = input.robots[i];
-    if (!r.has_pose) continue;
-    if (r.busy()) current[i] = targetNear(r.goal, kSameTarget);
-    someone_needs = someone_needs || current[i] < 0;
-  }
+  // Re-plan every replan_period, and soon after a robot became idle. The targets are made anew
+  // only then: the map changes every cycle, a target list per cycle would cost 20 per second.
+  bool someone_idle = false;
+  for (const RobotState& r : input.robots) someone_idle = someone_idle || (r.has_pose && !r.busy());
   const double since = input.now - last_replan_;
-  if (!(since >= p_.replan_period || (someone_needs && since >= kIdleReplan))) return out;
+  if (!(since >= p_.replan_period || (someone_idle && since >= kIdleReplan))) return out;
   last_replan_ = input.now;
+  refreshTargets(input);
+  // A busy robot's target: the one within kSameTarget of its goal; none once its area was seen.
+  std::vector<int> current(n, -1);
+  for (std::size_t i = 0; i < n; ++i)
+    if (input.robots[i].has_pose && input.robots[i].busy())
+      current[i] = targetNear(input.robots[i].goal, kSameTarget);
 
   // Live targets: enough to see, not on the invalid list.
   std::vector<std::size_t> live;
@@ -173,7 +173,6 @@ std::vector<Decision> CoordinatedStrategy::assign(const AssignmentInput& input) 
   }
   open_ = 0;
   for (std::size_t k : live) open_ += reachable[k];
-  if (live.empty()) return out;
 
   std::vector<int> choice(n, -1);
   auto score = [&](std::size_t i, std::size_t k) {
@@ -226,8 +225,12 @@ std::vector<Decision> CoordinatedStrategy::assign(const AssignmentInput& input) 
           1. - visibility((targets_[k].position - targets_[bk].position).norm(), p_.sensor_range);
   }
   for (std::size_t i : robots) {
-    if (choice[i] < 0) continue;
     const RobotState& r = input.robots[i];
+    if (choice[i] < 0) {  // nothing left for it: a goal whose area was seen is not driven to
+      if (r.busy() && current[i] < 0)
+        out.push_back(Decision::cancel(i, DecisionReason::NoFrontier));
+      continue;
+    }
     const Eigen::Vector2d& goal = targets_[static_cast<std::size_t>(choice[i])].position;
     if (r.busy() && (goal - r.goal).norm() <= kSameTarget) continue;  // the goal it has
     out.push_back(

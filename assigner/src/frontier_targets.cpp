@@ -10,6 +10,7 @@
 
 #include "tmrrt/assigner/map_queries.h"
 #include "tmrrt/ompl_frontier/frontier_extraction.h"
+#include "tmrrt/ompl_frontier/grid_traversal.h"
 
 namespace tmrrt::assigner {
 namespace {
@@ -32,41 +33,26 @@ cv::Mat obstacleDistance(const map2d::Map2D& map) {
 double visibleUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, double range,
                           int rays) {
   if (map.empty() || rays < 1) return 0.;
-  const double res = map.resolution();
   const auto& info = map.info();
-  const double ox = (p.x() - info.origin_x) / res, oy = (p.y() - info.origin_y) / res;
-  const double max_t = range / res;
-  const int n = static_cast<int>(std::ceil(max_t)) + 1;
   // Cells seen, on a (2n+1)^2 window around p.
+  const int n = static_cast<int>(std::ceil(range / map.resolution())) + 1;
+  const map2d::CellIndex c = map.worldToCellUnchecked(p.x(), p.y());
   std::vector<std::uint8_t> seen(static_cast<std::size_t>(2 * n + 1) * (2 * n + 1), 0);
-  const int cx = static_cast<int>(std::floor(ox)), cy = static_cast<int>(std::floor(oy));
   std::size_t unknown = 0;
   for (int k = 0; k < rays; ++k) {
     const double a = 2. * M_PI * k / rays;
-    const double dx = std::cos(a), dy = std::sin(a);
-    // Amanatides-Woo through the cells.
-    int ix = cx, iy = cy;
-    const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
-    const double tdx = dx != 0. ? std::abs(1. / dx) : std::numeric_limits<double>::infinity();
-    const double tdy = dy != 0. ? std::abs(1. / dy) : std::numeric_limits<double>::infinity();
-    double tx = dx != 0. ? ((dx > 0 ? ix + 1 - ox : ox - ix) * tdx) : tdx;
-    double ty = dy != 0. ? ((dy > 0 ? iy + 1 - oy : oy - iy) * tdy) : tdy;
-    double t = 0.;
-    while (t <= max_t) {
-      const map2d::Cell c = map.get(ix, iy);
-      if (c == map2d::Cell::Occupied) break;
-      auto& s = seen[static_cast<std::size_t>(iy - cy + n) * (2 * n + 1) + (ix - cx + n)];
-      if (c == map2d::Cell::Unknown && !s) ++unknown;
+    const Eigen::Vector2d end = p + range * Eigen::Vector2d(std::cos(a), std::sin(a));
+    ompl_frontier::traverseSegment(info, p, end, [&](const map2d::CellIndex& q, double) {
+      const map2d::Cell cell = map.get(q.x, q.y);
+      if (cell == map2d::Cell::Occupied) return false;
+      if (std::abs(q.x - c.x) > n || std::abs(q.y - c.y) > n) return false;
+      auto& s = seen[static_cast<std::size_t>(q.y - c.y + n) * (2 * n + 1) + (q.x - c.x + n)];
+      if (cell == map2d::Cell::Unknown && !s) ++unknown;
       s = 1;
-      if (tx < ty) {
-        t = tx, tx += tdx, ix += sx;
-      } else {
-        t = ty, ty += tdy, iy += sy;
-      }
-      if (std::abs(ix - cx) > n || std::abs(iy - cy) > n) break;
-    }
+      return true;
+    });
   }
-  return static_cast<double>(unknown) * res * res;
+  return static_cast<double>(unknown) * map.resolution() * map.resolution();
 }
 
 std::vector<FrontierTarget> frontierTargets(const map2d::Map2D& map, const TargetParams& p) {

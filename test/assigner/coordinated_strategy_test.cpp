@@ -154,6 +154,26 @@ TEST(CoordinatedStrategy, AGoalReachedWithItsFrontierStillThereIsRefused) {
   EXPECT_GT(sent[0].point.x(), 17.);  // the other end
 }
 
+TEST(CoordinatedStrategy, ARobotWhoseAreaWasSeenWithNothingLeftStops) {
+  Fixture f;
+  auto m = test::copyMap(*f.in.map);
+  fillRect(*m, 0., 0., 2., 2., Cell::Occupied);  // the left end closed
+  f.in.map = m;
+  f.in.robots = {idleRobot(11.0, 1.0)};
+  const auto first = f.step();
+  ASSERT_EQ(first.size(), 1u);
+  f.drive(first);
+  auto seen = test::copyMap(*m);
+  fillRect(*seen, 18., 0., 20., 2., Cell::Occupied);  // and now the right end
+  f.in.map = seen;
+  f.in.now += f.params.coordinated.replan_period;
+  const auto d = f.s.step(f.in);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].type, Decision::Type::Cancel);
+  EXPECT_EQ(d[0].reason, DecisionReason::NoFrontier);
+  EXPECT_EQ(f.s.openFrontiers(f.in), 0u);
+}
+
 TEST(CoordinatedStrategy, TargetsNoRobotCanReachAreNotOpen) {
   Fixture f;
   auto m = test::copyMap(*f.in.map);
