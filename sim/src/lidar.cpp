@@ -75,20 +75,22 @@ class RayCaster {
     near_.resize(un);
     for (int i = 0; i < n; ++i) live_[static_cast<std::size_t>(i)] = i;
     std::size_t nlive = un;
-    // The first wave's jump is the same for every ray (all start at the origin, t = 0): one
-    // clearance read for all of them. When it is too short, the general loop sends them to bursts.
-    {
-      const int cx = floorToInt(ox), cy = floorToInt(oy);
+    // How far [cells] a ray at (px, py) may jump without passing a wall: World::clearance of
+    // (floor(px), floor(py)) less a cell diagonal; 0 clearance outside the map.
+    auto safeJump = [&](double px, double py) {
+      const int cx = floorToInt(px), cy = floorToInt(py);
       const bool in = static_cast<unsigned>(cx) < static_cast<unsigned>(w) &&
                       static_cast<unsigned>(cy) < static_cast<unsigned>(h);
       const double c =
           in ? clear[static_cast<std::size_t>(cy + 1) * static_cast<std::size_t>(w + 2) +
                      static_cast<std::size_t>(cx + 1)]
              : 0.f;
-      const double safe = c * inv_res - M_SQRT2;
-      if (0. <= max_t && safe >= kNear)
-        for (std::size_t k = 0; k < un; ++k) t_[k] = 0. + safe;
-    }
+      return c * inv_res - M_SQRT2;
+    };
+    // The first wave's jump is the same for every ray (all start at the origin, t = 0): one
+    // clearance read for all of them. When it is too short, the general loop sends them to bursts.
+    if (const double safe = safeJump(ox, oy); 0. <= max_t && safe >= kNear)
+      for (std::size_t k = 0; k < un; ++k) t_[k] = 0. + safe;
     while (nlive > 0) {
       // Jumps: rays still farther than kNear from any wall advance; the others go to a burst.
       std::size_t keep = 0, nnear = 0;
@@ -101,15 +103,7 @@ class RayCaster {
           continue;
         }
         const double px = ox + t * dxs[r], py = oy + t * dys[r];
-        // World::clearance(floor(px), floor(py)): 0 outside the map.
-        const int cx = floorToInt(px), cy = floorToInt(py);
-        const bool in = static_cast<unsigned>(cx) < static_cast<unsigned>(w) &&
-                        static_cast<unsigned>(cy) < static_cast<unsigned>(h);
-        const double c =
-            in ? clear[static_cast<std::size_t>(cy + 1) * static_cast<std::size_t>(w + 2) +
-                       static_cast<std::size_t>(cx + 1)]
-               : 0.f;
-        const double safe = c * inv_res - M_SQRT2;
+        const double safe = safeJump(px, py);
         const bool jump = safe >= kNear;
         t_[ur] = t + (jump ? safe : 0.);  // t + 0 is t
         px_[ur] = px;

@@ -19,17 +19,18 @@ namespace tmrrt::assigner {
 
 /// \brief The coordinated strategy ("coordinated").
 ///
-/// Targets: frontierTargets() of the cleaned merged map (frontier clusters cut into segments; the
-/// filter's frontiers with frontiers: detected), those near the invalid list dropped; U_t = visible
-/// unknown area [m^2]. Every replan_period (and at once when a robot is idle), for all robots with
+/// Targets: frontierTargets() of the cleaned merged map (the filter's frontiers with frontiers:
+/// detected) seeing at least min_gain, those near the invalid list dropped; U_t = visible unknown
+/// area [m^2]. Every replan_period (and kIdleReplan after a robot became idle), for all robots with
 /// a pose: C_rt = path length from robot r to t on the cleaned map (cost: euclidean, the straight
-/// line); the pair (r, t) with the highest gain_weight U_t - C_rt (+ switch_margin when t is r's
-/// current target) is assigned, the utility of every target t' near t is reduced
-/// U_t' <- U_t' (1 - P(|t - t'|)), P(d) = max(0, 1 - d / sensor_range), and so on until every robot
-/// has a target (targets taken before may be shared once every target is taken). A busy robot keeps
-/// its goal unless another target beats it by switch_margin [m]; a goal whose segment is gone (its
-/// area seen) frees the robot. A goal the navigator failed, or with no progress of its path cost
-/// for progress_timeout, goes on the invalid list.
+/// line) and S_rt = gain_weight U_t - C_rt (+ switch_margin when t is r's current target).
+/// assignment: minpos (default) gives r the target where the fewest other robots are nearer by
+/// path (its own target counted switch_margin nearer), ties to the highest S_rt; joint assigns the
+/// best (r, t) pair, discounts U_t' <- U_t' (1 - P(|t - t'|)), P(d) = max(0, 1 - d / sensor_range),
+/// and so on; independent gives each robot its best S_rt. A goal within 1 m of its target is not
+/// re-sent; a busy robot whose target is gone and that gets none is cancelled. A goal the navigator
+/// failed, reached with its target still there, or with no progress of its path cost for
+/// progress_timeout, goes on the invalid list. Equations and reasons: doc/assigner.md.
 class CoordinatedStrategy : public AssignmentStrategy {
  public:
   CoordinatedStrategy() = default;
