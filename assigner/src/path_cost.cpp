@@ -1,10 +1,10 @@
 #include "tmrrt/assigner/path_cost.h"
 
 #include <cmath>
-#include <functional>
+#include <cstddef>
 #include <limits>
-#include <queue>
-#include <utility>
+#include <stdexcept>
+#include <string>
 
 namespace tmrrt::assigner {
 
@@ -17,85 +17,108 @@ PathCostField::PathCostField(const map2d::Map2D& map, const Eigen::Vector2d& sta
     : info_(map.info()) {
   const int w = map.width();
   const int h = map.height();
-  dist_.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), kInfF);
+  stride_ = static_cast<std::size_t>(w) + 2;
+  const std::size_t cells = stride_ * (static_cast<std::size_t>(h) + 2);
+  if (cells > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("PathCostField: a map of " + std::to_string(cells) +
+                            " cells is too large");
+  dist_.assign(cells, kInfF);
+  free_.assign(cells, 0);
   if (map.empty() || !start.allFinite()) return;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) free_[padded(x, y)] = map.cellUnchecked(x, y) == map2d::Cell::Free;
   const double res = map.resolution();
+  straight_ = static_cast<float>(res);
+  diagonal_ = static_cast<float>(res * std::sqrt(2.0));
   auto isFree = [&](int x, int y) { return map.get(x, y) == map2d::Cell::Free; };
-  auto idx = [w](int x, int y) { return static_cast<std::size_t>(y) * w + x; };
 
-  using Item = std::pair<float, std::size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   const map2d::CellIndex s = map.worldToCellUnchecked(start.x(), start.y());
   if (isFree(s.x, s.y)) {
-    dist_[idx(s.x, s.y)] = 0.f;
-    open.push({0.f, idx(s.x, s.y)});
-  } else {
-    const int n = static_cast<int>(std::ceil(start_search_radius / res));
-    for (int dy = -n; dy <= n; ++dy) {
-      for (int dx = -n; dx <= n; ++dx) {
-        const int x = s.x + dx;
-        const int y = s.y + dy;
-        if (!isFree(x, y)) continue;
-        const double d = (map.cellToWorld(x, y) - start).norm();
-        if (d > start_search_radius) continue;
-        const float df = static_cast<float>(d);
-        if (df < dist_[idx(x, y)]) {
-          dist_[idx(x, y)] = df;
-          open.push({df, idx(x, y)});
-        }
-      }
-    }
+    dist_[padded(s.x, s.y)] = 0.f;
+    open_.push({0.f, static_cast<std::uint32_t>(padded(s.x, s.y))});
+    return;
   }
-  const float straight = static_cast<float>(res);
-  const float diagonal = static_cast<float>(res * std::sqrt(2.0));
-  while (!open.empty()) {
-    const auto [d, i] = open.top();
-    open.pop();
-    if (d > dist_[i]) continue;
-    const int x = static_cast<int>(i % w);
-    const int y = static_cast<int>(i / w);
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
-        const int nx = x + dx;
-        const int ny = y + dy;
-        if (!isFree(nx, ny)) continue;
-        const bool diag = dx != 0 && dy != 0;
-        if (diag && (!isFree(x + dx, y) || !isFree(x, y + dy))) continue;
-        const float nd = d + (diag ? diagonal : straight);
-        if (nd < dist_[idx(nx, ny)]) {
-          dist_[idx(nx, ny)] = nd;
-          open.push({nd, idx(nx, ny)});
-        }
+  const int n = static_cast<int>(std::ceil(start_search_radius / res));
+  for (int dy = -n; dy <= n; ++dy) {
+    for (int dx = -n; dx <= n; ++dx) {
+      const int x = s.x + dx;
+      const int y = s.y + dy;
+      if (!isFree(x, y)) continue;
+      const double d = (map.cellToWorld(x, y) - start).norm();
+      if (d > start_search_radius) continue;
+      const float df = static_cast<float>(d);
+      if (df < dist_[padded(x, y)]) {
+        dist_[padded(x, y)] = df;
+        open_.push({df, static_cast<std::uint32_t>(padded(x, y))});
       }
     }
   }
 }
 
+void PathCostField::settle(double bound, std::size_t until) const {
+  const auto row = static_cast<std::ptrdiff_t>(stride_);
+  while (!open_.empty() && open_.top().first < bound) {
+    const auto [d, i] = open_.top();
+    open_.pop();
+    if (d > dist_[i]) continue;
+    // Neighbours in row order (as the map's rows run); a diagonal step needs both side cells free.
+    for (std::ptrdiff_t dy = -1; dy <= 1; ++dy) {
+      for (std::ptrdiff_t dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        const std::size_t j = i + dy * row + dx;
+        if (!free_[j]) continue;
+        const bool diag = dx != 0 && dy != 0;
+        if (diag && (!free_[i + dx] || !free_[i + dy * row])) continue;
+        const float nd = d + (diag ? diagonal_ : straight_);
+        if (nd < dist_[j]) {
+          dist_[j] = nd;
+          open_.push({nd, static_cast<std::uint32_t>(j)});
+        }
+      }
+    }
+    if (i == until) return;
+  }
+}
+
 double PathCostField::cost(const Eigen::Vector2d& goal, double goal_tolerance) const {
-  if (dist_.empty() || !goal.allFinite()) return std::numeric_limits<double>::infinity();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (dist_.empty() || !goal.allFinite()) return kInf;
   const double res = info_.resolution;
   const int gx = static_cast<int>(std::floor((goal.x() - info_.origin_x) / res));
   const int gy = static_cast<int>(std::floor((goal.y() - info_.origin_y) / res));
   auto inBounds = [&](int x, int y) {
     return x >= 0 && y >= 0 && x < info_.width && y < info_.height;
   };
-  auto at = [&](int x, int y) { return dist_[static_cast<std::size_t>(y) * info_.width + x]; };
-  if (inBounds(gx, gy) && std::isfinite(at(gx, gy))) return at(gx, gy);
-  double best = std::numeric_limits<double>::infinity();
-  const int n = static_cast<int>(std::ceil(goal_tolerance / res));
-  for (int dy = -n; dy <= n; ++dy) {
-    for (int dx = -n; dx <= n; ++dx) {
-      const int x = gx + dx;
-      const int y = gy + dy;
-      if (!inBounds(x, y) || !std::isfinite(at(x, y))) continue;
-      const Eigen::Vector2d c(info_.origin_x + (x + 0.5) * res, info_.origin_y + (y + 0.5) * res);
-      const double rest = (c - goal).norm();
-      if (rest > goal_tolerance) continue;
-      best = std::min(best, static_cast<double>(at(x, y)) + rest);
-    }
+  // A free goal cell: its cost is final once the search has passed it (or ended without it).
+  if (inBounds(gx, gy) && free_[padded(gx, gy)]) {
+    const std::size_t g = padded(gx, gy);
+    const bool settled = !open_.empty() ? open_.top().first >= dist_[g] : true;
+    if (!settled) settle(kInf, g);
+    if (std::isfinite(dist_[g])) return dist_[g];
   }
-  return best;
+  // The best cell within the tolerance. Cells not yet settled cost at least open_'s top, so once
+  // the top is past the best candidate from the tentative costs, that candidate is the answer.
+  const int n = static_cast<int>(std::ceil(goal_tolerance / res));
+  auto bestWithin = [&] {
+    double best = kInf;
+    for (int dy = -n; dy <= n; ++dy) {
+      for (int dx = -n; dx <= n; ++dx) {
+        const int x = gx + dx;
+        const int y = gy + dy;
+        if (!inBounds(x, y) || !std::isfinite(dist_[padded(x, y)])) continue;
+        const Eigen::Vector2d c(info_.origin_x + (x + 0.5) * res, info_.origin_y + (y + 0.5) * res);
+        const double rest = (c - goal).norm();
+        if (rest > goal_tolerance) continue;
+        best = std::min(best, static_cast<double>(dist_[padded(x, y)]) + rest);
+      }
+    }
+    return best;
+  };
+  for (;;) {
+    const double best = bestWithin();
+    if (open_.empty() || open_.top().first >= best) return best;
+    settle(best);
+  }
 }
 
 const PathCostField& PathCostCache::field(std::size_t i,

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "test_util.h"
 #include "tmrrt/assigner/path_cost.h"
@@ -46,6 +47,29 @@ TEST(PathCost, StartOnANonFreeCellSearchesNearby) {
   fillRect(*m, 1.0, 1.0, 1.3, 1.3, Cell::Unknown);
   const PathCostField f(*m, {1.15, 1.15});
   EXPECT_TRUE(std::isfinite(f.cost({3.05, 1.15})));
+}
+
+TEST(PathCost, AnswersDoNotDependOnTheOrderOfTheQueries) {
+  auto m = makeMap(120, 80, 0.05, Cell::Unknown);
+  fillRect(*m, 0.0, 0.0, 5.0, 4.0, Cell::Free);
+  fillRect(*m, 2.0, 0.5, 2.1, 4.0, Cell::Occupied);  // a wall with a gap below y = 0.5
+  fillRect(*m, 3.5, 0.0, 3.6, 3.0, Cell::Occupied);  // and one with a gap above y = 3
+  const std::vector<Eigen::Vector2d> goals = {{0.5, 0.5},   {1.9, 3.9}, {2.5, 2.0}, {4.9, 0.2},
+                                              {5.02, 2.0},  {5.6, 2.0}, {3.0, 3.9}, {0.1, 3.9},
+                                              {4.0, 0.025}, {2.05, 2.0}};
+  const PathCostField forward(*m, {0.3, 2.0});
+  const PathCostField backward(*m, {0.3, 2.0});
+  const PathCostField whole(*m, {0.3, 2.0});
+  EXPECT_TRUE(std::isinf(whole.cost({5.9, 3.9})));  // unreachable: the search runs to its end
+  std::vector<double> a, b(goals.size());
+  for (const auto& g : goals) a.push_back(forward.cost(g));
+  for (std::size_t k = goals.size(); k-- > 0;) b[k] = backward.cost(goals[k]);
+  for (std::size_t k = 0; k < goals.size(); ++k) {
+    EXPECT_EQ(a[k], whole.cost(goals[k])) << "goal " << k;  // bit for bit
+    EXPECT_EQ(b[k], a[k]) << "goal " << k;
+  }
+  EXPECT_TRUE(std::isfinite(a[4]));  // 0.02 m into the unknown, next to free cells
+  EXPECT_TRUE(std::isinf(a[5]));     // 0.6 m into the unknown: past the 0.5 m tolerance
 }
 
 TEST(PathCost, CacheRecomputesOnlyWhenNeeded) {

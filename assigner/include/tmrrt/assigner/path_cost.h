@@ -1,11 +1,16 @@
 // Navigation cost as path length on the cleaned merged map: a grid Dijkstra from the robot through
 // free cells (8-connected; a diagonal step needs both side cells free), and a per-robot cache that
-// recomputes only when the map or the robot's start cell changed.
+// recomputes only when the map or the robot's start cell changed. The search is lazy: it settles
+// cells only as far as the queries so far needed, and resumes where it stopped for the next query
+// (the answers are those of the whole search, bit for bit).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <queue>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -19,21 +24,36 @@ namespace tmrrt::assigner {
 class PathCostField {
  public:
   PathCostField() = default;
-  /// Run Dijkstra on `map` from `start` [m]. When the start cell is not free (the map cleanup can
-  /// erode the free cells under a robot), the search starts from every free cell within
-  /// `start_search_radius` [m], each seeded with its straight-line distance to the start.
+  /// Dijkstra on `map` (copied: the map may change afterwards) from `start` [m]. When the start
+  /// cell is not free (the map cleanup can erode the free cells under a robot), the search starts
+  /// from every free cell within `start_search_radius` [m], each seeded with its straight-line
+  /// distance to the start.
   PathCostField(const map2d::Map2D& map, const Eigen::Vector2d& start,
                 double start_search_radius = 1.0);
 
   /// Path length [m] from the start to `goal`: the goal cell's cost if free and reached, otherwise
   /// the best reached free cell within `goal_tolerance` [m] plus the straight remainder (a frontier
-  /// centre may lie in an unknown cell just past the free border); +inf when unreachable.
+  /// centre may lie in an unknown cell just past the free border); +inf when unreachable. Settles
+  /// the cells this needs (const: the answers do not depend on the order of the queries).
   double cost(const Eigen::Vector2d& goal, double goal_tolerance = 0.5) const;
   bool valid() const { return !dist_.empty(); }
 
  private:
+  using Item = std::pair<float, std::uint32_t>;  ///< tentative cost [m], padded cell index
+  /// Settle the cells whose cost is below `bound` [m], or up to cell `until` (padded index).
+  void settle(double bound, std::size_t until = static_cast<std::size_t>(-1)) const;
+  /// Padded index of map cell (x, y): the grid has a border of one non-free cell on every side.
+  std::size_t padded(int x, int y) const {
+    return static_cast<std::size_t>(y + 1) * stride_ + static_cast<std::size_t>(x + 1);
+  }
+
   map2d::GridInfo info_;
-  std::vector<float> dist_;  ///< [m], +inf where not reached; row-major as the map
+  std::size_t stride_{0};            ///< padded row length [cells]
+  float straight_{0.f};              ///< [m] one axis step
+  float diagonal_{0.f};              ///< [m] one diagonal step
+  std::vector<std::uint8_t> free_;   ///< 1 where free; padded
+  mutable std::vector<float> dist_;  ///< [m] tentative, final once below open_'s top; +inf: none
+  mutable std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open_;
 };
 
 /// \brief One cached PathCostField per robot.
