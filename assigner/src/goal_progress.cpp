@@ -16,8 +16,11 @@ void GoalProgressMonitor::reset(std::size_t robots) {
 }
 
 bool GoalProgressMonitor::progressed(const Active& a, const map2d::Map2D& map) const {
+  // The unknown area must shrink: a spot with less than min_info_gain unknown around it that a
+  // robot reaches again and again (a corner cell no beam can reach) is no progress either.
   const double now = informationGain(map, a.spot, p_.info_radius);
-  return now < p_.min_info_gain || now <= (1. - p_.min_progress) * a.gain_at_start;
+  return now < a.gain_at_start &&
+         (now < p_.min_info_gain || now <= (1. - p_.min_progress) * a.gain_at_start);
 }
 
 void GoalProgressMonitor::strike(const Eigen::Vector2d& spot, std::vector<Eigen::Vector2d>& invalid,

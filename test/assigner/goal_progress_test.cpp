@@ -73,6 +73,20 @@ TEST(GoalProgress, ReachedWithoutProgressIsAStrikeAbandonedOnTheWayIsNot) {
   EXPECT_EQ(from_near.size(), 1u);
 }
 
+TEST(GoalProgress, ACornerNoBeamReachesReachedAgainAndAgainIsGivenUp) {
+  auto map = test::roomMap();
+  fillRect(*map, 8.9, 4.9, 9.0, 5.0, Cell::Unknown);  // 2 x 2 unknown cells in a corner: 0.01 m^2
+  const V spot(8.7, 4.7);
+  GoalProgressMonitor guard({}, 1);
+  std::vector<V> invalid;
+  for (int loop = 0; loop < 3; ++loop) {
+    EXPECT_TRUE(invalid.empty()) << "listed after " << loop << " visits";
+    guard.update({busyRobot(5., 3., spot + V(0.02 * loop, 0.), loop)}, *map, invalid);
+    guard.update({idleRobot(8.5, 4.6)}, *map, invalid);  // reached; the cell stays unknown
+  }
+  EXPECT_EQ(invalid.size(), 1u);
+}
+
 TEST(GoalProgress, OffWithZeroStrikes) {
   auto map = test::roomMap();
   GoalProgressParams p;

@@ -19,8 +19,8 @@ namespace tmrrt::assigner {
 struct GoalProgressParams {
   /// Goals that ended without progress at one spot before the spot is listed invalid; 0 = off.
   int strikes{3};
-  /// A goal made progress when the unknown area within `info_radius` of its spot fell by at least
-  /// this share between its start and its end, or below `min_info_gain` [m^2].
+  /// A goal made progress when the unknown area within `info_radius` of its spot fell between its
+  /// start and its end, by at least this share or to below `min_info_gain` [m^2].
   double min_progress{0.1};
   double info_radius{1.0};    ///< [m] (exploration.info_radius)
   double min_info_gain{0.2};  ///< [m^2] (filter.min_info_gain)

@@ -42,6 +42,9 @@ class GreedyStrategy : public AssignmentStrategy {
   std::vector<Decision> assign(const AssignmentInput& input) override;
   /// frontierCount(): greedy's own frontiers (it ignores input.frontiers).
   std::size_t openFrontiers(const AssignmentInput&) const override { return frontierCount(); }
+  /// False: greedy searches each robot's map itself, so the pipeline runs no RRT detector for it
+  /// and its "done" does not wait for frontiers of the merged map that greedy never looks at.
+  bool usesDetectedFrontiers() const override { return false; }
 
   /// The frontiers robot i found at its last planning, blacklisted ones removed.
   std::size_t frontierCount(std::size_t i) const;
