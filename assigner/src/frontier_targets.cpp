@@ -30,8 +30,24 @@ cv::Mat obstacleDistance(const map2d::Map2D& map) {
 
 }  // namespace
 
-double visibleUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, double range,
-                          int rays) {
+std::vector<std::uint8_t> deepUnknownCells(const map2d::Map2D& map, double depth) {
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(map.width()) * map.height(), 0);
+  if (map.empty()) return out;
+  cv::Mat unknown(map.height(), map.width(), CV_8U, out.data());  // a view of `out`
+  for (int y = 0; y < map.height(); ++y) {
+    auto* row = unknown.ptr<std::uint8_t>(y);
+    for (int x = 0; x < map.width(); ++x)
+      row[x] = map.cellUnchecked(x, y) == map2d::Cell::Unknown ? 255 : 0;
+  }
+  const int k = static_cast<int>(std::ceil(depth / map.resolution() - 1e-9));
+  if (k <= 0) return out;
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * k + 1, 2 * k + 1));
+  cv::erode(unknown, unknown, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(255));
+  return out;
+}
+
+double visibleUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, double range, int rays,
+                          const std::vector<std::uint8_t>* counted) {
   if (map.empty() || rays < 1) return 0.;
   const auto& info = map.info();
   // Cells seen, on a (2n+1)^2 window around p.
@@ -47,7 +63,10 @@ double visibleUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, dou
       if (cell == map2d::Cell::Occupied) return false;
       if (std::abs(q.x - c.x) > n || std::abs(q.y - c.y) > n) return false;
       auto& s = seen[static_cast<std::size_t>(q.y - c.y + n) * (2 * n + 1) + (q.x - c.x + n)];
-      if (cell == map2d::Cell::Unknown && !s) ++unknown;
+      if (cell == map2d::Cell::Unknown && !s &&
+          (!counted || !map.inBounds(q.x, q.y) ||
+           (*counted)[static_cast<std::size_t>(q.y) * info.width + q.x]))
+        ++unknown;
       s = 1;
       return true;
     });
@@ -61,6 +80,9 @@ std::vector<FrontierTarget> frontierTargets(const map2d::Map2D& map, const Targe
   const cv::Mat dist = obstacleDistance(map);
   const double res = map.resolution();
   const double clear_cells = p.clearance / res;
+  const std::vector<std::uint8_t> deep = p.visible_gain && p.unknown_depth > 0.
+                                             ? deepUnknownCells(map, p.unknown_depth)
+                                             : std::vector<std::uint8_t>{};
   for (const auto& cluster : ompl_frontier::extractFrontiers(map, std::max(1, p.min_cells))) {
     // Segments: the cluster's cells binned into squares of segment_length.
     std::map<std::pair<int, int>, std::vector<map2d::CellIndex>> bins;
@@ -88,7 +110,8 @@ std::vector<FrontierTarget> frontierTargets(const map2d::Map2D& map, const Targe
       t.position = map.cellToWorld(*best);
       t.cells = cells.size();
       t.gain = p.visible_gain
-                   ? visibleUnknownArea(map, t.position, p.sensor_range, std::max(8, p.gain_rays))
+                   ? visibleUnknownArea(map, t.position, p.sensor_range, std::max(8, p.gain_rays),
+                                        deep.empty() ? nullptr : &deep)
                    : informationGain(map, t.position, p.sensor_range);
       out.push_back(t);
     }

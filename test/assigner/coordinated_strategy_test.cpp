@@ -1,5 +1,6 @@
 // The coordinated strategy: frontier targets and their visible gain, robots decided together, goals
 // kept until their frontier is seen, a frontier another robot had comes back once it left.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -58,6 +59,32 @@ TEST(FrontierTargets, VisibleGainStopsAtWalls) {
   fillRect(*m, 5.5, 0., 5.6, 10., Cell::Occupied);
   const double segment = std::acos(0.5) - 0.5 * std::sqrt(0.75);
   EXPECT_NEAR(open - visibleUnknownArea(*m, {5., 5.}, 1.0, 360), segment, 0.2);
+}
+
+TEST(FrontierTargets, TheUnknownInsideAWallWithGapsInItsFaceIsNoGain) {
+  // A room (x < 4 m, 0.05 m per cell) and a corridor 1 m wide east of it, all walls mapped; the
+  // wall between them is 0.2 m thick, its west face was mapped with gaps and its inside stayed
+  // unknown.
+  auto m = test::makeMap(140, 100, 0.05, Cell::Occupied);
+  fillRect(*m, 0.5, 0.5, 4.0, 4.5, Cell::Free);
+  fillRect(*m, 4.25, 0.5, 5.25, 4.5, Cell::Free);
+  fillRect(*m, 4.0, 0.5, 4.2, 4.5, Cell::Unknown);  // the wall's inside
+  for (double y = 0.5; y < 4.5; y += 0.4) fillRect(*m, 4.0, y, 4.05, y + 0.2, Cell::Occupied);
+  TargetParams p;
+  p.min_cells = 1;
+  ASSERT_FALSE(frontierTargets(*m, p).empty());
+  for (const auto& t : frontierTargets(*m, p)) EXPECT_LT(t.gain, 0.01) << t.position.transpose();
+  p.unknown_depth = 0.;  // every unknown cell counted: the wall's inside looks like a frontier
+  double most = 0.;
+  for (const auto& t : frontierTargets(*m, p)) most = std::max(most, t.gain);
+  EXPECT_GT(most, 0.05);
+  // A real unknown area, a room past the corridor's east wall and a doorway: it keeps its gain.
+  fillRect(*m, 5.25, 0.5, 6.5, 4.5, Cell::Unknown);
+  fillRect(*m, 5.25, 2.0, 5.3, 3.0, Cell::Free);
+  p.unknown_depth = TargetParams{}.unknown_depth;
+  most = 0.;
+  for (const auto& t : frontierTargets(*m, p)) most = std::max(most, t.gain);
+  EXPECT_GT(most, 2.);
 }
 
 TEST(FrontierTargets, CorridorEndsAreTwoTargetsWithTheirGoalOnTheFrontier) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,6 +28,10 @@ struct TargetParams {
   double sensor_range{3.5};    ///< [m] range of the visible-gain ray cast
   int gain_rays{72};           ///< rays of the visible-gain ray cast (>= 8)
   bool visible_gain{true};     ///< false: gain = unknown area in a disc of sensor_range
+  /// [m] the visible gain counts only unknown cells with no known cell within this (square
+  /// window): the unknown inside a wall whose face was mapped with gaps, or a sliver along a wall,
+  /// is nothing a LiDAR can map; 0 counts every unknown cell.
+  double unknown_depth{0.1};
 };
 
 /// Frontier cells (free cells with an unknown 8-neighbour) in 8-connected clusters of at least
@@ -37,8 +42,13 @@ std::vector<FrontierTarget> frontierTargets(const map2d::Map2D& map, const Targe
 
 /// Unknown area [m^2] a LiDAR at `p` would see: `rays` rays within `range` [m], each stopped by the
 /// first occupied cell (unknown cells are taken as transparent: what lies behind them is unknown
-/// too); every unknown cell counted once.
-double visibleUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, double range,
-                          int rays);
+/// too); every unknown cell counted once. With `counted` (row-major as the map, non-zero where an
+/// unknown cell counts), only those unknown cells are counted.
+double visibleUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, double range, int rays,
+                          const std::vector<std::uint8_t>* counted = nullptr);
+
+/// Row-major mask of the unknown cells with no known cell (free or occupied) within `depth` [m]
+/// (a square window; cells outside the map count as unknown).
+std::vector<std::uint8_t> deepUnknownCells(const map2d::Map2D& map, double depth);
 
 }  // namespace tmrrt::assigner
