@@ -12,13 +12,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
-#include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
+#include "tmrrt/cli/args.h"
+#include "tmrrt/cli/output.h"
 #include "tmrrt/map2d/map2d.h"
 #include "tmrrt/map2d/map_io.h"
 #include "tmrrt/sim/layout_generator.h"
@@ -228,8 +230,7 @@ MapSpec office(double side, double res) {
 /// Write a start file: `comments` as "# " lines, then each set as a list of [x, y, yaw].
 void writeStartFile(const std::string& path, const std::vector<std::string>& comments,
                     const std::vector<std::pair<std::string, std::vector<Start>>>& sets) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
+  std::ostringstream f;
   for (const auto& c : comments) f << "# " << c << "\n";
   for (const auto& [name, poses] : sets) {
     f << name << ":\n";
@@ -239,7 +240,7 @@ void writeStartFile(const std::string& path, const std::vector<std::string>& com
       f << buf;
     }
   }
-  if (!f) throw std::runtime_error("cannot write " + path);
+  tmrrt::cli::writeFileAtomically(path, f.str());  // a failed write throws, naming the path
 }
 
 void writeStarts(const MapSpec& s, const std::string& path) {
@@ -270,120 +271,87 @@ int writeBundledMaps(const std::string& out) {
 
 // --- generated layouts (make_maps --layout ...) ------------------------------------------------
 
-const char* const kUsage =
-    "usage: make_maps [out_dir]\n"
-    "       make_maps --layout hall|tree|loop|rooms|mixed --seed N --out DIR [--area M2]\n"
-    "                 [--resolution R] [--scan-style] [--max-rotation DEG]\n"
-    "                 [--doors narrow|wide|mixed] [--wall M] [--starts N] [--name NAME]\n"
-    "  --area M2         target free floor area, 100 to 20000 m^2 (default 1000)\n"
-    "  --resolution R    m per cell, 0.02 to 0.2 (default 0.05)\n"
-    "  --scan-style      laser-scan look: jagged walls, specks, leaks and gaps in outer walls\n"
-    "  --max-rotation D  scan style: rotate the drawing by 0.5 to D deg (default 3; 0: none)\n"
-    "  --doors STYLE     narrow (0.75-0.9 m), wide (1.2-2.5 m) or mixed (default)\n"
-    "  --wall M          wall thickness in m (default 0.1)\n"
-    "  --starts N        poses in each start set, 1 to 200 (default 24)\n"
-    "  --name NAME       file names NAME.yaml/.pgm/.starts.yaml (default gen_KIND_SEED)\n";
-
-/// \brief A bad command line: the message names the flag.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 /// \brief What the generator mode was asked for.
 struct GeneratorRequest {
   tmrrt::sim::LayoutSpec spec;
   std::string name, out, command;
 };
 
-double parseNumber(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  double v = 0.;
+/// \brief The command line: the bundled maps (an optional output folder) or, with --layout, one
+/// generated layout.
+struct Request {
+  bool generate{false};
+  GeneratorRequest generator;
+  std::string bundled_out = std::string(TMRRT_SOURCE_DIR) + "/maps";
+};
+
+/// The request, or the exit code when the tool should stop (help: 0, a bad command line: 2).
+std::variant<Request, int> parseRequest(int argc, char** argv) {
+  using tmrrt::cli::UsageError;
+  Request q;
+  GeneratorRequest& r = q.generator;
+  std::string kind, doors = "mixed";
+  std::vector<std::string> positional;
+  double area = r.spec.area, resolution = r.spec.resolution, wall = r.spec.wall_thickness,
+         rotation = r.spec.max_rotation_deg;
+  std::size_t starts = r.spec.start_count;
+  tmrrt::cli::ArgParser args(
+      "make_maps",
+      "draws the bundled maps map_a, map_b, map_c into OUT_DIR (default: the source's maps/), or "
+      "with --layout one generated building into --out DIR (NAME.yaml, NAME.pgm, "
+      "NAME.starts.yaml)");
+  args.choice("--layout", kind, {"hall", "tree", "loop", "rooms", "mixed"}, "building kind");
+  args.whole("--seed", r.spec.seed, 0, std::numeric_limits<std::uint64_t>::max(),
+             "seed of the layout (required with --layout)");
+  args.text("--out", r.out, "DIR", "output folder of the layout (required with --layout)");
+  args.real("--area", area, 100., 20000., "target free floor area [m^2] (default 1000)");
+  args.real("--resolution", resolution, 0.02, 0.2, "[m per cell] (default 0.05)");
+  args.flag("--scan-style", r.spec.scan_style,
+            "laser-scan look: jagged walls, specks, leaks and gaps in outer walls");
+  args.real("--max-rotation", rotation, 0., 10.,
+            "scan style: rotate the drawing by 0.5 to this many deg (default 3; 0: none)");
+  args.choice("--doors", doors, {"narrow", "wide", "mixed"},
+              "narrow (0.75-0.9 m), wide (1.2-2.5 m) or mixed");
+  args.real("--wall", wall, 0.02, 0.5, "wall thickness [m] (default 0.1)");
+  args.count("--starts", starts, 1, 200, "poses in each start set (default 24)");
+  args.text("--name", r.name, "NAME",
+            "file names NAME.yaml/.pgm/.starts.yaml (default gen_KIND_SEED)");
+  args.positionals(positional, "OUT_DIR", "where the bundled maps go");
+  if (const auto code = args.parseCommandLine(argc, argv)) return *code;
   try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
+    q.generate = args.given("--layout");
+    if (!q.generate) {
+      for (const char* flag : {"--seed", "--out", "--area", "--resolution", "--scan-style",
+                               "--max-rotation", "--doors", "--wall", "--starts", "--name"})
+        if (args.given(flag)) throw UsageError(std::string(flag) + " needs --layout");
+      if (positional.size() > 1)
+        throw UsageError("one OUT_DIR at most, got " + std::to_string(positional.size()));
+      if (!positional.empty()) q.bundled_out = positional.front();
+      return q;
+    }
+    if (!positional.empty())
+      throw UsageError("with --layout the output folder is --out, got '" + positional.front() +
+                       "'");
+    if (!args.given("--seed")) throw UsageError("--seed is missing");
+    if (!args.given("--out")) throw UsageError("--out is missing");
+    if (args.given("--name") && r.name.find('/') != std::string::npos)
+      throw UsageError("--name must be a file name without '/', got '" + r.name + "'");
+  } catch (const UsageError& e) {
+    std::cerr << "make_maps: " << e.what() << "\n" << args.usage();
+    return 2;
   }
-  if (used == 0 || used != text.size() || !std::isfinite(v))
-    throw UsageError(flag + " needs a number, got '" + text + "'");
-  return v;
-}
-
-std::uint64_t parseCount(const std::string& flag, const std::string& text) {
-  const bool digits = !text.empty() && text.size() <= 19 &&
-                      text.find_first_not_of("0123456789") == std::string::npos;
-  if (!digits) throw UsageError(flag + " needs a non-negative integer, got '" + text + "'");
-  return std::stoull(text);
-}
-
-double parseInRange(const std::string& flag, const std::string& text, double lo, double hi,
-                    const std::string& unit) {
-  const double v = parseNumber(flag, text);
-  if (v < lo || v > hi) {
-    std::ostringstream m;
-    m << flag << " must be in [" << lo << ", " << hi << "]" << unit << ", got " << text;
-    throw UsageError(m.str());
-  }
-  return v;
-}
-
-GeneratorRequest parseGeneratorArgs(int argc, char** argv) {
-  GeneratorRequest r;
-  bool have_kind = false, have_seed = false;
+  r.spec.kind = *tmrrt::sim::layoutKindFromString(kind);
+  r.spec.doors = *tmrrt::sim::doorStyleFromString(doors);
+  r.spec.area = area;
+  r.spec.resolution = resolution;
+  r.spec.wall_thickness = wall;
+  r.spec.max_rotation_deg = rotation;
+  r.spec.start_count = starts;
   r.command = "make_maps";
   for (int i = 1; i < argc; ++i) r.command += std::string(" ") + argv[i];
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--layout") {
-      const std::string v = value();
-      const auto kind = tmrrt::sim::layoutKindFromString(v);
-      if (!kind)
-        throw UsageError("--layout must be hall, tree, loop, rooms or mixed, got '" + v + "'");
-      r.spec.kind = *kind;
-      have_kind = true;
-    } else if (a == "--seed") {
-      r.spec.seed = parseCount(a, value());
-      have_seed = true;
-    } else if (a == "--area") {
-      r.spec.area = parseInRange(a, value(), 100., 20000., " m^2");
-    } else if (a == "--resolution") {
-      r.spec.resolution = parseInRange(a, value(), 0.02, 0.2, " m");
-    } else if (a == "--scan-style") {
-      r.spec.scan_style = true;
-    } else if (a == "--max-rotation") {
-      r.spec.max_rotation_deg = parseInRange(a, value(), 0., 10., " deg");
-    } else if (a == "--doors") {
-      const std::string v = value();
-      const auto style = tmrrt::sim::doorStyleFromString(v);
-      if (!style) throw UsageError("--doors must be narrow, wide or mixed, got '" + v + "'");
-      r.spec.doors = *style;
-    } else if (a == "--wall") {
-      r.spec.wall_thickness = parseInRange(a, value(), 0.02, 0.5, " m");
-    } else if (a == "--starts") {
-      const std::string v = value();
-      const auto n = parseCount(a, v);
-      if (n < 1 || n > 200) throw UsageError("--starts must be in [1, 200], got " + v);
-      r.spec.start_count = static_cast<std::size_t>(n);
-    } else if (a == "--name") {
-      r.name = value();
-      if (r.name.empty() || r.name.find('/') != std::string::npos)
-        throw UsageError("--name must be a file name without '/', got '" + r.name + "'");
-    } else if (a == "--out") {
-      r.out = value();
-    } else {
-      throw UsageError("unknown flag '" + a + "'");
-    }
-  }
-  if (!have_kind) throw UsageError("--layout is missing");
-  if (!have_seed) throw UsageError("--seed is missing");
-  if (r.out.empty()) throw UsageError("--out is missing");
   if (r.name.empty())
     r.name = "gen_" + tmrrt::sim::toString(r.spec.kind) + "_" + std::to_string(r.spec.seed);
-  return r;
+  return q;
 }
 
 std::vector<Start> toStarts(const std::vector<tmrrt::sim::Pose2D>& poses) {
@@ -392,14 +360,7 @@ std::vector<Start> toStarts(const std::vector<tmrrt::sim::Pose2D>& poses) {
   return out;
 }
 
-int runGenerator(int argc, char** argv) {
-  GeneratorRequest r;
-  try {
-    r = parseGeneratorArgs(argc, argv);
-  } catch (const UsageError& e) {
-    std::cerr << "make_maps: " << e.what() << "\n" << kUsage;
-    return 2;
-  }
+int runGenerator(const GeneratorRequest& r) {
   try {
     const auto t0 = std::chrono::steady_clock::now();
     const tmrrt::sim::Layout layout = tmrrt::sim::generateLayout(r.spec);
@@ -433,13 +394,8 @@ int runGenerator(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 1 && argv[1][0] == '-') {
-    const std::string a = argv[1];
-    if (a == "-h" || a == "--help") {
-      std::cout << kUsage;
-      return 0;
-    }
-    return runGenerator(argc, argv);
-  }
-  return writeBundledMaps(argc > 1 ? argv[1] : std::string(TMRRT_SOURCE_DIR) + "/maps");
+  const auto request = parseRequest(argc, argv);
+  if (const int* code = std::get_if<int>(&request)) return *code;
+  const Request& q = std::get<Request>(request);
+  return q.generate ? runGenerator(q.generator) : writeBundledMaps(q.bundled_out);
 }

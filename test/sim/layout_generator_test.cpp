@@ -529,6 +529,11 @@ TEST(LayoutGenerator, MakeMapsWritesALayoutAndRefusesBadArguments) {
   EXPECT_EQ(runMakeMaps("--layout castle --seed 3 --out " + dir.string()), 2);
   EXPECT_EQ(runMakeMaps("--layout rooms --seed 3 --resolution abc --out " + dir.string()), 2);
   EXPECT_EQ(runMakeMaps("--layout rooms --seed 3"), 2);
+  // The bundled-maps mode takes one folder and no generator option; an unknown flag is no folder.
+  EXPECT_EQ(runMakeMaps("--seed 3 " + dir.string()), 2);
+  EXPECT_EQ(runMakeMaps("--bogus"), 2);
+  EXPECT_FALSE(std::filesystem::exists("--bogus"));
+  EXPECT_EQ(runMakeMaps("--layout rooms --seed 3 --name a/b --out " + dir.string()), 2);
   std::filesystem::remove_all(dir);
 }
 
