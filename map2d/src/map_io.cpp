@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "tmrrt/cli/output.h"
 
 namespace tmrrt::map2d {
 namespace fs = std::filesystem;
@@ -199,17 +201,33 @@ void saveMap(const Map2D& map, const std::string& base_path) {
       p[x] = c == Cell::Occupied ? 0 : c == Cell::Free ? 254 : 205;
     }
   }
-  if (map.empty() || !cv::imwrite(pgm.string(), img))
-    throw MapFileError(pgm.string(), "",
-                       map.empty() ? "cannot save an empty map" : "cannot be written");
-  std::ofstream out(yaml);
+  if (map.empty()) throw MapFileError(pgm.string(), "", "cannot save an empty map");
+  // Both files under temporary names first, the YAML (which names the image) last: a failed write
+  // leaves neither a half-written image nor a YAML pointing at one.
+  const std::string tmp = cli::temporaryPath(pgm.string());
+  bool written = false;
+  try {
+    written = cv::imwrite(tmp, img);
+  } catch (const cv::Exception&) {
+    written = false;
+  }
+  if (!written) {
+    cli::discardFile(tmp);
+    throw MapFileError(pgm.string(), "", "cannot be written");
+  }
+  std::ostringstream out;
   out.imbue(std::locale::classic());
   out.precision(17);
   out << "image: " << pgm.filename().string() << "\n"
       << "resolution: " << map.resolution() << "\n"
       << "origin: [" << map.origin().x() << ", " << map.origin().y() << ", 0.0]\n"
       << "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n";
-  if (!out) throw MapFileError(yaml.string(), "", "cannot be written");
+  try {
+    cli::commitFile(tmp, pgm.string());
+    cli::writeFileAtomically(yaml.string(), out.str());
+  } catch (const std::runtime_error& e) {
+    throw MapFileError(yaml.string(), "", std::string("cannot be written (") + e.what() + ")");
+  }
 }
 
 Map2D fromOccupancyGrid(const GridInfo& info, const std::vector<std::int8_t>& data,

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tmrrt/cli/output.h"
 #include "tmrrt/map2d/map_io.h"
 
 namespace tmrrt::octomap_merge::bench {
@@ -27,8 +28,12 @@ void savePairs(const std::string& dir, const std::string& key, const std::vector
     o << p.map << ' ' << p.overlap << ' ' << p.a_from_b.x << ' ' << p.a_from_b.y << ' '
       << p.a_from_b.yaw << ' ' << p.b_centre.x() << ' ' << p.b_centre.y() << '\n';
   }
-  std::ofstream f(dir + "/pairs.txt");
-  if (!(f << o.str())) throw std::runtime_error("pair cache: cannot write " + dir + "/pairs.txt");
+  // The index last and atomically: a cache whose writing failed is never loaded as whole.
+  try {
+    cli::writeFileAtomically(dir + "/pairs.txt", o.str());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("pair cache: ") + e.what());
+  }
 }
 
 bool loadPairs(const std::string& dir, const std::string& key, std::vector<Pair>& pairs) {

@@ -41,6 +41,7 @@
 #include "estimate_pairs.h"
 #include "robot_view.h"
 #include "tmrrt/cli/args.h"
+#include "tmrrt/cli/output.h"
 #include "tmrrt/map2d/map_io.h"
 #include "tmrrt/octomap_merge/cleanup.h"
 #include "tmrrt/octomap_merge/map_merger.h"
@@ -323,7 +324,12 @@ void dumpOverlay(const Pair& p, const om::Pose2D& a_from_b, const std::string& f
   img.setTo(cv::Scalar(0, 0, 255), sb == om::kStateOccupied);
   img.setTo(cv::Scalar(0, 160, 0), (sb == om::kStateOccupied) & (sa == om::kStateOccupied));
   cv::flip(img, img, 0);
-  cv::imwrite(file, img);
+  const std::string tmp = tmrrt::cli::temporaryPath(file);
+  if (!cv::imwrite(tmp, img)) {
+    tmrrt::cli::discardFile(tmp);
+    throw std::runtime_error("cannot write " + file);
+  }
+  tmrrt::cli::commitFile(tmp, file);
 }
 
 struct EstimateFigures {

@@ -190,6 +190,16 @@ TEST_F(MapIoFiles, SaveLoadRoundTrip) {
   EXPECT_THROW(saveMap(Map2D(), (dir_ / "empty").string()), MapFileError);
 }
 
+TEST_F(MapIoFiles, AFailedSaveLeavesNoFileBehind) {
+  const Map2D map(GridInfo{7, 5, 0.05, 0., 0.});
+  fs::create_directories(dir_ / "taken.pgm");  // the image's name is a folder: the rename fails
+  EXPECT_THROW(saveMap(map, (dir_ / "taken").string()), MapFileError);
+  EXPECT_FALSE(fs::exists(dir_ / "taken.yaml"));  // no YAML naming an image that is not there
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().rfind(".tmp", 0), std::string::npos)
+        << "left behind: " << e.path();
+}
+
 TEST(MapIoGrid, OccupancyGridConversion) {
   const GridInfo info{3, 2, 0.1, 0.0, 0.0};
   const std::vector<std::int8_t> data{-1, 0, 100, 19, 20, 65};
