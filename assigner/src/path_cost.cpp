@@ -1,5 +1,6 @@
 #include "tmrrt/assigner/path_cost.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -13,10 +14,17 @@ constexpr float kInfF = std::numeric_limits<float>::infinity();
 }
 
 PathCostField::PathCostField(const map2d::Map2D& map, const Eigen::Vector2d& start,
-                             double start_search_radius)
-    : info_(map.info()) {
-  const int w = map.width();
-  const int h = map.height();
+                             double start_search_radius, double min_cell_size) {
+  // The search grid: blocks of f x f map cells, each free when all its cells are.
+  const double map_res = map.resolution();
+  const int f =
+      map.empty() ? 1 : std::max(1, static_cast<int>(std::floor(min_cell_size / map_res + 1e-9)));
+  info_ = map.info();
+  info_.width = (map.width() + f - 1) / f;
+  info_.height = (map.height() + f - 1) / f;
+  info_.resolution = map_res * f;
+  const int w = info_.width;
+  const int h = info_.height;
   stride_ = static_cast<std::size_t>(w) + 2;
   const std::size_t cells = stride_ * (static_cast<std::size_t>(h) + 2);
   if (cells > std::numeric_limits<std::uint32_t>::max())
@@ -25,26 +33,39 @@ PathCostField::PathCostField(const map2d::Map2D& map, const Eigen::Vector2d& sta
   dist_.assign(cells, kInfF);
   free_.assign(cells, 0);
   if (map.empty() || !start.allFinite()) return;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) free_[padded(x, y)] = map.cellUnchecked(x, y) == map2d::Cell::Free;
-  const double res = map.resolution();
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      bool all = (x + 1) * f <= map.width() && (y + 1) * f <= map.height();
+      for (int j = 0; all && j < f; ++j)
+        for (int i = 0; all && i < f; ++i)
+          all = map.cellUnchecked(x * f + i, y * f + j) == map2d::Cell::Free;
+      free_[padded(x, y)] = all;
+    }
+  }
+  const double res = info_.resolution;
   straight_ = static_cast<float>(res);
   diagonal_ = static_cast<float>(res * std::sqrt(2.0));
-  auto isFree = [&](int x, int y) { return map.get(x, y) == map2d::Cell::Free; };
+  auto isFree = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < w && y < h && free_[padded(x, y)];
+  };
+  auto centre = [&](int x, int y) {
+    return Eigen::Vector2d(info_.origin_x + (x + 0.5) * res, info_.origin_y + (y + 0.5) * res);
+  };
 
-  const map2d::CellIndex s = map.worldToCellUnchecked(start.x(), start.y());
-  if (isFree(s.x, s.y)) {
-    dist_[padded(s.x, s.y)] = 0.f;
-    open_.push({0.f, static_cast<std::uint32_t>(padded(s.x, s.y))});
+  const int sx = static_cast<int>(std::floor((start.x() - info_.origin_x) / res));
+  const int sy = static_cast<int>(std::floor((start.y() - info_.origin_y) / res));
+  if (isFree(sx, sy)) {
+    dist_[padded(sx, sy)] = 0.f;
+    open_.push({0.f, static_cast<std::uint32_t>(padded(sx, sy))});
     return;
   }
   const int n = static_cast<int>(std::ceil(start_search_radius / res));
   for (int dy = -n; dy <= n; ++dy) {
     for (int dx = -n; dx <= n; ++dx) {
-      const int x = s.x + dx;
-      const int y = s.y + dy;
+      const int x = sx + dx;
+      const int y = sy + dy;
       if (!isFree(x, y)) continue;
-      const double d = (map.cellToWorld(x, y) - start).norm();
+      const double d = (centre(x, y) - start).norm();
       if (d > start_search_radius) continue;
       const float df = static_cast<float>(d);
       if (df < dist_[padded(x, y)]) {

@@ -24,12 +24,14 @@ namespace tmrrt::assigner {
 class PathCostField {
  public:
   PathCostField() = default;
-  /// Dijkstra on `map` (copied: the map may change afterwards) from `start` [m]. When the start
-  /// cell is not free (the map cleanup can erode the free cells under a robot), the search starts
-  /// from every free cell within `start_search_radius` [m], each seeded with its straight-line
-  /// distance to the start.
+  /// Dijkstra on `map` (copied: the map may change afterwards) from `start` [m], on blocks of map
+  /// cells at least `min_cell_size` [m] wide (0.05 m maps: 2 x 2 cells, a quarter of the work for
+  /// path lengths within a block of the fine ones), a block free when all its cells are. When the
+  /// start block is not free (the map cleanup can erode the free cells under a robot, a robot
+  /// stands next to a wall), the search starts from every free block within
+  /// `start_search_radius` [m], each seeded with its straight-line distance to the start.
   PathCostField(const map2d::Map2D& map, const Eigen::Vector2d& start,
-                double start_search_radius = 1.0);
+                double start_search_radius = 1.0, double min_cell_size = 0.1);
 
   /// Path length [m] from the start to `goal`: the goal cell's cost if free and reached, otherwise
   /// the best reached free cell within `goal_tolerance` [m] plus the straight remainder (a frontier
@@ -42,12 +44,12 @@ class PathCostField {
   using Item = std::pair<float, std::uint32_t>;  ///< tentative cost [m], padded cell index
   /// Settle the cells whose cost is below `bound` [m], or up to cell `until` (padded index).
   void settle(double bound, std::size_t until = static_cast<std::size_t>(-1)) const;
-  /// Padded index of map cell (x, y): the grid has a border of one non-free cell on every side.
+  /// Padded index of search cell (x, y): the grid has a border of one non-free cell on every side.
   std::size_t padded(int x, int y) const {
     return static_cast<std::size_t>(y + 1) * stride_ + static_cast<std::size_t>(x + 1);
   }
 
-  map2d::GridInfo info_;
+  map2d::GridInfo info_;             ///< the search grid (blocks of map cells)
   std::size_t stride_{0};            ///< padded row length [cells]
   float straight_{0.f};              ///< [m] one axis step
   float diagonal_{0.f};              ///< [m] one diagonal step
