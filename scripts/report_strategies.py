@@ -54,6 +54,7 @@ def figures(runs):
         "reached": len(done),
         "ended_early": sum(1 for r in ok if r.get("ended_early")),
         "cap": sum(1 for r in ok if r["stuck"]),
+        "never_done": sum(1 for r in ok if r.get("done_s") is None),
         "t90": median([r["t90_s"] for r in ok]),
         "t99": median([r["t99_s"] for r in done]),
         "distance": median([r["total_distance_m"] for r in done]),
@@ -63,12 +64,14 @@ def figures(runs):
 
 def row(name, f):
     return (f"| {name} | {f['runs']} | {f['reached']} | {f['ended_early']} | {f['cap']} | "
+            f"{f['never_done']} | "
             f"{fmt(f['t90'])} | {fmt(f['t99'])} | {fmt(f['distance'])} | {fmt(f['bound'], 2)} |")
 
 
-HEADER = ("| {} | runs | reached 99 % | ended early | hit the cap | median T_90 [s] | "
-          "median T_99 [s] | median total distance [m] | median T_99 / lower bound |\n"
-          "|---|---|---|---|---|---|---|---|---|")
+HEADER = ("| {} | runs | reached 99 % | ended early | below 99 % at the cap | never said done | "
+          "median T_90 [s] | median T_99 [s] | median total distance [m] | "
+          "median T_99 / lower bound |\n"
+          "|---|---|---|---|---|---|---|---|---|---|")
 
 
 def why(run):
