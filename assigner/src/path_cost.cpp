@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -13,50 +14,65 @@ namespace {
 constexpr float kInfF = std::numeric_limits<float>::infinity();
 }
 
-PathCostField::PathCostField(const map2d::Map2D& map, const Eigen::Vector2d& start,
-                             double start_search_radius, double min_cell_size) {
-  // The search grid: blocks of f x f map cells, each free when all its cells are.
+PathCostGrid::PathCostGrid(const map2d::Map2D& map, double min_cell_size) {
   const double map_res = map.resolution();
   const int f =
       map.empty() ? 1 : std::max(1, static_cast<int>(std::floor(min_cell_size / map_res + 1e-9)));
-  info_ = map.info();
-  info_.width = (map.width() + f - 1) / f;
-  info_.height = (map.height() + f - 1) / f;
-  info_.resolution = map_res * f;
-  const int w = info_.width;
-  const int h = info_.height;
-  stride_ = static_cast<std::size_t>(w) + 2;
-  const std::size_t cells = stride_ * (static_cast<std::size_t>(h) + 2);
+  info = map.info();
+  info.width = (map.width() + f - 1) / f;
+  info.height = (map.height() + f - 1) / f;
+  info.resolution = map_res * f;
+  stride = static_cast<std::size_t>(info.width) + 2;
+  const std::size_t cells = stride * (static_cast<std::size_t>(info.height) + 2);
   if (cells > std::numeric_limits<std::uint32_t>::max())
     throw std::length_error("PathCostField: a map of " + std::to_string(cells) +
                             " cells is too large");
-  dist_.assign(cells, kInfF);
-  free_.assign(cells, 0);
-  if (map.empty() || !start.allFinite()) return;
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
+  free.assign(cells, 0);
+  for (int y = 0; y < info.height; ++y) {
+    for (int x = 0; x < info.width; ++x) {
       bool all = (x + 1) * f <= map.width() && (y + 1) * f <= map.height();
       for (int j = 0; all && j < f; ++j)
         for (int i = 0; all && i < f; ++i)
           all = map.cellUnchecked(x * f + i, y * f + j) == map2d::Cell::Free;
-      free_[padded(x, y)] = all;
+      free[padded(x, y)] = all;
     }
   }
-  const double res = info_.resolution;
+}
+
+PathCostField::PathCostField(const map2d::Map2D& map, const Eigen::Vector2d& start,
+                             double start_search_radius, double min_cell_size) {
+  auto grid = std::make_shared<const PathCostGrid>(map, min_cell_size);
+  if (map.empty()) {  // a field that answers +inf everywhere
+    grid_ = grid;
+    dist_.assign(grid->free.size(), kInfF);
+    return;
+  }
+  this->start(std::move(grid), start, start_search_radius);
+}
+
+void PathCostField::push(float d, std::size_t i) const {
+  open_.push_back({d, static_cast<std::uint32_t>(i)});
+  std::push_heap(open_.begin(), open_.end(), std::greater<Item>());
+}
+
+void PathCostField::start(std::shared_ptr<const PathCostGrid> grid, const Eigen::Vector2d& start,
+                          double start_search_radius) {
+  grid_ = std::move(grid);
+  const PathCostGrid& g = *grid_;
+  dist_.assign(g.free.size(), kInfF);
+  open_.clear();
+  if (!start.allFinite()) return;
+  const double res = g.info.resolution;
   straight_ = static_cast<float>(res);
   diagonal_ = static_cast<float>(res * std::sqrt(2.0));
-  auto isFree = [&](int x, int y) {
-    return x >= 0 && y >= 0 && x < w && y < h && free_[padded(x, y)];
-  };
   auto centre = [&](int x, int y) {
-    return Eigen::Vector2d(info_.origin_x + (x + 0.5) * res, info_.origin_y + (y + 0.5) * res);
+    return Eigen::Vector2d(g.info.origin_x + (x + 0.5) * res, g.info.origin_y + (y + 0.5) * res);
   };
-
-  const int sx = static_cast<int>(std::floor((start.x() - info_.origin_x) / res));
-  const int sy = static_cast<int>(std::floor((start.y() - info_.origin_y) / res));
-  if (isFree(sx, sy)) {
-    dist_[padded(sx, sy)] = 0.f;
-    open_.push({0.f, static_cast<std::uint32_t>(padded(sx, sy))});
+  const int sx = static_cast<int>(std::floor((start.x() - g.info.origin_x) / res));
+  const int sy = static_cast<int>(std::floor((start.y() - g.info.origin_y) / res));
+  if (g.isFree(sx, sy)) {
+    dist_[g.padded(sx, sy)] = 0.f;
+    push(0.f, g.padded(sx, sy));
     return;
   }
   const int n = static_cast<int>(std::ceil(start_search_radius / res));
@@ -64,36 +80,38 @@ PathCostField::PathCostField(const map2d::Map2D& map, const Eigen::Vector2d& sta
     for (int dx = -n; dx <= n; ++dx) {
       const int x = sx + dx;
       const int y = sy + dy;
-      if (!isFree(x, y)) continue;
+      if (!g.isFree(x, y)) continue;
       const double d = (centre(x, y) - start).norm();
       if (d > start_search_radius) continue;
       const float df = static_cast<float>(d);
-      if (df < dist_[padded(x, y)]) {
-        dist_[padded(x, y)] = df;
-        open_.push({df, static_cast<std::uint32_t>(padded(x, y))});
+      if (df < dist_[g.padded(x, y)]) {
+        dist_[g.padded(x, y)] = df;
+        push(df, g.padded(x, y));
       }
     }
   }
 }
 
 void PathCostField::settle(double bound, std::size_t until) const {
-  const auto row = static_cast<std::ptrdiff_t>(stride_);
-  while (!open_.empty() && open_.top().first < bound) {
-    const auto [d, i] = open_.top();
-    open_.pop();
+  const auto row = static_cast<std::ptrdiff_t>(grid_->stride);
+  const std::uint8_t* free = grid_->free.data();
+  while (!open_.empty() && open_.front().first < bound) {
+    std::pop_heap(open_.begin(), open_.end(), std::greater<Item>());
+    const auto [d, i] = open_.back();
+    open_.pop_back();
     if (d > dist_[i]) continue;
     // Neighbours in row order (as the map's rows run); a diagonal step needs both side cells free.
     for (std::ptrdiff_t dy = -1; dy <= 1; ++dy) {
       for (std::ptrdiff_t dx = -1; dx <= 1; ++dx) {
         if (dx == 0 && dy == 0) continue;
         const std::size_t j = i + dy * row + dx;
-        if (!free_[j]) continue;
+        if (!free[j]) continue;
         const bool diag = dx != 0 && dy != 0;
-        if (diag && (!free_[i + dx] || !free_[i + dy * row])) continue;
+        if (diag && (!free[i + dx] || !free[i + dy * row])) continue;
         const float nd = d + (diag ? diagonal_ : straight_);
         if (nd < dist_[j]) {
           dist_[j] = nd;
-          open_.push({nd, static_cast<std::uint32_t>(j)});
+          push(nd, j);
         }
       }
     }
@@ -103,17 +121,19 @@ void PathCostField::settle(double bound, std::size_t until) const {
 
 double PathCostField::cost(const Eigen::Vector2d& goal, double goal_tolerance) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  if (dist_.empty() || !goal.allFinite()) return kInf;
-  const double res = info_.resolution;
-  const int gx = static_cast<int>(std::floor((goal.x() - info_.origin_x) / res));
-  const int gy = static_cast<int>(std::floor((goal.y() - info_.origin_y) / res));
+  if (!valid() || !goal.allFinite()) return kInf;
+  const PathCostGrid& grid = *grid_;
+  const map2d::GridInfo& info = grid.info;
+  const double res = info.resolution;
+  const int gx = static_cast<int>(std::floor((goal.x() - info.origin_x) / res));
+  const int gy = static_cast<int>(std::floor((goal.y() - info.origin_y) / res));
   auto inBounds = [&](int x, int y) {
-    return x >= 0 && y >= 0 && x < info_.width && y < info_.height;
+    return x >= 0 && y >= 0 && x < info.width && y < info.height;
   };
   // A free goal cell: its cost is final once the search has passed it (or ended without it).
-  if (inBounds(gx, gy) && free_[padded(gx, gy)]) {
-    const std::size_t g = padded(gx, gy);
-    const bool settled = !open_.empty() ? open_.top().first >= dist_[g] : true;
+  if (grid.isFree(gx, gy)) {
+    const std::size_t g = grid.padded(gx, gy);
+    const bool settled = !open_.empty() ? open_.front().first >= dist_[g] : true;
     if (!settled) settle(kInf, g);
     if (std::isfinite(dist_[g])) return dist_[g];
   }
@@ -126,18 +146,18 @@ double PathCostField::cost(const Eigen::Vector2d& goal, double goal_tolerance) c
       for (int dx = -n; dx <= n; ++dx) {
         const int x = gx + dx;
         const int y = gy + dy;
-        if (!inBounds(x, y) || !std::isfinite(dist_[padded(x, y)])) continue;
-        const Eigen::Vector2d c(info_.origin_x + (x + 0.5) * res, info_.origin_y + (y + 0.5) * res);
+        if (!inBounds(x, y) || !std::isfinite(dist_[grid.padded(x, y)])) continue;
+        const Eigen::Vector2d c(info.origin_x + (x + 0.5) * res, info.origin_y + (y + 0.5) * res);
         const double rest = (c - goal).norm();
         if (rest > goal_tolerance) continue;
-        best = std::min(best, static_cast<double>(dist_[padded(x, y)]) + rest);
+        best = std::min(best, static_cast<double>(dist_[grid.padded(x, y)]) + rest);
       }
     }
     return best;
   };
   for (;;) {
     const double best = bestWithin();
-    if (open_.empty() || open_.top().first >= best) return best;
+    if (open_.empty() || open_.front().first >= best) return best;
     settle(best);
   }
 }
@@ -157,7 +177,15 @@ const PathCostField& PathCostCache::field(std::size_t i,
     e.map = map;
     e.revision = map->revision();
     e.start = s;
-    e.field = PathCostField(*map, start);
+    if (grid_map_ != map || grid_revision_ != map->revision() || !grid_) {  // one per revision
+      grid_ = std::make_shared<const PathCostGrid>(*map);
+      grid_map_ = map;
+      grid_revision_ = map->revision();
+    }
+    if (map->empty())
+      e.field = PathCostField(*map, start);
+    else
+      e.field.start(grid_, start);
     ++computations_;
   }
   return e.field;
