@@ -15,17 +15,18 @@
 namespace tmrrt::assigner {
 namespace {
 
-/// Distance [cells] of every cell to the nearest occupied cell (rows = map rows y).
-cv::Mat obstacleDistance(const map2d::Map2D& map) {
-  cv::Mat clear(map.height(), map.width(), CV_8U);
-  for (int y = 0; y < map.height(); ++y) {
-    auto* row = clear.ptr<std::uint8_t>(y);
-    for (int x = 0; x < map.width(); ++x)
-      row[x] = map.cellUnchecked(x, y) == map2d::Cell::Occupied ? 0 : 255;
+/// No occupied cell lies closer than `clear_cells` [cells] to cell `c` (centre to centre), the
+/// distance in single precision as cv::distanceTransform's precise L2 gives it.
+bool clearOfObstacles(const map2d::Map2D& map, const map2d::CellIndex& c, double clear_cells) {
+  const int r = static_cast<int>(std::ceil(clear_cells));
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const int x = c.x + dx, y = c.y + dy;
+      if (!map.inBounds(x, y) || map.cellUnchecked(x, y) != map2d::Cell::Occupied) continue;
+      if (std::sqrt(static_cast<float>(dx * dx + dy * dy)) < clear_cells) return false;
+    }
   }
-  cv::Mat dist;
-  cv::distanceTransform(clear, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  return dist;
+  return true;
 }
 
 }  // namespace
@@ -77,7 +78,6 @@ double visibleUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, dou
 std::vector<FrontierTarget> frontierTargets(const map2d::Map2D& map, const TargetParams& p) {
   std::vector<FrontierTarget> out;
   if (map.empty()) return out;
-  const cv::Mat dist = obstacleDistance(map);
   const double res = map.resolution();
   const double clear_cells = p.clearance / res;
   const std::vector<std::uint8_t> deep = p.visible_gain && p.unknown_depth > 0.
@@ -101,7 +101,7 @@ std::vector<FrontierTarget> frontierTargets(const map2d::Map2D& map, const Targe
       bool best_clear = false;
       double best_d = std::numeric_limits<double>::infinity();
       for (const auto& c : cells) {
-        const bool clear = dist.at<float>(c.y, c.x) >= clear_cells;
+        const bool clear = clearOfObstacles(map, c, clear_cells);
         const double d = (map.cellToWorld(c) - mean).norm();
         if ((clear && !best_clear) || (clear == best_clear && d < best_d))
           best = &c, best_clear = clear, best_d = d;
