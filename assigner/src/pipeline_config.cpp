@@ -227,7 +227,12 @@ PipelineConfig pipelineConfigFromYamlString(const std::string& yaml, const std::
 
   YAML::Node rest(YAML::NodeType::Map);
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar())  // e.g. "[a]: 1" or "? {a: 1}": a key that is no name
+      throw ParamError("",
+                       "line " + std::to_string(kv.first.Mark().line + 1) +
+                           ": a key must be a name, not a sequence or a mapping",
+                       file);
+    const std::string key = kv.first.Scalar();
     if (key == "merge")
       readMerge(kv.second, config.merge, file);
     else if (key == "pipeline")

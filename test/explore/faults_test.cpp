@@ -127,6 +127,20 @@ TEST(Faults, InvalidTtlIsValidatedWithItsKey) {
       60.);
 }
 
+// A key that is a sequence or a mapping is refused with its line (it threw yaml-cpp's bad
+// conversion out of the reader before: found by fuzz_config).
+TEST(Faults, AKeyThatIsNoNameIsRefusedWithItsLine) {
+  for (const char* yaml : {"[rp_dist]: 1.0\n", "cycle_rate: 10\n? {a: 1}\n: 2\n"}) {
+    try {
+      assigner::pipelineConfigFromYamlString(yaml, "bad.yaml");
+      ADD_FAILURE() << "accepted: " << yaml;
+    } catch (const assigner::ParamError& e) {
+      EXPECT_NE(std::string(e.what()).find("a key must be a name"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Faults, SlowRobotStillFinishes) {
   const EpisodeResult& r = run("slow:1x0.5");
   expectFinished(r);
