@@ -22,6 +22,7 @@ tmrrt:
   interrupt_far_factor: 1.5
   non_interrupt_time: 1.2    # [s]
   memory: fallback       # paper: histories and invalid list never forget (can end early)
+  interruption: code     # paper: the printed rule, re-targets robots 4.5 m before their goal
 
 rrt:                     # rrt_exploration's defaults
   info_multiplier: 3.0

@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
+
+#include "tmrrt/assigner/frontier_targets.h"
 #include "tmrrt/assigner/map_queries.h"
 #include "tmrrt/assigner/strategy_registry.h"
 #include "tmrrt/octomap_merge/map_merger.h"
@@ -89,12 +93,15 @@ void ExplorationSystem::reset() {
   GoalProgressParams gp;
   gp.strikes = config_.pipeline.livelock_strikes;
   gp.min_progress = config_.pipeline.livelock_min_progress;
+  gp.approach_timeout = config_.pipeline.livelock_approach_timeout;
   gp.info_radius = config_.exploration.info_radius;
   gp.min_info_gain = config_.exploration.filter.min_info_gain;
   gp.spot_radius = config_.exploration.invalid_distance;
   progress_ = GoalProgressMonitor(gp, n);
   swept_.clear();
   last_sweep_ = -1e300;
+  mappable_checked_ = -1e300;
+  mappable_left_ = true;
   last_detections_.clear();
   counters_ = {};
   last_merge_ = -1e300;
@@ -301,20 +308,38 @@ std::vector<Decision> ExplorationSystem::assign(double now) {
   input.rng = &rng_;
   const std::vector<Decision> decisions = strategy_->step(input);
   // Done when, for settle_time, no robot was working on a goal and the strategy had no frontier it
-  // could still assign (tmrrt's memory may refuse the last frontiers to every robot). A busy robot
-  // may still reveal new frontiers, so it holds termination off; its strategy's own timeout (or
-  // none, as in rrt) decides how long.
-  bool any_busy = false;
-  for (const RobotState& r : input.robots) any_busy = any_busy || (r.has_pose && r.busy());
-  for (std::size_t i = 0; i < input.robots.size(); ++i) any_busy = any_busy || solo_.active(i);
-  std::size_t open = strategy_->openFrontiers(input);
-  if (any_busy || frontierAwaitsRetry()) open = std::max<std::size_t>(open, 1);
-  // Nothing open: make sure the detectors missed nothing before the settle time runs out.
-  if (open == 0 && strategy_->usesDetectedFrontiers() && sweepForMissedFrontiers(now) > 0) open = 1;
+  // could still assign (tmrrt's memory may refuse the last frontiers to every robot), or nothing
+  // is left that a LiDAR could map. A busy robot may still reveal new frontiers, so it holds
+  // termination off; its strategy's own timeout (or none, as in rrt) decides how long.
+  bool any_busy = false, busy_on_mappable = false;
+  for (const RobotState& r : input.robots) {
+    if (!r.has_pose || !r.busy()) continue;
+    any_busy = true;
+    busy_on_mappable = busy_on_mappable || explorable(r.goal);
+  }
+  bool solo = false;  // robots not in the merged map explore on their own maps
+  for (std::size_t i = 0; i < input.robots.size(); ++i) solo = solo || solo_.active(i);
+  std::size_t open = solo ? 1 : 0;
+  // Only while a LiDAR can still map something: the specks of frontier that drifting maps leave at
+  // walls mapped twice keep the detectors, the filter and the robots busy, not the system.
+  if (busy_on_mappable || mappableFrontierLeft(now, input.robots)) {
+    open = std::max(open, strategy_->openFrontiers(input));
+    if (any_busy || frontierAwaitsRetry()) open = std::max<std::size_t>(open, 1);
+    // Nothing open: make sure the detectors missed nothing before the settle time runs out.
+    if (open == 0 && strategy_->usesDetectedFrontiers() && sweepForMissedFrontiers(now) > 0)
+      open = 1;
+  }
   if (termination_.update(now, open) && done_time_ < 0.) done_time_ = now;
   states_ = std::move(input.robots);
   invalid_ = std::move(input.invalid);
   counters_.livelocks += progress_.update(states_, cleanedMap(), invalid_);
+  for (std::size_t i :
+       progress_.stalled(states_, cleanedMap(), now, invalid_, counters_.livelocks)) {
+    // Driving on without getting nearer: given up, as a strategy's own timeout would.
+    if (isBusy(robots_.goalStatus(i).status)) robots_.cancelGoal(i);
+    states_[i].has_goal = false;
+    ++counters_.timeouts;
+  }
   lifetimes_.update(invalid_, now);
   execute(decisions);
   return decisions;
@@ -358,6 +383,65 @@ bool ExplorationSystem::frontierAwaitsRetry() const {
       return true;
   }
   return false;
+}
+
+bool ExplorationSystem::mappableFrontierLeft(double now, const std::vector<RobotState>& robots) {
+  // Looked for once per sweep period: a frontier cluster of the cleaned merged map that a robot
+  // can drive up to, with a cell where explorable() holds.
+  if (now - mappable_checked_ < config_.pipeline.frontier_sweep_period) return mappable_left_;
+  mappable_checked_ = now;
+  mappable_left_ = false;
+  const map2d::Map2D& map = cleanedMap();
+  if (map.empty()) return mappable_left_;
+  // Drivable: free cells kClearance from every cell that is not free, connected to a robot. A gap
+  // narrower than 2 kClearance (a robot needs 0.6 m between lethal cells) joins no region.
+  constexpr double kClearance = 0.15;  // [m]
+  const int k = std::max(1, static_cast<int>(std::lround(kClearance / map.resolution())));
+  cv::Mat drivable(map.height(), map.width(), CV_8U);
+  for (int y = 0; y < map.height(); ++y) {
+    auto* row = drivable.ptr<std::uint8_t>(y);
+    for (int x = 0; x < map.width(); ++x)
+      row[x] = map.cellUnchecked(x, y) == map2d::Cell::Free ? 255 : 0;
+  }
+  const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * k + 1, 2 * k + 1));
+  cv::erode(drivable, drivable, disc, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  constexpr std::uint8_t kReached = 128;
+  for (const RobotState& r : robots) {
+    if (!r.has_pose) continue;
+    const map2d::CellIndex c = map.worldToCellUnchecked(r.pose.x, r.pose.y);
+    // The robot's cell, or the nearest drivable one within 2 k cells (it may stand by a wall).
+    std::optional<cv::Point> seed;
+    double best = std::numeric_limits<double>::infinity();
+    for (int dy = -2 * k; dy <= 2 * k; ++dy)
+      for (int dx = -2 * k; dx <= 2 * k; ++dx) {
+        const int x = c.x + dx, y = c.y + dy;
+        if (!map.inBounds(x, y) || drivable.at<std::uint8_t>(y, x) == 0) continue;
+        if (dx * dx + dy * dy < best) best = dx * dx + dy * dy, seed = cv::Point(x, y);
+      }
+    if (seed && drivable.at<std::uint8_t>(seed->y, seed->x) == 255)
+      cv::floodFill(drivable, *seed, cv::Scalar(kReached), nullptr, cv::Scalar(0), cv::Scalar(0),
+                    8);
+  }
+  cv::Mat reached = drivable == kReached;
+  cv::dilate(reached, reached,
+             cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * k + 3, 2 * k + 3)));
+  constexpr std::size_t kTries = 16;  // cells of a cluster tried
+  for (const ompl_frontier::FrontierCluster& cluster : ompl_frontier::extractFrontiers(map)) {
+    const std::size_t stride = std::max<std::size_t>(1, cluster.size() / kTries);
+    for (std::size_t i = 0; i < cluster.size() && !mappable_left_; i += stride) {
+      const map2d::CellIndex& c = cluster.cells[i];
+      mappable_left_ = reached.at<std::uint8_t>(c.y, c.x) != 0 && explorable(map.cellToWorld(c));
+    }
+    if (mappable_left_) break;
+  }
+  return mappable_left_;
+}
+
+bool ExplorationSystem::explorable(const Eigen::Vector2d& p) const {
+  constexpr int kRays = 72;
+  return have_map_ && visibleDeepUnknownArea(cleanedMap(), p, config_.exploration.info_radius,
+                                             kRays, TargetParams{}.unknown_depth) >=
+                          config_.exploration.filter.min_info_gain;
 }
 
 void ExplorationSystem::execute(const std::vector<Decision>& decisions) {

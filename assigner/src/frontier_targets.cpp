@@ -47,8 +47,13 @@ std::vector<std::uint8_t> deepUnknownCells(const map2d::Map2D& map, double depth
   return out;
 }
 
-double visibleUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, double range, int rays,
-                          const std::vector<std::uint8_t>* counted) {
+namespace {
+
+/// The unknown cells a LiDAR at `p` would see (`rays` rays within `range` [m], each stopped by the
+/// first occupied cell), each once, for which counts(cell) holds, times the cell area [m^2].
+template <typename Counts>
+double visibleArea(const map2d::Map2D& map, const Eigen::Vector2d& p, double range, int rays,
+                   Counts&& counts) {
   if (map.empty() || rays < 1) return 0.;
   const auto& info = map.info();
   // Cells seen, on a (2n+1)^2 window around p.
@@ -64,15 +69,34 @@ double visibleUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, dou
       if (cell == map2d::Cell::Occupied) return false;
       if (std::abs(q.x - c.x) > n || std::abs(q.y - c.y) > n) return false;
       auto& s = seen[static_cast<std::size_t>(q.y - c.y + n) * (2 * n + 1) + (q.x - c.x + n)];
-      if (cell == map2d::Cell::Unknown && !s &&
-          (!counted || !map.inBounds(q.x, q.y) ||
-           (*counted)[static_cast<std::size_t>(q.y) * info.width + q.x]))
-        ++unknown;
+      if (cell == map2d::Cell::Unknown && !s && counts(q)) ++unknown;
       s = 1;
       return true;
     });
   }
   return static_cast<double>(unknown) * map.resolution() * map.resolution();
+}
+
+}  // namespace
+
+double visibleUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, double range, int rays,
+                          const std::vector<std::uint8_t>* counted) {
+  const std::size_t width = static_cast<std::size_t>(map.width());
+  return visibleArea(map, p, range, rays, [&](const map2d::CellIndex& q) {
+    return !counted || !map.inBounds(q.x, q.y) ||
+           (*counted)[static_cast<std::size_t>(q.y) * width + q.x] != 0;
+  });
+}
+
+double visibleDeepUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, double range,
+                              int rays, double depth) {
+  const int k = std::max(0, static_cast<int>(std::ceil(depth / map.resolution() - 1e-9)));
+  return visibleArea(map, p, range, rays, [&](const map2d::CellIndex& q) {
+    for (int y = q.y - k; y <= q.y + k; ++y)
+      for (int x = q.x - k; x <= q.x + k; ++x)
+        if (map.get(x, y) != map2d::Cell::Unknown) return false;
+    return true;
+  });
 }
 
 std::vector<FrontierTarget> frontierTargets(const map2d::Map2D& map, const TargetParams& p) {

@@ -1,5 +1,7 @@
 #include "tmrrt/assigner/goal_progress.h"
 
+#include <algorithm>
+
 #include "tmrrt/assigner/map_queries.h"
 
 namespace tmrrt::assigner {
@@ -72,9 +74,35 @@ std::size_t GoalProgressMonitor::update(const std::vector<RobotState>& robots,
       a.spot = r.goal;
       a.gain_at_start = informationGain(map, r.goal, p_.info_radius);
       a.start = r.goal_start;
+      a.timed = false;
     }
   }
   return appended;
+}
+
+std::vector<std::size_t> GoalProgressMonitor::stalled(const std::vector<RobotState>& robots,
+                                                      const map2d::Map2D& map, double now,
+                                                      std::vector<Eigen::Vector2d>& invalid,
+                                                      std::size_t& listed) {
+  std::vector<std::size_t> out;
+  if (p_.approach_timeout <= 0. || map.empty()) return out;
+  for (std::size_t i = 0; i < std::min(robots.size(), active_.size()); ++i) {
+    const RobotState& r = robots[i];
+    Active& a = active_[i];
+    if (!a.open || !r.has_pose || !r.busy() || r.goal_start != a.start) continue;
+    const double d = (r.position() - a.spot).norm();
+    if (!a.timed || d <= a.closest - p_.approach_step) {
+      a.closest = d;
+      a.closest_time = now;
+      a.timed = true;
+      continue;
+    }
+    if (now - a.closest_time < p_.approach_timeout) continue;
+    if (!progressed(a, map)) strike(a.spot, invalid, listed);
+    a.open = false;
+    out.push_back(i);
+  }
+  return out;
 }
 
 }  // namespace tmrrt::assigner

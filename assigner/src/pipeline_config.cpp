@@ -139,6 +139,7 @@ void readPipeline(const YAML::Node& node, PipelineParams& p, const std::string& 
   s.integer("invalid_retries", p.invalid_retries);
   s.integer("livelock_strikes", p.livelock_strikes);
   s.number("livelock_min_progress", p.livelock_min_progress);
+  s.number("livelock_approach_timeout", p.livelock_approach_timeout);
   s.number("frontier_sweep_period", p.frontier_sweep_period);
   s.flag("relocalisation_check", p.relocalisation_check);
   s.number("relocalisation_window", p.relocalisation_window);
@@ -180,6 +181,8 @@ void PipelineParams::validate() const {
     throw ParamError("pipeline.livelock_strikes", "must be in [0, 1000] (0 = off)");
   if (!(livelock_min_progress >= 0. && livelock_min_progress <= 1.))
     throw ParamError("pipeline.livelock_min_progress", "must be in [0, 1]");
+  if (!(livelock_approach_timeout >= 0.) || !std::isfinite(livelock_approach_timeout))
+    throw ParamError("pipeline.livelock_approach_timeout", "must be finite and >= 0 (0 = off)");
   if (!(frontier_sweep_period >= 0.) || !std::isfinite(frontier_sweep_period))
     throw ParamError("pipeline.frontier_sweep_period", "must be finite and >= 0 (0 = off)");
   auto within = [](const char* key, double v, double lo, double hi, const char* range) {

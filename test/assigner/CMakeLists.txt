@@ -17,5 +17,6 @@ tmrrt_add_gtest(test_assigner
     localisation_monitor_test.cpp
     solo_explorer_test.cpp
     map_queries_test.cpp
+    mappable_termination_test.cpp
   DEPS tmrrt_assigner tmrrt_pipeline
   TIMEOUT 120)

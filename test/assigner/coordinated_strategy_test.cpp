@@ -87,6 +87,26 @@ TEST(FrontierTargets, TheUnknownInsideAWallWithGapsInItsFaceIsNoGain) {
   EXPECT_GT(most, 2.);
 }
 
+TEST(FrontierTargets, VisibleDeepUnknownLeavesOutTheSliverBetweenWallsMappedTwice) {
+  // A room mapped twice, the second time 0.1 m off: its north wall appears twice with a sliver of
+  // unknown between, and the inner copy has a 0.4 m gap - a frontier a drifting map makes.
+  auto m = test::roomMap();
+  fillRect(*m, 1.0, 4.85, 9.0, 4.9, Cell::Occupied);  // the inner copy of the north wall
+  fillRect(*m, 1.0, 4.9, 9.0, 5.0, Cell::Unknown);    // the sliver, 0.1 m
+  fillRect(*m, 4.0, 4.85, 4.4, 4.9, Cell::Free);      // the gap
+  const Eigen::Vector2d gap(4.2, 4.87);
+  const double depth = TargetParams{}.unknown_depth;
+  EXPECT_GT(visibleUnknownArea(*m, gap, 1.0, 72), 0.05);  // the sliver is seen through the gap
+  EXPECT_EQ(visibleDeepUnknownArea(*m, gap, 1.0, 72, depth), 0.);
+  // A doorway in the east wall to the unknown outside: what lies past it counts.
+  fillRect(*m, 9.0, 2.5, 9.05, 3.5, Cell::Free);
+  EXPECT_GT(visibleDeepUnknownArea(*m, {9.0, 3.0}, 1.0, 72, depth), 0.5);
+  // The same count as the whole-map mask gives.
+  const auto deep = deepUnknownCells(*m, depth);
+  EXPECT_DOUBLE_EQ(visibleDeepUnknownArea(*m, {9.0, 3.0}, 1.0, 72, depth),
+                   visibleUnknownArea(*m, {9.0, 3.0}, 1.0, 72, &deep));
+}
+
 TEST(FrontierTargets, CorridorEndsAreTwoTargetsWithTheirGoalOnTheFrontier) {
   const auto targets = frontierTargets(*corridor(), TargetParams{});
   ASSERT_EQ(targets.size(), 2u);

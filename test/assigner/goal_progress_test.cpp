@@ -1,5 +1,8 @@
 // The pipeline's livelock guard: goal spots that keep ending without progress go on the invalid
 // list; goals that reveal the map around them, and a robot driving on to the same spot, do not.
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "test_util.h"
@@ -85,6 +88,46 @@ TEST(GoalProgress, ACornerNoBeamReachesReachedAgainAndAgainIsGivenUp) {
     guard.update({idleRobot(8.5, 4.6)}, *map, invalid);  // reached; the cell stays unknown
   }
   EXPECT_EQ(invalid.size(), 1u);
+}
+
+TEST(GoalProgress, AGoalTheRobotNeverGetsNearerToIsStalledAfterTheApproachTimeout) {
+  auto map = test::roomMap();
+  fillRect(*map, 8.95, 2.5, 9.05, 3.5, Cell::Free);
+  const V spot(8.9, 3.0);
+  GoalProgressParams p;
+  p.strikes = 1;
+  GoalProgressMonitor circling(p, 1), driving(p, 1);
+  std::vector<V> invalid;
+  std::size_t listed = 0;
+  // Robot 0 drives round and round 3-5 m from its goal (a route its drifting map closes and opens
+  // again); the other drives to it at 0.26 m/s and gets there.
+  std::vector<std::size_t> stalled_at;
+  for (int k = 0; k <= 200; ++k) {
+    const double t = k;  // [s]
+    const std::vector<RobotState> round = {
+        busyRobot(4.9 + 1. * std::cos(0.1 * t), 3. + 1. * std::sin(0.1 * t), spot, 0.)};
+    circling.update(round, *map, invalid);
+    if (!circling.stalled(round, *map, t, invalid, listed).empty()) stalled_at.push_back(k);
+    const std::vector<RobotState> straight = {
+        busyRobot(std::min(8.5, 1.5 + 0.26 * 0.2 * t), 3., spot, 0.)};
+    driving.update(straight, *map, invalid);
+    EXPECT_TRUE(driving.stalled(straight, *map, t, invalid, listed).empty()) << t;
+  }
+  // Closest first at t = 0 (the clock starts there) and no 0.5 m nearer since: stalled at 120 s,
+  // once - the goal ended there; a strike on its spot (its unknown area did not shrink).
+  ASSERT_EQ(stalled_at.size(), 1u);
+  EXPECT_EQ(stalled_at[0], 120u);
+  EXPECT_EQ(listed, 1u);
+  ASSERT_EQ(invalid.size(), 1u);
+  EXPECT_LT((invalid[0] - spot).norm(), 0.5);
+  // Off with approach_timeout 0.
+  p.approach_timeout = 0.;
+  GoalProgressMonitor off(p, 1);
+  for (int k = 0; k <= 200; ++k) {
+    const std::vector<RobotState> round = {busyRobot(4.9, 3., spot, 0.)};
+    off.update(round, *map, invalid);
+    EXPECT_TRUE(off.stalled(round, *map, k, invalid, listed).empty());
+  }
 }
 
 TEST(GoalProgress, OffWithZeroStrikes) {

@@ -231,9 +231,11 @@ TEST(TmrrtStrategy, RevenueUsesGoalsAssignedEarlierInTheCycle) {
   EXPECT_EQ(first_robot.size(), 2u);  // the shuffle lets either robot go first
 }
 
-TEST(TmrrtStrategy, InterruptsBusyRobotsOnlyNearOrFarFromTheirGoal) {
+TEST(TmrrtStrategy, ThePapersRuleInterruptsBusyRobotsOnlyNearOrFarFromTheirGoal) {
   auto decide = [](double goal_x, double now) {
     Fixture f;
+    f.params.tmrrt.interruption = Interruption::Paper;
+    f.reconfigure();
     f.in.now = now;
     f.in.robots = {busyRobot(0., 0., V(goal_x, 0.), 0.)};
     f.in.frontiers = {frontier(-6., 0., 5.)};
@@ -247,6 +249,19 @@ TEST(TmrrtStrategy, InterruptsBusyRobotsOnlyNearOrFarFromTheirGoal) {
   ASSERT_EQ(far.size(), 1u);
   EXPECT_EQ(far[0].reason, DecisionReason::Reassigned);
   EXPECT_TRUE(decide(1.0, 1.0).empty());  // within non_interrupt_time (1.2 s) of the goal start
+}
+
+TEST(TmrrtStrategy, ByDefaultANearRobotKeepsItsGoalAsInThePublicCode) {
+  auto decide = [](double goal_x, double now) {
+    Fixture f;
+    f.in.now = now;
+    f.in.robots = {busyRobot(0., 0., V(goal_x, 0.), 0.)};
+    f.in.frontiers = {frontier(-6., 0., 5.)};
+    return f.s.assign(f.in);
+  };
+  EXPECT_TRUE(decide(1.0, 10.).empty());  // near, after non_interrupt_time: keeps its goal
+  EXPECT_TRUE(decide(10.0, 10.).empty());
+  EXPECT_TRUE(decide(30.0, 10.).empty());  // very far, but the new goal is not within 2 h_rad
 }
 
 TEST(TmrrtStrategy, SameSeedSameDecisions) {

@@ -1,6 +1,8 @@
 // Same seed, same episode: whole map_a episodes against the figures recorded in
-// test/explore/data/ (recorded with commit 78d867f, before the pure speed-ups of the pipeline). A
-// change that alters an episode on purpose re-records them: TMRRT_RECORD=1 bin/test_explore
+// test/explore/data/ (tmrrt and rrt re-recorded when TM-RRT's default interruption rule became the
+// public code's and the pipeline's "done" began to count only what a LiDAR can still map; greedy's
+// from before the pure speed-ups of the pipeline). A change that alters an episode on purpose
+// re-records them: TMRRT_RECORD=1 bin/test_explore
 // --gtest_filter='RecordedEpisode.*' rewrites the files, and the diff shows what moved.
 #include <cstdio>
 #include <cstdlib>

@@ -48,9 +48,9 @@ TEST(Termination, GoalsAbortedInALoopAreGivenUpAndTheRunEnds) {
 
 // A small office shaped like a tree (a spine corridor, side corridors, rooms at their dead ends;
 // the layout generator's seed 3, 400 m^2). TM-RRT's published memory refuses for good every
-// frontier once given to a robot: after interruptions only refused frontiers are left, and the
-// run ends with branches never entered (52 % here). The default memory (tmrrt.memory fallback)
-// lets an idle robot take a refused frontier and explores the whole tree.
+// frontier once given to a robot: after the printed rule's interruptions only refused frontiers
+// are left, and the run ends with branches never entered (52 % here). The default memory
+// (tmrrt.memory fallback) lets an idle robot take a refused frontier and explores the whole tree.
 TEST(Termination, TreeBranchesThePapersMemoryClosesAreExploredByDefault) {
   sim::LayoutSpec layout;
   layout.kind = sim::LayoutKind::Tree;
@@ -69,6 +69,7 @@ TEST(Termination, TreeBranchesThePapersMemoryClosesAreExploredByDefault) {
                               << full.done_s;
   EXPECT_FALSE(full.endedEarly());
   spec.config.exploration.tmrrt.memory = assigner::TmrrtMemory::Paper;
+  spec.config.exploration.tmrrt.interruption = assigner::Interruption::Paper;
   const EpisodeResult paper = runEpisode(spec);
   EXPECT_TRUE(paper.endedEarly()) << "the paper's memory explored it all: "
                                   << paper.metrics.coverage;

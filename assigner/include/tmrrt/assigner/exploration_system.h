@@ -146,6 +146,15 @@ class ExplorationSystem {
   void refreshRobots(double now);
   /// A frontier is held off only by an invalid entry that will expire (it will be tried again).
   bool frontierAwaitsRetry() const;
+  /// Can a LiDAR still map something at p [m, world]? The unknown area it would see from p within
+  /// exploration.info_radius, counting only cells 0.1 m deep in the unknown
+  /// (visibleDeepUnknownArea), is at least filter.min_info_gain.
+  bool explorable(const Eigen::Vector2d& p) const;
+  /// Is a frontier cluster of the cleaned merged map left that one of `robots` can drive up to
+  /// (through gaps of 0.3 m or more), with a cell where explorable() holds? Looked for at most
+  /// every frontier_sweep_period. While there is none, and no busy robot's goal is explorable,
+  /// nothing holds termination off.
+  bool mappableFrontierLeft(double now, const std::vector<RobotState>& robots);
   /// pipeline.frontier_sweep_period: search the cleaned merged map for frontier clusters with no
   /// filtered frontier near them; one point of each that passes the filter's rules goes to the
   /// next filter update. Returns how many are waiting.
@@ -177,6 +186,8 @@ class ExplorationSystem {
   GoalProgressMonitor progress_;  ///< pipeline.livelock_*
   std::vector<Eigen::Vector2d> swept_;  ///< frontiers the last sweep found, for the next filter
   double last_sweep_{-1e300};           ///< [s]
+  double mappable_checked_{-1e300};     ///< [s] when mappableFrontierLeft() last looked
+  bool mappable_left_{true};            ///< what it found
   std::vector<Eigen::Vector2d> last_detections_;
   ExplorationCounters counters_;
   double last_merge_{-1e300};  ///< [s]

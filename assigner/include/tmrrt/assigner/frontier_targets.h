@@ -47,6 +47,12 @@ std::vector<FrontierTarget> frontierTargets(const map2d::Map2D& map, const Targe
 double visibleUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, double range, int rays,
                           const std::vector<std::uint8_t>* counted = nullptr);
 
+/// visibleUnknownArea counting only the unknown cells with no known cell within `depth` [m] (a
+/// square window, tested per cell: for a few points, where deepUnknownCells' whole-map mask would
+/// cost more).
+double visibleDeepUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, double range,
+                              int rays, double depth);
+
 /// Row-major mask of the unknown cells with no known cell (free or occupied) within `depth` [m]
 /// (a square window; cells outside the map count as unknown).
 std::vector<std::uint8_t> deepUnknownCells(const map2d::Map2D& map, double depth);

@@ -1,8 +1,9 @@
 // Livelock guard of the pipeline: a goal spot that robots keep being sent to without the map
 // around it changing (the navigator aborts it, or the robot reaches it and the frontier stays) is
-// put on the invalid list, so that every strategy moves on. Not in the paper or the reference code;
-// the invalid list's lifetimes (pipeline.invalid_ttl, invalid_retries) decide when such a spot is
-// tried again.
+// put on the invalid list, so that every strategy moves on; a goal the robot drives to without
+// ever getting nearer (a route that a drifting map closes and opens again) is given up. Not in the
+// paper or the reference code; the invalid list's lifetimes (pipeline.invalid_ttl, invalid_retries)
+// decide when such a spot is tried again.
 #pragma once
 
 #include <cstddef>
@@ -28,6 +29,10 @@ struct GoalProgressParams {
   /// [m] a goal ended with its robot this close to it counts as reached; a goal abandoned farther
   /// away (an interruption, a timeout on the way) is no strike unless the navigator failed it.
   double reach_radius{1.0};
+  /// [s] a goal whose robot came no `approach_step` nearer to it (straight line) for this long is
+  /// stalled: the caller cancels it; 0 = off.
+  double approach_timeout{120.0};
+  double approach_step{0.5};  ///< [m]
 };
 
 /// \brief Watches each robot's goals across cycles (from the strategy's RobotState bookkeeping).
@@ -46,6 +51,14 @@ class GoalProgressMonitor {
   std::size_t update(const std::vector<RobotState>& robots, const map2d::Map2D& map,
                      std::vector<Eigen::Vector2d>& invalid);
 
+  /// After update(): the robots whose open goal is stalled at `now` [s] (see approach_timeout),
+  /// in index order. Each such goal is ended here - a strike on its spot unless the unknown area
+  /// there shrank, appended to `invalid` as update() does - and the caller cancels it. `listed`
+  /// is increased by the spots appended.
+  std::vector<std::size_t> stalled(const std::vector<RobotState>& robots, const map2d::Map2D& map,
+                                   double now, std::vector<Eigen::Vector2d>& invalid,
+                                   std::size_t& listed);
+
   /// Spots listed so far (for logs and tests).
   std::size_t listed() const { return listed_; }
   void reset(std::size_t robots);
@@ -57,6 +70,10 @@ class GoalProgressMonitor {
     double gain_at_start{0.};      ///< [m^2]
     /// [s] goal_start of the goal (kept after it ended: the same goal is not opened twice)
     double start{-1e300};
+    /// [m] the robot's straight-line distance to the spot when it last came approach_step nearer
+    double closest{0.};
+    double closest_time{0.};  ///< [s] when that was (stalled()'s clock)
+    bool timed{false};        ///< closest_time is set
   };
   struct Spot {
     Eigen::Vector2d position{0., 0.};

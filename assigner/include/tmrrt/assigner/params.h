@@ -42,10 +42,12 @@ enum class CostMode { Euclidean, Path };
 ///  - Paper: as printed and described in the text: only when the robot is very close to its goal
 ///    (d <= interrupt_near_factor * h_rad) or very far from it (d > interrupt_far_factor *
 ///    rp_dist), and not within non_interrupt_time of the assignment.
-///  - Code: what the authors' public assigner.py does: a busy robot keeps its goal when
-///    h_rad <= d <= 1.5 rp_dist, and also when d < h_rad once non_interrupt_time has passed (so a
-///    near robot can only be re-assigned right after it got its goal); a new goal for a busy robot
-///    must lie within 2 h_rad of its current goal.
+///  - Code (the default): what the authors' public assigner.py does: a busy robot keeps its goal
+///    when h_rad <= d <= 1.5 rp_dist, and also when d < h_rad once non_interrupt_time has passed
+///    (so a near robot can only be re-assigned right after it got its goal); a new goal for a busy
+///    robot must lie within 2 h_rad of its current goal. The printed rule re-targets robots 4.5 m
+///    before their goal, beyond the LiDAR's 3.5 m: on generated layouts and on map_c they shuttle
+///    between frontiers they never see and the runs hit the time cap below 99 %.
 enum class Interruption { Paper, Code };
 /// When TM-RRT's temporal memory refuses a frontier.
 ///  - Paper: the goal histories and the invalid list only grow (Algorithm 2 and the public code):
@@ -82,7 +84,7 @@ struct TmrrtParams {
   /// A busy robot is not interruptible for this long after its goal was sent [s] (public code;
   /// not in the paper; 0 disables).
   double non_interrupt_time{1.2};
-  Interruption interruption{Interruption::Paper};
+  Interruption interruption{Interruption::Code};
   TmrrtMemory memory{TmrrtMemory::Fallback};
 
   /// The lower bound of Eq. 4's middle branch [m].

@@ -43,6 +43,10 @@ struct PipelineParams {
   /// (a share) goes on the invalid list. 0 strikes = off.
   int livelock_strikes{3};
   double livelock_min_progress{0.1};
+  /// A goal whose robot has come no 0.5 m nearer to it (straight line) for this long [s] is
+  /// cancelled, for every strategy (a strike on its spot unless the area there shrank): the
+  /// navigator still drives, on a route that a drifting map closes and opens again. 0 = off.
+  double livelock_approach_timeout{120.0};
   /// Before the system declares itself done (and while no frontier is open), the cleaned merged
   /// map is searched exhaustively for frontier clusters that the detectors and the filter have no
   /// frontier near, at most every frontier_sweep_period [s]; one point of each that passes the
