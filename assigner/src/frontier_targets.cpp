@@ -29,26 +29,6 @@ bool clearOfObstacles(const map2d::Map2D& map, const map2d::CellIndex& c, double
   return true;
 }
 
-}  // namespace
-
-std::vector<std::uint8_t> deepUnknownCells(const map2d::Map2D& map, double depth) {
-  std::vector<std::uint8_t> out(static_cast<std::size_t>(map.width()) * map.height(), 0);
-  if (map.empty()) return out;
-  cv::Mat unknown(map.height(), map.width(), CV_8U, out.data());  // a view of `out`
-  for (int y = 0; y < map.height(); ++y) {
-    auto* row = unknown.ptr<std::uint8_t>(y);
-    for (int x = 0; x < map.width(); ++x)
-      row[x] = map.cellUnchecked(x, y) == map2d::Cell::Unknown ? 255 : 0;
-  }
-  const int k = static_cast<int>(std::ceil(depth / map.resolution() - 1e-9));
-  if (k <= 0) return out;
-  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * k + 1, 2 * k + 1));
-  cv::erode(unknown, unknown, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(255));
-  return out;
-}
-
-namespace {
-
 /// The unknown cells a LiDAR at `p` would see (`rays` rays within `range` [m], each stopped by the
 /// first occupied cell), each once, for which counts(cell) holds, times the cell area [m^2].
 template <typename Counts>
@@ -78,6 +58,22 @@ double visibleArea(const map2d::Map2D& map, const Eigen::Vector2d& p, double ran
 }
 
 }  // namespace
+
+std::vector<std::uint8_t> deepUnknownCells(const map2d::Map2D& map, double depth) {
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(map.width()) * map.height(), 0);
+  if (map.empty()) return out;
+  cv::Mat unknown(map.height(), map.width(), CV_8U, out.data());  // a view of `out`
+  for (int y = 0; y < map.height(); ++y) {
+    auto* row = unknown.ptr<std::uint8_t>(y);
+    for (int x = 0; x < map.width(); ++x)
+      row[x] = map.cellUnchecked(x, y) == map2d::Cell::Unknown ? 255 : 0;
+  }
+  const int k = static_cast<int>(std::ceil(depth / map.resolution() - 1e-9));
+  if (k <= 0) return out;
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * k + 1, 2 * k + 1));
+  cv::erode(unknown, unknown, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(255));
+  return out;
+}
 
 double visibleUnknownArea(const map2d::Map2D& map, const Eigen::Vector2d& p, double range, int rays,
                           const std::vector<std::uint8_t>* counted) {

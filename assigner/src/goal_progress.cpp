@@ -1,6 +1,7 @@
 #include "tmrrt/assigner/goal_progress.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "tmrrt/assigner/map_queries.h"
 
@@ -74,7 +75,7 @@ std::size_t GoalProgressMonitor::update(const std::vector<RobotState>& robots,
       a.spot = r.goal;
       a.gain_at_start = informationGain(map, r.goal, p_.info_radius);
       a.start = r.goal_start;
-      a.timed = false;
+      a.closest = std::numeric_limits<double>::infinity();
     }
   }
   return appended;
@@ -91,10 +92,9 @@ std::vector<std::size_t> GoalProgressMonitor::stalled(const std::vector<RobotSta
     Active& a = active_[i];
     if (!a.open || !r.has_pose || !r.busy() || r.goal_start != a.start) continue;
     const double d = (r.position() - a.spot).norm();
-    if (!a.timed || d <= a.closest - p_.approach_step) {
+    if (d <= a.closest - p_.approach_step) {  // always the first time it is seen
       a.closest = d;
       a.closest_time = now;
-      a.timed = true;
       continue;
     }
     if (now - a.closest_time < p_.approach_timeout) continue;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -71,9 +72,9 @@ class GoalProgressMonitor {
     /// [s] goal_start of the goal (kept after it ended: the same goal is not opened twice)
     double start{-1e300};
     /// [m] the robot's straight-line distance to the spot when it last came approach_step nearer
-    double closest{0.};
+    /// (infinite until stalled() first sees the goal)
+    double closest{std::numeric_limits<double>::infinity()};
     double closest_time{0.};  ///< [s] when that was (stalled()'s clock)
-    bool timed{false};        ///< closest_time is set
   };
   struct Spot {
     Eigen::Vector2d position{0., 0.};
